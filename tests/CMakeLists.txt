@@ -1,0 +1,26 @@
+# Integration tests (tests/*_test.cc, one binary) and benchmarks (tests/benchmarks).
+file(GLOB integration_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cc
+     ${CMAKE_SOURCE_DIR}/tests/testing/*.cc)
+add_library(thermal_slam_testing INTERFACE)
+target_compile_definitions(thermal_slam_testing INTERFACE
+  THERMAL_SLAM_PROGRAM="$<TARGET_FILE:thermal_slam_program>")
+thermal_slam_add_test_binary(integration_tests "${integration_sources}"
+  thermal_slam_thermal_slam thermal_slam_testing)
+add_dependencies(integration_tests thermal_slam_program)
+
+if(THERMAL_SLAM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB benchmark_sources CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/tests/benchmarks/*_benchmark.cc)
+  foreach(src ${benchmark_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE thermal_slam_thermal_slam benchmark::benchmark)
+    target_compile_options(${name} PRIVATE ${THERMAL_SLAM_WARNINGS})
+    target_compile_definitions(${name} PRIVATE
+      THERMAL_SLAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      THERMAL_SLAM_SHARED_DIR="${THERMAL_SLAM_SHARED_DIR}")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+      ${CMAKE_BINARY_DIR}/benchmarks)
+  endforeach()
+endif()

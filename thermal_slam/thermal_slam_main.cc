@@ -1,0 +1,43 @@
+// The `thermal_slam` program: one binary with subcommands (`thermal_slam
+// help`).
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "gflags/gflags.h"
+#include "glog/logging.h"
+#include "thermal_slam/app/command.h"
+
+int main(int argc, char** argv) {
+  google::InitGoogleLogging(argv[0]);
+  FLAGS_logtostderr = true;
+  if (argc < 2) {
+    thermal_slam::app::PrintHelp("");
+    return 1;
+  }
+  const std::string name = argv[1];
+  if (name == "help" || name == "--help" || name == "-h") {
+    return thermal_slam::app::PrintHelp(argc > 2 ? argv[2] : "");
+  }
+  const thermal_slam::app::Command* command =
+      thermal_slam::app::FindCommand(name);
+  if (command == nullptr || command->run == nullptr) {
+    std::cerr << "unknown command '" << name
+              << "'; 'thermal_slam help' lists them\n";
+    return 1;
+  }
+  // Parse the flags that follow the command name.
+  std::vector<char*> args;
+  args.push_back(argv[0]);
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  int args_count = static_cast<int>(args.size());
+  char** args_pointer = args.data();
+  gflags::SetUsageMessage(
+      "thermal_slam COMMAND [--flags]; see 'thermal_slam help'");
+  gflags::ParseCommandLineFlags(&args_count, &args_pointer,
+                                /*remove_flags=*/true);
+  std::vector<std::string> positional(args_pointer + 1,
+                                      args_pointer + args_count);
+  return command->run(positional);
+}
