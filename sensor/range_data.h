@@ -1,0 +1,33 @@
+#ifndef THERMAL_SLAM_SENSOR_RANGE_DATA_H_
+#define THERMAL_SLAM_SENSOR_RANGE_DATA_H_
+
+#include <vector>
+
+#include "Eigen/Core"
+#include "common/rigid_transform.h"
+
+namespace thermal_slam {
+namespace sensor {
+
+// Points in some frame (the frame is named by the variable holding them). After
+// gravity compensation the points of a 2D scan lie in the plane z = 0.
+using PointCloud = std::vector<Eigen::Vector3f>;
+
+// One scan prepared for insertion into grids: the sensor origin, the returns (hit
+// cells) and the misses (beams without a return, shortened to a fixed length: only
+// free space along them).
+struct RangeData {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  PointCloud returns;
+  PointCloud misses;
+};
+
+PointCloud TransformPointCloud(const PointCloud& point_cloud,
+                               const common::Rigid3f& transform);
+RangeData TransformRangeData(const RangeData& range_data,
+                             const common::Rigid3f& transform);
+
+}  // namespace sensor
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_SENSOR_RANGE_DATA_H_
