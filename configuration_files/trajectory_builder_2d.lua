@@ -1,8 +1,7 @@
 -- Defaults of local SLAM (proto thermal_slam.proto.TrajectoryBuilderOptions).
 
+include "mapping_2d.lua"
+
 TRAJECTORY_BUILDER_2D = {
-  submaps = {
-    num_range_data = 90,
-    resolution = 0.05,
-  },
+  submaps = SUBMAPS_2D,
 }
