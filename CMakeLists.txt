@@ -113,10 +113,12 @@ endif()
 add_subdirectory(proto)
 thermal_slam_add_module(common common
   DEPS thermal_slam_proto Eigen3::Eigen absl::status absl::statusor absl::strings
-       absl::str_format absl::synchronization absl::time PkgConfig::LUA glog::glog
+       absl::str_format absl::synchronization absl::time absl::flat_hash_map
+       absl::flat_hash_set PkgConfig::LUA glog::glog
        Threads::Threads)
 thermal_slam_add_module(sensor sensor
-  DEPS thermal_slam_common opencv_core opencv_imgproc opencv_calib3d)
+  DEPS thermal_slam_common opencv_core opencv_imgproc opencv_calib3d
+  TEST_DEPS opencv_imgcodecs)
 thermal_slam_add_module(mapping mapping
   DEPS thermal_slam_sensor Ceres::ceres)
 thermal_slam_add_module(io io

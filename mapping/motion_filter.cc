@@ -1,0 +1,30 @@
+#include "mapping/motion_filter.h"
+
+#include <cmath>
+
+namespace thermal_slam {
+namespace mapping {
+
+MotionFilter::MotionFilter(const proto::MotionFilterOptions& options)
+    : options_(options) {}
+
+bool MotionFilter::IsSimilar(const common::Time time,
+                             const common::Rigid3d& pose) {
+  ++num_total_;
+  if (last_time_.has_value()) {
+    const common::Rigid3d delta = last_pose_.inverse() * pose;
+    const double angle = Eigen::AngleAxisd(delta.rotation()).angle();
+    if (common::ToSeconds(time - *last_time_) <= options_.max_time_seconds() &&
+        delta.translation().norm() <= options_.max_distance_meters() &&
+        std::abs(angle) <= options_.max_angle_radians()) {
+      return true;
+    }
+  }
+  ++num_different_;
+  last_time_ = time;
+  last_pose_ = pose;
+  return false;
+}
+
+}  // namespace mapping
+}  // namespace thermal_slam

@@ -1,0 +1,111 @@
+#include "mapping/pose_extrapolator_2d.h"
+
+#include "glog/logging.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+PoseExtrapolator2D::PoseExtrapolator2D(
+    const proto::PoseExtrapolatorOptions& options)
+    : options_(options) {}
+
+void PoseExtrapolator2D::AddPose(const common::Time time,
+                                 const common::Rigid2d& pose) {
+  CHECK(poses_.empty() || time >= poses_.back().time);
+  poses_.push_back(TimedPose{time, pose});
+  TrimQueues();
+  if (poses_.size() < 2) return;
+  const TimedPose& oldest = poses_.front();
+  const TimedPose& newest = poses_.back();
+  const double dt = common::ToSeconds(newest.time - oldest.time);
+  if (dt <= 0.) return;
+  const common::Rigid2d delta = oldest.pose.inverse() * newest.pose;
+  // Velocity expressed in the newest laser frame.
+  linear_velocity_in_laser_ =
+      newest.pose.rotation().inverse() *
+      ((newest.pose.translation() - oldest.pose.translation()) / dt);
+  angular_velocity_ = delta.normalized_angle() / dt;
+}
+
+void PoseExtrapolator2D::AddYawRate(const common::Time time,
+                                    const double yaw_rate) {
+  if (!yaw_rates_.empty() && time < yaw_rates_.back().time) return;
+  yaw_rates_.push_back(TimedRate{time, yaw_rate});
+  TrimQueues();
+}
+
+void PoseExtrapolator2D::AddOdometry(const common::Time time,
+                                     const common::Rigid2d& odometry_pose) {
+  if (!odometry_.empty()) {
+    const TimedPose& last = odometry_.back();
+    if (time <= last.time) return;
+    const common::Rigid2d delta = last.pose.inverse() * odometry_pose;
+    if (delta.translation().norm() == 0. && delta.rotation().angle() == 0.)
+      return;
+  }
+  odometry_.push_back(TimedPose{time, odometry_pose});
+  TrimQueues();
+}
+
+void PoseExtrapolator2D::TrimQueues() {
+  if (poses_.empty()) return;
+  const common::Time newest = poses_.back().time;
+  const common::Duration keep =
+      common::FromSeconds(options_.pose_queue_duration_s());
+  while (poses_.size() > 2 && poses_[1].time <= newest - keep)
+    poses_.pop_front();
+  // Keep one yaw rate at or before the last pose so integration starts there.
+  while (yaw_rates_.size() > 1 && yaw_rates_[1].time <= newest)
+    yaw_rates_.pop_front();
+  while (odometry_.size() > 2 && odometry_[1].time <= newest - keep)
+    odometry_.pop_front();
+}
+
+std::optional<double> PoseExtrapolator2D::IntegrateYawRate(
+    const common::Time from, const common::Time to) const {
+  if (yaw_rates_.empty()) return std::nullopt;
+  // Piecewise constant rates: each rate holds from its stamp to the next one.
+  double angle = 0.;
+  common::Time t = from;
+  for (size_t i = 0; i < yaw_rates_.size() && t < to; ++i) {
+    const common::Time end =
+        i + 1 < yaw_rates_.size() ? std::min(to, yaw_rates_[i + 1].time) : to;
+    if (end <= t) continue;
+    angle += yaw_rates_[i].yaw_rate * common::ToSeconds(end - t);
+    t = end;
+  }
+  return angle;
+}
+
+common::Rigid2d PoseExtrapolator2D::ExtrapolatePose(
+    const common::Time time) const {
+  CHECK(!poses_.empty());
+  const TimedPose& last = poses_.back();
+  const double dt = common::ToSeconds(time - last.time);
+  Eigen::Vector2d velocity = linear_velocity_in_laser_;
+  double rotation = angular_velocity_ * dt;
+  if (options_.use_odometry() && odometry_.size() >= 2) {
+    const TimedPose& a = odometry_[odometry_.size() - 2];
+    const TimedPose& b = odometry_.back();
+    const double odometry_dt = common::ToSeconds(b.time - a.time);
+    if (odometry_dt > 0. && odometry_dt <= options_.max_odometry_gap_s() &&
+        b.time >=
+            last.time - common::FromSeconds(options_.max_odometry_gap_s())) {
+      const common::Rigid2d delta = a.pose.inverse() * b.pose;
+      velocity = delta.translation() / odometry_dt;
+      rotation = delta.normalized_angle() / odometry_dt * dt;
+    }
+  }
+  if (options_.use_imu_yaw_rate()) {
+    const std::optional<double> imu_rotation =
+        IntegrateYawRate(last.time, time);
+    if (imu_rotation.has_value()) rotation = *imu_rotation;
+  }
+  // Move along the arc at the mean heading of the interval.
+  const Eigen::Vector2d translation_in_laser =
+      Eigen::Rotation2Dd(rotation / 2.) * (velocity * dt);
+  return last.pose * common::Rigid2d(translation_in_laser, rotation);
+}
+
+}  // namespace mapping
+}  // namespace thermal_slam

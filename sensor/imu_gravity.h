@@ -1,0 +1,60 @@
+#ifndef THERMAL_SLAM_SENSOR_IMU_GRAVITY_H_
+#define THERMAL_SLAM_SENSOR_IMU_GRAVITY_H_
+
+#include <deque>
+#include <optional>
+
+#include "Eigen/Core"
+#include "Eigen/Geometry"
+#include "common/time.h"
+#include "proto/imu_gravity_options.pb.h"
+#include "sensor/imu_data.h"
+#include "sensor/range_data.h"
+
+namespace thermal_slam {
+namespace sensor {
+
+// Follows the direction of gravity in the laser frame from the IMU stream. Only
+// the gravity direction is used (a consumer IMU's yaw is not trusted).
+class GravityEstimator {
+ public:
+  GravityEstimator(const proto::ImuGravityOptions& options,
+                   const Eigen::Quaterniond& laser_from_imu_rotation);
+
+  // Readings must come in time order; an older one is ignored and counted.
+  void AddImuData(const ImuData& imu_data);
+
+  // Unit vector pointing up (against gravity) in the laser frame at 'time',
+  // from the reading nearest in time, if it lies within max_imu_time_offset_s.
+  std::optional<Eigen::Vector3d> UpDirectionAt(common::Time time) const;
+
+  int num_out_of_order_readings() const { return num_out_of_order_readings_; }
+
+ private:
+  struct Entry {
+    common::Time time;
+    Eigen::Vector3d up_in_imu;
+  };
+
+  const proto::ImuGravityOptions options_;
+  const Eigen::Quaterniond laser_from_imu_rotation_;
+  std::deque<Entry> entries_;
+  int num_out_of_order_readings_ = 0;
+};
+
+// The shortest-arc rotation that takes 'up' (a unit vector in the laser frame)
+// to +z: the laser frame's gravity alignment, adding no yaw.
+Eigen::Quaterniond GravityAlignment(const Eigen::Vector3d& up);
+
+// Projects every point onto the plane through the laser orthogonal to gravity
+// (x_xy = x - (x.g / g.g) g) and expresses it in the gravity-aligned frame, so
+// all points have z = 0. Points whose distance from that plane exceeds
+// 'max_vertical_offset' (when > 0) are floor or ceiling hits and are dropped.
+PointCloud ProjectOntoHorizontalPlane(const PointCloud& points,
+                                      const Eigen::Vector3d& up,
+                                      double max_vertical_offset);
+
+}  // namespace sensor
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_SENSOR_IMU_GRAVITY_H_

@@ -1,0 +1,84 @@
+#include "sensor/imu_gravity.h"
+
+#include "common/math.h"
+#include "gtest/gtest.h"
+
+namespace thermal_slam {
+namespace sensor {
+namespace {
+
+proto::ImuGravityOptions Options(double time_constant) {
+  proto::ImuGravityOptions options;
+  options.set_use_imu(true);
+  options.set_max_imu_time_offset_s(0.05);
+  options.set_orientation_filter_time_constant_s(time_constant);
+  options.set_max_vertical_offset(0.);
+  options.set_buffer_duration_s(1.);
+  return options;
+}
+
+ImuData Reading(double t, const Eigen::Vector3d& acceleration) {
+  ImuData data;
+  data.time = common::TimeFromSeconds(t);
+  data.linear_acceleration = acceleration;
+  return data;
+}
+
+TEST(GravityEstimatorTest, NearestReadingWithinWindow) {
+  GravityEstimator estimator(Options(0.), Eigen::Quaterniond::Identity());
+  estimator.AddImuData(Reading(1.00, {0., 0., 9.81}));
+  estimator.AddImuData(Reading(1.01, {9.81, 0., 0.}));
+  const auto up = estimator.UpDirectionAt(common::TimeFromSeconds(1.008));
+  ASSERT_TRUE(up.has_value());
+  EXPECT_NEAR(up->x(), 1., 1e-12);
+  EXPECT_FALSE(
+      estimator.UpDirectionAt(common::TimeFromSeconds(2.)).has_value());
+  estimator.AddImuData(Reading(0.5, {0., 0., 9.81}));
+  EXPECT_EQ(estimator.num_out_of_order_readings(), 1);
+}
+
+TEST(GravityEstimatorTest, AppliesImuMountingRotation) {
+  // An IMU mounted upside down: its +z points down, so it measures -9.81 on z.
+  const Eigen::Quaterniond laser_from_imu(
+      Eigen::AngleAxisd(common::kPi, Eigen::Vector3d::UnitX()));
+  GravityEstimator estimator(Options(0.), laser_from_imu);
+  estimator.AddImuData(Reading(1., {0., 0., -9.81}));
+  const auto up = estimator.UpDirectionAt(common::TimeFromSeconds(1.));
+  ASSERT_TRUE(up.has_value());
+  EXPECT_NEAR(up->z(), 1., 1e-9);
+}
+
+TEST(GravityEstimatorTest, FilterSmoothsNoise) {
+  GravityEstimator raw(Options(0.), Eigen::Quaterniond::Identity());
+  GravityEstimator filtered(Options(0.5), Eigen::Quaterniond::Identity());
+  for (int i = 0; i < 200; ++i) {
+    const double noise = (i % 2 == 0 ? 1. : -1.) * 0.5;  // +-0.5 m/s^2 on x
+    const ImuData reading = Reading(0.01 * i, {noise, 0., 9.81});
+    raw.AddImuData(reading);
+    filtered.AddImuData(reading);
+  }
+  const common::Time t = common::TimeFromSeconds(1.98);
+  EXPECT_GT(std::abs(raw.UpDirectionAt(t)->x()), 0.04);
+  EXPECT_LT(std::abs(filtered.UpDirectionAt(t)->x()), 0.01);
+}
+
+TEST(ProjectOntoHorizontalPlaneTest, TiltedScanLandsOnTheLevelPlane) {
+  // Laser pitched by 5 degrees: its x axis points 5 degrees up. A point
+  // 4 m ahead along the laser's x is 4*cos(5deg) ahead horizontally.
+  const double pitch = common::DegToRad(5.);
+  const Eigen::Vector3d up(std::sin(pitch), 0.,
+                           std::cos(pitch));  // up in laser frame
+  const PointCloud points = {{4.f, 0.f, 0.f}, {0.f, 2.f, 0.f}};
+  const PointCloud projected = ProjectOntoHorizontalPlane(points, up, 0.);
+  ASSERT_EQ(projected.size(), 2u);
+  EXPECT_NEAR(projected[0].x(), 4. * std::cos(pitch), 1e-5);
+  EXPECT_NEAR(projected[0].y(), 0., 1e-6);
+  EXPECT_EQ(projected[0].z(), 0.f);
+  EXPECT_NEAR(projected[1].y(), 2., 1e-5);
+  // With a vertical limit the first point (0.35 m above the laser) is dropped.
+  EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, 0.3).size(), 1u);
+}
+
+}  // namespace
+}  // namespace sensor
+}  // namespace thermal_slam

@@ -1,0 +1,24 @@
+#ifndef THERMAL_SLAM_SENSOR_VOXEL_FILTER_H_
+#define THERMAL_SLAM_SENSOR_VOXEL_FILTER_H_
+
+#include "proto/filters_options.pb.h"
+#include "sensor/range_data.h"
+
+namespace thermal_slam {
+namespace sensor {
+
+// Keeps one point per cubic voxel of edge 'resolution' (the first one met, so
+// the result is deterministic and keeps the input order).
+PointCloud VoxelFilter(const PointCloud& point_cloud, float resolution);
+
+// Drops points beyond options.max_range(), then voxel-filters with the largest
+// voxel size (at most options.max_length()) that still leaves at least
+// options.min_num_points() points, found by bisection.
+PointCloud AdaptiveVoxelFilter(
+    const PointCloud& point_cloud,
+    const proto::AdaptiveVoxelFilterOptions& options);
+
+}  // namespace sensor
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_SENSOR_VOXEL_FILTER_H_
