@@ -7,7 +7,8 @@
 namespace thermal_slam {
 namespace mapping {
 
-// A trajectory node: the 'node_index'-th accepted scan of trajectory 'trajectory_id'.
+// A trajectory node: the 'node_index'-th accepted scan of trajectory
+// 'trajectory_id'.
 struct NodeId {
   int trajectory_id = 0;
   int node_index = 0;

@@ -17,8 +17,9 @@ struct TrajectoryNode {
     common::Time time;
     // Rotation that takes the laser frame to the gravity-aligned frame (z up).
     Eigen::Quaterniond gravity_alignment = Eigen::Quaterniond::Identity();
-    // The filtered scan returns in the gravity-aligned frame centred at the laser,
-    // projected on the horizontal plane (z = 0): what scan matching uses.
+    // The filtered scan returns in the gravity-aligned frame centred at the
+    // laser, projected on the horizontal plane (z = 0): what scan matching
+    // uses.
     sensor::PointCloud filtered_gravity_aligned_point_cloud;
     // Pose of the gravity-aligned laser frame in the trajectory's local frame
     // (a planar pose: z = 0, rotation about z).
