@@ -4,4 +4,37 @@
 SUBMAPS_2D = {
   num_range_data = 90,
   resolution = 0.05,
+  initial_size_in_cells = 100,
+  range_data_inserter = {
+    hit_probability = 0.55,
+    miss_probability = 0.49,
+    insert_free_space = true,
+  },
+}
+
+-- proto thermal_slam.proto.CeresScanMatcherOptions2D
+CERES_SCAN_MATCHER_2D = {
+  occupied_space_weight = 1.,
+  translation_weight = 10.,
+  rotation_weight = 40.,
+  ceres_solver_options = {
+    use_nonmonotonic_steps = false,
+    max_num_iterations = 20,
+    num_threads = 1,
+  },
+}
+
+-- proto thermal_slam.proto.RealTimeCorrelativeScanMatcherOptions2D
+REAL_TIME_CORRELATIVE_SCAN_MATCHER_2D = {
+  linear_search_window = 0.1,
+  angular_search_window = math.rad(20.),
+  translation_delta_cost_weight = 1e-1,
+  rotation_delta_cost_weight = 1e-1,
+}
+
+-- proto thermal_slam.proto.FastCorrelativeScanMatcherOptions2D
+FAST_CORRELATIVE_SCAN_MATCHER_2D = {
+  linear_search_window = 7.,
+  angular_search_window = math.rad(30.),
+  branch_and_bound_depth = 7,
 }

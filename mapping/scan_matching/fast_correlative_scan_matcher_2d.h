@@ -1,0 +1,105 @@
+#ifndef THERMAL_SLAM_MAPPING_SCAN_MATCHING_FAST_CORRELATIVE_SCAN_MATCHER_2D_H_
+#define THERMAL_SLAM_MAPPING_SCAN_MATCHING_FAST_CORRELATIVE_SCAN_MATCHER_2D_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "Eigen/Core"
+#include "common/rigid_transform.h"
+#include "mapping/map_limits.h"
+#include "mapping/probability_grid.h"
+#include "mapping/scan_matching/correlative_scan_matcher_2d.h"
+#include "proto/scan_matching_options.pb.h"
+#include "sensor/range_data.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace scan_matching {
+
+// One level of the multi-resolution pyramid: cell (x, y) holds the maximum
+// probability over the width x width cells of the grid starting at (x, y), so
+// that a candidate's score on it bounds the score of every finer candidate it
+// covers (Hess et al. 2016, Sec. V-C, eq. (14)-(15)).
+class PrecomputationGrid2D {
+ public:
+  PrecomputationGrid2D(const ProbabilityGrid& grid, const CellLimits& limits,
+                       int width);
+
+  // Probability (quantized to 0..255) at 'cell', in the probability grid's cell
+  // indices; 0 outside.
+  int GetValue(const Eigen::Array2i& cell) const {
+    const Eigen::Array2i offset_cell = cell - offset_;
+    if (static_cast<unsigned>(offset_cell.x()) >=
+            static_cast<unsigned>(wide_limits_.num_x_cells) ||
+        static_cast<unsigned>(offset_cell.y()) >=
+            static_cast<unsigned>(wide_limits_.num_y_cells)) {
+      return 0;
+    }
+    return cells_[offset_cell.x() + offset_cell.y() * wide_limits_.num_x_cells];
+  }
+  static float ToScore(float value) { return value / 255.f; }
+
+ private:
+  // Origin of the stored cells in the probability grid's indices: (-width + 1,
+  // -width + 1), so candidates partly outside the grid are bounded too.
+  Eigen::Array2i offset_;
+  CellLimits wide_limits_;
+  std::vector<uint8_t> cells_;
+};
+
+// Branch-and-bound correlative scan matcher against one (finished) submap's
+// grid (Hess et al. 2016, Sec. V): finds the pose with the best score in the
+// search window, exactly as an exhaustive search would, by descending a tree of
+// candidate sets bounded with precomputed max-filtered grids.
+class FastCorrelativeScanMatcher2D {
+ public:
+  FastCorrelativeScanMatcher2D(
+      const ProbabilityGrid& grid,
+      const proto::FastCorrelativeScanMatcherOptions2D& options);
+
+  FastCorrelativeScanMatcher2D(const FastCorrelativeScanMatcher2D&) = delete;
+  FastCorrelativeScanMatcher2D& operator=(const FastCorrelativeScanMatcher2D&) =
+      delete;
+
+  // Searches the options' window around 'initial_pose_estimate' (which maps
+  // 'point_cloud' into the grid's frame). True, with 'score' and
+  // 'pose_estimate', if the best score exceeds 'min_score'.
+  bool Match(const common::Rigid2d& initial_pose_estimate,
+             const sensor::PointCloud& point_cloud, float min_score,
+             float* score, common::Rigid2d* pose_estimate) const;
+
+  // Searches the whole grid and every rotation (global localization).
+  bool MatchFullSubmap(const sensor::PointCloud& point_cloud, float min_score,
+                       float* score, common::Rigid2d* pose_estimate) const;
+
+  const MapLimits& limits() const { return limits_; }
+
+ private:
+  bool MatchWithSearchParameters(SearchParameters search_parameters,
+                                 const common::Rigid2d& initial_pose_estimate,
+                                 const sensor::PointCloud& point_cloud,
+                                 float min_score, float* score,
+                                 common::Rigid2d* pose_estimate) const;
+  std::vector<Candidate2D> ComputeLowestResolutionCandidates(
+      const std::vector<DiscreteScan2D>& discrete_scans,
+      const SearchParameters& search_parameters) const;
+  void ScoreCandidates(const PrecomputationGrid2D& precomputation_grid,
+                       const std::vector<DiscreteScan2D>& discrete_scans,
+                       const SearchParameters& search_parameters,
+                       std::vector<Candidate2D>* candidates) const;
+  Candidate2D BranchAndBound(const std::vector<DiscreteScan2D>& discrete_scans,
+                             const SearchParameters& search_parameters,
+                             const std::vector<Candidate2D>& candidates,
+                             int candidate_depth, float min_score) const;
+
+  const proto::FastCorrelativeScanMatcherOptions2D options_;
+  MapLimits limits_;
+  // Level i has width 2^i; level 0 is the grid itself (quantized).
+  std::vector<PrecomputationGrid2D> precomputation_grids_;
+};
+
+}  // namespace scan_matching
+}  // namespace mapping
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_MAPPING_SCAN_MATCHING_FAST_CORRELATIVE_SCAN_MATCHER_2D_H_

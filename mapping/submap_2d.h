@@ -1,0 +1,80 @@
+#ifndef THERMAL_SLAM_MAPPING_SUBMAP_2D_H_
+#define THERMAL_SLAM_MAPPING_SUBMAP_2D_H_
+
+#include <memory>
+#include <vector>
+
+#include "Eigen/Core"
+#include "absl/status/statusor.h"
+#include "common/rigid_transform.h"
+#include "mapping/probability_grid.h"
+#include "mapping/range_data_inserter_2d.h"
+#include "proto/grid_2d.pb.h"
+#include "proto/submaps_options.pb.h"
+#include "sensor/range_data.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+// A 2D submap: a probability grid in the trajectory's local frame, built from a
+// fixed number of consecutive scans, frozen once finished.
+class Submap2D {
+ public:
+  Submap2D(const Eigen::Vector2f& origin,
+           std::unique_ptr<ProbabilityGrid> grid);
+
+  // Translation = origin, identity rotation.
+  const common::Rigid3d& local_pose() const { return local_pose_; }
+  const ProbabilityGrid& grid() const { return *grid_; }
+  int num_range_data() const { return num_range_data_; }
+  bool insertion_finished() const { return insertion_finished_; }
+
+  // 'range_data_in_local' in the trajectory's local frame. Not after Finish().
+  void InsertRangeData(const sensor::RangeData& range_data_in_local,
+                       const ProbabilityGridRangeDataInserter2D& inserter);
+  // Freezes the submap and crops its grid to the known cells.
+  void Finish();
+
+  proto::Submap2D ToProto() const;
+  static absl::StatusOr<std::unique_ptr<Submap2D>> FromProto(
+      const proto::Submap2D& proto);
+
+ private:
+  common::Rigid3d local_pose_;
+  std::unique_ptr<ProbabilityGrid> grid_;
+  int num_range_data_ = 0;
+  bool insertion_finished_ = false;
+};
+
+// The (up to) two submaps scans are inserted into: a new one starts every
+// 'num_range_data' scans, so each finished submap holds 2 * num_range_data
+// scans and consecutive submaps overlap by half.
+class ActiveSubmaps2D {
+ public:
+  explicit ActiveSubmaps2D(const proto::SubmapsOptions& options);
+
+  ActiveSubmaps2D(const ActiveSubmaps2D&) = delete;
+  ActiveSubmaps2D& operator=(const ActiveSubmaps2D&) = delete;
+
+  // Inserts into the active submaps (starting a new one at the scan's origin
+  // when needed, finishing the old one when it holds 2 * num_range_data scans).
+  // Returns the submaps inserted into, oldest first; a submap finished by this
+  // call is among them (insertion_finished() is then true).
+  std::vector<std::shared_ptr<const Submap2D>> InsertRangeData(
+      const sensor::RangeData& range_data_in_local);
+
+  // The active submaps, oldest first (0, 1 or 2).
+  std::vector<std::shared_ptr<const Submap2D>> submaps() const;
+
+ private:
+  void AddSubmap(const Eigen::Vector2f& origin);
+
+  const proto::SubmapsOptions options_;
+  const ProbabilityGridRangeDataInserter2D inserter_;
+  std::vector<std::shared_ptr<Submap2D>> submaps_;
+};
+
+}  // namespace mapping
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_MAPPING_SUBMAP_2D_H_
