@@ -1,10 +1,55 @@
 -- Defaults of global SLAM (proto thermal_slam.proto.PoseGraphOptions).
 
+include "mapping_2d.lua"
+
+-- A copy of a table, so that overriding a field here leaves local SLAM's
+-- matcher defaults alone.
+local function copy_table(t)
+  local result = {}
+  for key, value in pairs(t) do
+    if type(value) == "table" then value = copy_table(value) end
+    result[key] = value
+  end
+  return result
+end
+
 POSE_GRAPH = {
   optimize_every_n_nodes = 90,
+  constraint_builder = {
+    sampling_ratio = 0.3,
+    max_constraint_distance = 15.,
+    min_score = 0.55,
+    global_localization_min_score = 0.6,
+    -- Loop closures weigh more than a single intra-submap relation (the scan
+    -- matcher's result over a whole submap), in the ratio of Hess et al. 2016.
+    loop_closure_translation_weight = 110.,
+    loop_closure_rotation_weight = 25000.,
+    fast_correlative_scan_matcher = copy_table(FAST_CORRELATIVE_SCAN_MATCHER_2D),
+    ceres_scan_matcher = copy_table(CERES_SCAN_MATCHER_2D),
+    log_matches = false,
+  },
   optimization = {
     -- The method's weights (Lee, Cho, Myung): translation 5.0, rotation 400.0.
     translation_weight = 5.,
     rotation_weight = 400.,
+    huber_scale = 0.1,
+    max_num_iterations = 50,
+    num_threads = 1,
+    local_slam_pose_translation_weight = 0.,
+    local_slam_pose_rotation_weight = 0.,
+    function_tolerance = 1e-6,
+    log_solver_summary = false,
   },
+  max_num_final_iterations = 200,
+  global_sampling_ratio = 0.003,
+  global_constraint_search_after_n_seconds = 10.,
+  num_background_threads = 1,
 }
+
+-- Refinement of loop closures: trust the grid more than the branch-and-bound
+-- estimate (which is only good to a cell and an angular step).
+POSE_GRAPH.constraint_builder.ceres_scan_matcher.occupied_space_weight = 20.
+POSE_GRAPH.constraint_builder.ceres_scan_matcher.translation_weight = 10.
+POSE_GRAPH.constraint_builder.ceres_scan_matcher.rotation_weight = 1.
+POSE_GRAPH.constraint_builder.ceres_scan_matcher.ceres_solver_options.use_nonmonotonic_steps = true
+POSE_GRAPH.constraint_builder.ceres_scan_matcher.ceres_solver_options.max_num_iterations = 10

@@ -1,0 +1,76 @@
+#ifndef THERMAL_SLAM_MAPPING_POSE_GRAPH_SPA_COST_FUNCTION_2D_H_
+#define THERMAL_SLAM_MAPPING_POSE_GRAPH_SPA_COST_FUNCTION_2D_H_
+
+#include <array>
+#include <cmath>
+
+#include "ceres/ceres.h"
+#include "common/math.h"
+#include "common/rigid_transform.h"
+#include "mapping/pose_graph/constraint.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+// Planar poses in Ceres parameter blocks are double[3]: {x, y, theta}.
+inline std::array<double, 3> ToPoseBlock(const common::Rigid2d& pose) {
+  return {pose.translation().x(), pose.translation().y(),
+          pose.rotation().angle()};
+}
+inline common::Rigid2d FromPoseBlock(const double* pose) {
+  return common::Rigid2d({pose[0], pose[1]},
+                         common::NormalizeAngleDifference(pose[2]));
+}
+
+// The pose of 'end' in the frame of 'start', both {x, y, theta} blocks, as
+// {x, y, theta} with the angle normalised to [-pi, pi].
+template <typename T>
+std::array<T, 3> RelativePose2D(const T* const start, const T* const end) {
+  using std::cos;
+  using std::sin;
+  const T cos_theta = cos(start[2]);
+  const T sin_theta = sin(start[2]);
+  const T dx = end[0] - start[0];
+  const T dy = end[1] - start[1];
+  return {cos_theta * dx + sin_theta * dy, -sin_theta * dx + cos_theta * dy,
+          common::NormalizeAngleDifference(end[2] - start[2])};
+}
+
+// Sparse pose adjustment residual (Konolige et al. 2010; Hess et al. 2016,
+// eq. (3)-(5)): the difference between the measured relative pose zbar_ij and
+// the relative pose of node j in submap i's frame implied by the current
+// estimates, scaled by the translation and rotation weights.
+class SpaCostFunction2D {
+ public:
+  explicit SpaCostFunction2D(const Constraint::Pose& observed)
+      : observed_(ToPoseBlock(observed.zbar_ij.ToRigid2())),
+        translation_weight_(observed.translation_weight),
+        rotation_weight_(observed.rotation_weight) {}
+
+  // A cost function over the parameter blocks (start pose, end pose).
+  static ceres::CostFunction* Create(const Constraint::Pose& observed) {
+    return new ceres::AutoDiffCostFunction<SpaCostFunction2D, 3, 3, 3>(
+        new SpaCostFunction2D(observed));
+  }
+
+  template <typename T>
+  bool operator()(const T* const start_pose, const T* const end_pose,
+                  T* residual) const {
+    const std::array<T, 3> relative = RelativePose2D(start_pose, end_pose);
+    residual[0] = translation_weight_ * (T(observed_[0]) - relative[0]);
+    residual[1] = translation_weight_ * (T(observed_[1]) - relative[1]);
+    residual[2] = rotation_weight_ * common::NormalizeAngleDifference(
+                                         T(observed_[2]) - relative[2]);
+    return true;
+  }
+
+ private:
+  const std::array<double, 3> observed_;
+  const double translation_weight_;
+  const double rotation_weight_;
+};
+
+}  // namespace mapping
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_MAPPING_POSE_GRAPH_SPA_COST_FUNCTION_2D_H_
