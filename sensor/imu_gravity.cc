@@ -72,21 +72,32 @@ Eigen::Quaterniond GravityAlignment(const Eigen::Vector3d& up) {
   return Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitZ());
 }
 
+HorizontalProjector::HorizontalProjector(const Eigen::Vector3d& up,
+                                         const double max_vertical_offset)
+    : up_(up.normalized().cast<float>()),
+      alignment_(GravityAlignment(up.normalized()).cast<float>()),
+      max_vertical_offset_(static_cast<float>(max_vertical_offset)) {}
+
+std::optional<Eigen::Vector3f> HorizontalProjector::Project(
+    const Eigen::Vector3f& point) const {
+  const float vertical = point.dot(up_);
+  if (max_vertical_offset_ > 0.f && std::abs(vertical) > max_vertical_offset_) {
+    return std::nullopt;
+  }
+  Eigen::Vector3f projected = alignment_ * (point - vertical * up_);
+  projected.z() = 0.f;  // exactly in the plane, despite rounding
+  return projected;
+}
+
 PointCloud ProjectOntoHorizontalPlane(const PointCloud& points,
                                       const Eigen::Vector3d& up,
                                       const double max_vertical_offset) {
-  const Eigen::Vector3f g = up.normalized().cast<float>();
-  const Eigen::Quaternionf alignment =
-      GravityAlignment(up.normalized()).cast<float>();
+  const HorizontalProjector projector(up, max_vertical_offset);
   PointCloud result;
   result.reserve(points.size());
   for (const Eigen::Vector3f& point : points) {
-    const float vertical = point.dot(g);
-    if (max_vertical_offset > 0. && std::abs(vertical) > max_vertical_offset)
-      continue;
-    Eigen::Vector3f projected = alignment * (point - vertical * g);
-    projected.z() = 0.f;  // exactly in the plane, despite rounding
-    result.push_back(projected);
+    const std::optional<Eigen::Vector3f> projected = projector.Project(point);
+    if (projected.has_value()) result.push_back(*projected);
   }
   return result;
 }

@@ -1,0 +1,152 @@
+#include "mapping/local_trajectory_builder_2d.h"
+
+#include <cmath>
+
+#include "common/transform_proto.h"
+#include "sensor/voxel_filter.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
+    const proto::TrajectoryBuilderOptions& options,
+    const proto::SensorSetupOptions& sensors)
+    : options_(options),
+      laser_from_imu_rotation_(
+          common::ToRigid3(sensors.imu().laser_from_imu()).rotation()),
+      active_submaps_(options.submaps()),
+      motion_filter_(options.motion_filter()),
+      extrapolator_(options.pose_extrapolator()),
+      gravity_estimator_(options.imu_gravity(), laser_from_imu_rotation_),
+      real_time_matcher_(options.real_time_correlative_scan_matcher()),
+      ceres_matcher_(options.ceres_scan_matcher()) {}
+
+void LocalTrajectoryBuilder2D::AddImuData(const sensor::ImuData& imu_data) {
+  if (!options_.imu_gravity().use_imu() &&
+      !options_.pose_extrapolator().use_imu_yaw_rate()) {
+    return;
+  }
+  gravity_estimator_.AddImuData(imu_data);
+  if (options_.pose_extrapolator().use_imu_yaw_rate()) {
+    // Yaw rate = angular velocity about the up axis, both in the laser frame.
+    const std::optional<Eigen::Vector3d> up =
+        gravity_estimator_.UpDirectionAt(imu_data.time);
+    const Eigen::Vector3d up_axis = up.value_or(Eigen::Vector3d::UnitZ());
+    extrapolator_.AddYawRate(
+        imu_data.time,
+        (laser_from_imu_rotation_ * imu_data.angular_velocity).dot(up_axis));
+  }
+}
+
+void LocalTrajectoryBuilder2D::AddOdometryData(
+    const sensor::OdometryData& odometry_data) {
+  if (!options_.pose_extrapolator().use_odometry()) return;
+  extrapolator_.AddOdometry(odometry_data.time, odometry_data.pose.ToRigid2());
+}
+
+std::optional<common::Rigid2d> LocalTrajectoryBuilder2D::ExtrapolatePose(
+    const common::Time time) const {
+  if (!extrapolator_.HasPose()) return std::nullopt;
+  return extrapolator_.ExtrapolatePose(
+      std::max(time, extrapolator_.last_pose_time()));
+}
+
+sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
+    const sensor::LaserScan& scan, const Eigen::Vector3d& up) const {
+  const sensor::HorizontalProjector projector(
+      up, options_.imu_gravity().max_vertical_offset());
+  const bool compensate =
+      options_.use_per_beam_motion_compensation() && extrapolator_.HasPose();
+  common::Rigid2d reference_from_local;
+  if (compensate) {
+    reference_from_local = extrapolator_.ExtrapolatePose(scan.time).inverse();
+  }
+  sensor::PointCloud points;
+  points.reserve(scan.beams.size());
+  for (const sensor::LaserBeam& beam : scan.beams) {
+    const Eigen::Vector3f in_laser(beam.range * std::cos(beam.angle),
+                                   beam.range * std::sin(beam.angle), 0.f);
+    std::optional<Eigen::Vector3f> level = projector.Project(in_laser);
+    if (!level.has_value()) continue;
+    if (compensate && beam.time_offset != 0.f) {
+      const common::Rigid2d local_from_beam = extrapolator_.ExtrapolatePose(
+          scan.time + common::FromSeconds(beam.time_offset));
+      const Eigen::Vector2d moved = (reference_from_local * local_from_beam) *
+                                    level->head<2>().cast<double>();
+      level = Eigen::Vector3f(static_cast<float>(moved.x()),
+                              static_cast<float>(moved.y()), 0.f);
+    }
+    points.push_back(*level);
+  }
+  return points;
+}
+
+common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
+    const common::Rigid2d& predicted,
+    const sensor::PointCloud& point_cloud) const {
+  const std::vector<std::shared_ptr<const Submap2D>> submaps =
+      active_submaps_.submaps();
+  if (submaps.empty()) return predicted;
+  const ProbabilityGrid& grid = submaps.front()->grid();
+  common::Rigid2d initial = predicted;
+  if (options_.use_online_correlative_scan_matching()) {
+    real_time_matcher_.Match(predicted, point_cloud, grid, &initial);
+  }
+  common::Rigid2d matched;
+  ceres::Solver::Summary summary;
+  ceres_matcher_.Match(initial.translation(), initial, point_cloud, grid,
+                       &matched, &summary);
+  return matched;
+}
+
+std::unique_ptr<LocalTrajectoryBuilder2D::MatchingResult>
+LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
+  ++statistics_.num_scans;
+  std::optional<Eigen::Vector3d> up;
+  if (options_.imu_gravity().use_imu())
+    up = gravity_estimator_.UpDirectionAt(scan.time);
+  if (!up.has_value()) {
+    if (options_.imu_gravity().use_imu()) ++statistics_.num_scans_without_imu;
+    up = Eigen::Vector3d::UnitZ();
+  }
+  const sensor::PointCloud points = GravityAlignedPoints(scan, *up);
+  if (static_cast<int>(points.size()) < options_.min_num_points()) {
+    ++statistics_.num_scans_too_few_points;
+    return nullptr;
+  }
+  const sensor::PointCloud returns = sensor::VoxelFilter(
+      points, static_cast<float>(options_.voxel_filter_size()));
+  const sensor::PointCloud matching_cloud =
+      sensor::AdaptiveVoxelFilter(points, options_.adaptive_voxel_filter());
+
+  const common::Rigid2d predicted =
+      extrapolator_.HasPose() ? extrapolator_.ExtrapolatePose(scan.time)
+                              : common::Rigid2d::Identity();
+  const common::Rigid2d local_pose = ScanMatch(predicted, matching_cloud);
+  extrapolator_.AddPose(scan.time, local_pose);
+
+  const common::Rigid3d local_pose_3d = common::Rigid3d::FromRigid2(local_pose);
+  auto result = std::make_unique<MatchingResult>();
+  result->time = scan.time;
+  result->local_pose = local_pose;
+  result->range_data_in_local = sensor::TransformRangeData(
+      sensor::RangeData{Eigen::Vector3f::Zero(), returns, {}},
+      local_pose_3d.cast<float>());
+  if (motion_filter_.IsSimilar(scan.time, local_pose_3d)) return result;
+
+  auto insertion = std::make_unique<InsertionResult>();
+  insertion->insertion_submaps =
+      active_submaps_.InsertRangeData(result->range_data_in_local);
+  auto data = std::make_shared<TrajectoryNode::Data>();
+  data->time = scan.time;
+  data->gravity_alignment = sensor::GravityAlignment(*up);
+  data->filtered_gravity_aligned_point_cloud = matching_cloud;
+  data->local_pose = local_pose_3d;
+  insertion->constant_data = std::move(data);
+  result->insertion_result = std::move(insertion);
+  ++statistics_.num_nodes;
+  return result;
+}
+
+}  // namespace mapping
+}  // namespace thermal_slam

@@ -1,0 +1,91 @@
+#ifndef THERMAL_SLAM_MAPPING_LOCAL_TRAJECTORY_BUILDER_2D_H_
+#define THERMAL_SLAM_MAPPING_LOCAL_TRAJECTORY_BUILDER_2D_H_
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "common/rigid_transform.h"
+#include "common/time.h"
+#include "mapping/motion_filter.h"
+#include "mapping/pose_extrapolator_2d.h"
+#include "mapping/scan_matching/ceres_scan_matcher_2d.h"
+#include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
+#include "mapping/submap_2d.h"
+#include "mapping/trajectory_node.h"
+#include "proto/sensor_options.pb.h"
+#include "proto/trajectory_builder_options.pb.h"
+#include "sensor/imu_data.h"
+#include "sensor/imu_gravity.h"
+#include "sensor/laser_scan.h"
+#include "sensor/odometry_data.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+// Local SLAM for one trajectory (Hess et al. 2016, Sec. IV): each scan is
+// gravity-compensated with the nearest IMU reading (projected on the level
+// plane), motion-compensated per beam, filtered, matched against the active
+// submap and, if the motion filter lets it through, inserted into the submaps.
+class LocalTrajectoryBuilder2D {
+ public:
+  struct InsertionResult {
+    std::shared_ptr<const TrajectoryNode::Data> constant_data;
+    std::vector<std::shared_ptr<const Submap2D>> insertion_submaps;
+  };
+  struct MatchingResult {
+    common::Time time;
+    common::Rigid2d local_pose;
+    // The scan's points in the local frame (after gravity and motion
+    // compensation).
+    sensor::RangeData range_data_in_local;
+    // Set when the scan became a node.
+    std::unique_ptr<const InsertionResult> insertion_result;
+  };
+  // What happened to the scans, for reports.
+  struct Statistics {
+    int num_scans = 0;
+    int num_scans_without_imu = 0;     // taken as level
+    int num_scans_too_few_points = 0;  // skipped
+    int num_nodes = 0;
+  };
+
+  LocalTrajectoryBuilder2D(const proto::TrajectoryBuilderOptions& options,
+                           const proto::SensorSetupOptions& sensors);
+
+  LocalTrajectoryBuilder2D(const LocalTrajectoryBuilder2D&) = delete;
+  LocalTrajectoryBuilder2D& operator=(const LocalTrajectoryBuilder2D&) = delete;
+
+  // Returns nullptr when the scan was skipped (too few points).
+  std::unique_ptr<MatchingResult> AddLaserScan(const sensor::LaserScan& scan);
+  void AddImuData(const sensor::ImuData& imu_data);
+  void AddOdometryData(const sensor::OdometryData& odometry_data);
+
+  const Statistics& statistics() const { return statistics_; }
+  // The local pose predicted at 'time', if any scan was matched yet.
+  std::optional<common::Rigid2d> ExtrapolatePose(common::Time time) const;
+
+ private:
+  // The scan's returns in the gravity-aligned frame at the scan's reference
+  // time (its stamp), with per-beam motion compensation; 'up' is the gravity
+  // direction.
+  sensor::PointCloud GravityAlignedPoints(const sensor::LaserScan& scan,
+                                          const Eigen::Vector3d& up) const;
+  common::Rigid2d ScanMatch(const common::Rigid2d& predicted,
+                            const sensor::PointCloud& point_cloud) const;
+
+  const proto::TrajectoryBuilderOptions options_;
+  const Eigen::Quaterniond laser_from_imu_rotation_;
+  ActiveSubmaps2D active_submaps_;
+  MotionFilter motion_filter_;
+  PoseExtrapolator2D extrapolator_;
+  sensor::GravityEstimator gravity_estimator_;
+  const scan_matching::RealTimeCorrelativeScanMatcher2D real_time_matcher_;
+  const scan_matching::CeresScanMatcher2D ceres_matcher_;
+  Statistics statistics_;
+};
+
+}  // namespace mapping
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_MAPPING_LOCAL_TRAJECTORY_BUILDER_2D_H_
