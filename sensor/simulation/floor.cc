@@ -10,10 +10,12 @@ namespace sensor {
 namespace simulation {
 namespace {
 
-// Coarse step of the ray march (m) relative to the shortest wavelength, and
-// the bisection steps that refine a crossing to well below a millimetre.
-constexpr double kStepsPerWavelength = 40.;
-constexpr int kBisectionSteps = 30;
+// Smallest step of the ray march (m): finer than any floor undulation's
+// detail, so it only ends grazing approaches without a crossing.
+constexpr double kMinStep = 0.01;
+// A crossing is located to within this (m) by at most this many refinements.
+constexpr double kTolerance = 1e-7;
+constexpr int kRefinementSteps = 60;
 
 }  // namespace
 
@@ -78,28 +80,47 @@ std::optional<double> Floor::Intersect(const Eigen::Vector3d& origin,
     if (t <= 0. || t > max_distance) return std::nullopt;
     return t;
   }
-  double shortest_wavelength = 1e300;
+  // Sphere tracing: the height of the ray above the floor, g(t), changes no
+  // faster than lipschitz, so a step of g / lipschitz never jumps over a
+  // crossing. Once a step lands below the floor, regula falsi (Illinois
+  // variant) refines the bracket.
+  double max_gradient = 0.;
   for (const Undulation& u : undulations_) {
-    shortest_wavelength =
-        std::min(shortest_wavelength, 2. * common::kPi / u.wavenumber);
+    max_gradient += std::abs(u.amplitude) * u.wavenumber;
   }
-  const double step = shortest_wavelength / kStepsPerWavelength;
+  const double lipschitz =
+      std::abs(direction.z()) + max_gradient * direction.head<2>().norm();
   double t0 = t_begin;
   double g0 = above(t0);
-  if (g0 <= 0.)
+  if (g0 <= 0.) {
     return t_begin > 0. ? std::optional<double>(t_begin) : std::nullopt;
+  }
   while (t0 < t_end) {
-    const double t1 = std::min(t_end, t0 + step);
+    const double t1 = std::min(t_end, t0 + std::max(g0 / lipschitz, kMinStep));
     const double g1 = above(t1);
     if (g1 <= 0.) {
-      double lo = t0, hi = t1;
-      for (int i = 0; i < kBisectionSteps; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (above(mid) > 0. ? lo : hi) = mid;
+      double lo = t0, g_lo = g0, hi = t1, g_hi = g1;
+      int side = 0;
+      for (int i = 0; i < kRefinementSteps && hi - lo > kTolerance; ++i) {
+        const double t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        const double g = above(t);
+        if (g > 0.) {
+          lo = t;
+          g_lo = g;
+          if (side == 1) g_hi *= 0.5;
+          side = 1;
+        } else {
+          hi = t;
+          g_hi = g;
+          if (side == -1) g_lo *= 0.5;
+          side = -1;
+        }
+        if (std::abs(g) < kTolerance) return t;
       }
       return hi;
     }
     t0 = t1;
+    g0 = g1;
   }
   return std::nullopt;
 }
