@@ -4,6 +4,8 @@ SOURCE = {
   type = "rosbag",
   rosbag = {
     ignore_unknown_topics = true,
+    -- |norm - 1| of an IMU/odometry quaternion above this: orientation invalid.
+    orientation_norm_tolerance = 0.01,
   },
   carmen = {
     laser_message = "FLASER",

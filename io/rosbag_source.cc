@@ -1,0 +1,263 @@
+#include "io/rosbag_source.h"
+
+#include <filesystem>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "io/rosbag_message_conversion.h"
+#include "ros/serialization.h"
+
+namespace thermal_slam {
+namespace io {
+namespace {
+
+std::string Normalize(const std::string& topic) {
+  return !topic.empty() && topic[0] == '/' ? topic.substr(1) : topic;
+}
+
+// The position of a message in errors: file, number, topic and bag time.
+std::string Position(const std::string& path, int64_t index,
+                     const RawBagMessage& raw) {
+  return absl::StrCat(path, ": message #", index, " (topic ", raw.topic,
+                      ", bag time ", common::ToString(raw.bag_time), ")");
+}
+
+// Deserializes 'raw' as a T. A type mismatch is a rejection (nullopt with
+// 'reason' set); bytes that do not decode are damage (an error).
+template <typename T>
+absl::StatusOr<std::optional<T>> Decode(const RawBagMessage& raw,
+                                        const std::string& position,
+                                        std::string* reason) {
+  const std::string md5 = ros::message_traits::md5sum<T>();
+  if (raw.datatype != ros::message_traits::datatype<T>() ||
+      (raw.md5sum != md5 && raw.md5sum != "*")) {
+    *reason = absl::StrCat("type ", raw.datatype, " (md5 ", raw.md5sum,
+                           ") is not ", ros::message_traits::datatype<T>());
+    return std::nullopt;
+  }
+  T message;
+  try {
+    ros::serialization::IStream stream(const_cast<uint8_t*>(raw.bytes.data()),
+                                       static_cast<uint32_t>(raw.bytes.size()));
+    ros::serialization::deserialize(stream, message);
+    if (stream.getLength() != 0) {
+      return absl::DataLossError(absl::StrCat(
+          position, ": damaged message: ", stream.getLength(), " of its ",
+          raw.bytes.size(), " bytes are left after decoding a ", raw.datatype));
+    }
+  } catch (const std::exception& e) {
+    return absl::DataLossError(
+        absl::StrCat(position, ": damaged message: ", raw.datatype,
+                     " does not decode (", e.what(), ")"));
+  }
+  return message;
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<RosbagSource>> RosbagSource::Create(
+    const proto::ThermalSlamOptions& options,
+    const std::vector<std::string>& bag_paths) {
+  if (bag_paths.empty()) {
+    return absl::InvalidArgumentError("rosbag source: no bag file given");
+  }
+  for (const std::string& path : bag_paths) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
+      return absl::NotFoundError(
+          absl::StrCat(path, ": no such bag file (rosbag source)"));
+    }
+  }
+  if (!(options.source().rosbag().orientation_norm_tolerance() >= 0.)) {
+    return absl::InvalidArgumentError(
+        "source.rosbag.orientation_norm_tolerance must be >= 0");
+  }
+  auto source =
+      std::unique_ptr<RosbagSource>(new RosbagSource(options, bag_paths));
+  if (source->topics_.empty()) {
+    return absl::InvalidArgumentError(
+        "rosbag source: the sensor setup names no topic (sensors.laser.topic, "
+        "sensors.imu.topic, ...)");
+  }
+  return source;
+}
+
+RosbagSource::RosbagSource(const proto::ThermalSlamOptions& options,
+                           std::vector<std::string> bag_paths)
+    : options_(options), bag_paths_(std::move(bag_paths)) {
+  const proto::SensorSetupOptions& sensors = options_.sensors();
+  const std::pair<Role, std::string> roles[] = {
+      {Role::kLaser, sensors.laser().topic()},
+      {Role::kImu, sensors.imu().topic()},
+      {Role::kOdometry, sensors.odometry().topic()},
+      {Role::kImage, sensors.thermal_camera().image_topic()},
+      {Role::kCameraInfo, sensors.thermal_camera().camera_info_topic()},
+  };
+  for (const auto& [role, topic] : roles) {
+    if (!topic.empty())
+      topics_.emplace(Normalize(topic), std::pair(role, topic));
+  }
+}
+
+std::optional<std::pair<RosbagSource::Role, std::string>> RosbagSource::Lookup(
+    const std::string& topic) const {
+  const auto it = topics_.find(Normalize(topic));
+  if (it == topics_.end()) return std::nullopt;
+  return it->second;
+}
+
+absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Convert(
+    const RawBagMessage& raw) {
+  const std::string& path = bag_paths_[bag_index_];
+  const std::string position = Position(path, read_in_bag_, raw);
+  const auto role = Lookup(raw.topic);
+  if (!role) {
+    report_.CountRejected(raw.topic, "topic not in the sensor setup");
+    return std::nullopt;
+  }
+  const std::string& sensor_id = role->second;
+  const double tolerance =
+      options_.source().rosbag().orientation_norm_tolerance();
+  std::string reason;
+  std::optional<sensor::SensorData> data;
+  absl::Status rejection;
+  // Decodes as T and converts with 'convert'; damage returns from Convert().
+  const auto run = [&](auto type_tag, auto convert) -> absl::Status {
+    using T = decltype(type_tag);
+    absl::StatusOr<std::optional<T>> message =
+        Decode<T>(raw, position, &reason);
+    if (!message.ok()) return message.status();
+    if (!message->has_value()) return absl::OkStatus();
+    auto converted = convert(**message);
+    if (!converted.ok()) {
+      reason = std::string(converted.status().message());
+    } else {
+      data = std::move(*converted);
+    }
+    return absl::OkStatus();
+  };
+  std::map<std::string, int64_t> dropped;
+  absl::Status damage;
+  switch (role->first) {
+    case Role::kLaser:
+      if (raw.datatype ==
+          ros::message_traits::datatype<sensor_msgs::MultiEchoLaserScan>()) {
+        damage = run(sensor_msgs::MultiEchoLaserScan(), [&](const auto& m) {
+          return ConvertMultiEchoLaserScan(m, options_.sensors().laser(),
+                                           &dropped);
+        });
+      } else {
+        damage = run(sensor_msgs::LaserScan(), [&](const auto& m) {
+          return ConvertLaserScan(m, options_.sensors().laser(), &dropped);
+        });
+      }
+      break;
+    case Role::kImu:
+      damage = run(sensor_msgs::Imu(),
+                   [&](const auto& m) { return ConvertImu(m, tolerance); });
+      break;
+    case Role::kOdometry:
+      damage = run(nav_msgs::Odometry(), [&](const auto& m) {
+        return ConvertOdometry(m, tolerance);
+      });
+      break;
+    case Role::kImage:
+      damage = run(sensor_msgs::Image(),
+                   [&](const auto& m) { return ConvertImage(m); });
+      break;
+    case Role::kCameraInfo:
+      damage = run(sensor_msgs::CameraInfo(),
+                   [&](const auto& m) { return ConvertCameraInfo(m); });
+      break;
+  }
+  if (!damage.ok()) return damage;
+  for (const auto& [why, count] : dropped) {
+    report_.CountDroppedBeams(sensor_id, why, count);
+  }
+  if (!data) {
+    report_.CountRejected(sensor_id, reason);
+    return std::nullopt;
+  }
+  if (role->first != Role::kCameraInfo) {
+    const common::Time time = sensor::GetTime(*data);
+    const auto last = last_time_.find(sensor_id);
+    if (last != last_time_.end() && time < last->second) {
+      report_.CountRejected(sensor_id, "time went backwards");
+      return std::nullopt;
+    }
+    last_time_[sensor_id] = time;
+  }
+  report_.CountMessage(sensor_id);
+  return sensor::SensorMessage{sensor_id, std::move(*data)};
+}
+
+absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
+  if (!error_.ok()) return error_;
+  while (!finished_) {
+    if (reader_ == nullptr) {
+      if (bag_index_ >= bag_paths_.size()) {
+        finished_ = true;
+        break;
+      }
+      const bool ignore_unknown =
+          options_.source().rosbag().ignore_unknown_topics();
+      const TopicFilter filter = [this,
+                                  ignore_unknown](const std::string& topic) {
+        return !ignore_unknown || Lookup(topic).has_value();
+      };
+      absl::StatusOr<std::unique_ptr<BagMessageReader>> reader =
+          OpenBagMessageReader(bag_paths_[bag_index_], filter);
+      if (!reader.ok()) {
+        error_ = reader.status();
+        return error_;
+      }
+      reader_ = std::move(*reader);
+      read_in_bag_ = 0;
+    }
+    absl::StatusOr<std::optional<RawBagMessage>> raw = reader_->Next();
+    if (!raw.ok()) {
+      error_ = raw.status();
+      return error_;
+    }
+    if (!raw->has_value()) {
+      reader_.reset();
+      ++bag_index_;
+      continue;
+    }
+    ++read_in_bag_;
+    absl::StatusOr<std::optional<sensor::SensorMessage>> message =
+        Convert(**raw);
+    if (!message.ok()) {
+      error_ = message.status();
+      return error_;
+    }
+    if (message->has_value()) return message;
+  }
+  return std::nullopt;
+}
+
+double RosbagSource::Progress() const {
+  if (finished_) return 1.;
+  double bags_done = static_cast<double>(bag_index_);
+  if (reader_ != nullptr && reader_->total_messages() > 0) {
+    bags_done += std::min(
+        1., static_cast<double>(read_in_bag_) / reader_->total_messages());
+  }
+  return bags_done / bag_paths_.size();
+}
+
+void RegisterRosbagSource() {
+  sensor::RegisterSensorSource(
+      "rosbag",
+      [](const proto::ThermalSlamOptions& options,
+         const std::vector<std::string>& paths)
+          -> absl::StatusOr<std::unique_ptr<sensor::SensorSource>> {
+        absl::StatusOr<std::unique_ptr<RosbagSource>> source =
+            RosbagSource::Create(options, paths);
+        if (!source.ok()) return source.status();
+        return std::unique_ptr<sensor::SensorSource>(std::move(*source));
+      });
+}
+
+}  // namespace io
+}  // namespace thermal_slam

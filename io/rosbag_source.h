@@ -1,0 +1,83 @@
+#ifndef THERMAL_SLAM_IO_ROSBAG_SOURCE_H_
+#define THERMAL_SLAM_IO_ROSBAG_SOURCE_H_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "io/rosbag_file.h"
+#include "proto/thermal_slam_options.pb.h"
+#include "sensor/sensor_source.h"
+
+namespace thermal_slam {
+namespace io {
+
+// A SensorSource over one or more ROS 1 bags (format 2.0, uncompressed, bz2 or
+// lz4 chunks) read in the given order. Topics come from options.sensors():
+//   laser.topic                 sensor_msgs/LaserScan or MultiEchoLaserScan
+//   imu.topic                   sensor_msgs/Imu
+//   odometry.topic              nav_msgs/Odometry
+//   thermal_camera.image_topic  sensor_msgs/Image (16UC1, mono16, 32FC1,
+//                               mono8, 8UC1)
+//   thermal_camera.camera_info_topic  sensor_msgs/CameraInfo
+// (a leading '/' does not matter; messages carry the configured name as their
+// sensor id). Messages on other topics are skipped, or counted as rejected
+// when source.rosbag.ignore_unknown_topics is false.
+//
+// Rejected and counted per topic (SourceReport): wrong message type, header
+// stamp zero, time going backwards on a topic (all but camera_info), scans
+// without a valid beam, images of other encodings, unsupported distortion
+// models. Beams dropped from delivered scans are counted per reason.
+//
+// A damaged bag (truncated, flipped bytes, a message that does not decode)
+// ends the source with a DataLoss error naming the file and the position;
+// the messages before the damage are delivered first. A file that is not a
+// ROS bag, or one of format 1.2, is an error naming the file.
+class RosbagSource : public sensor::SensorSource {
+ public:
+  static absl::StatusOr<std::unique_ptr<RosbagSource>> Create(
+      const proto::ThermalSlamOptions& options,
+      const std::vector<std::string>& bag_paths);
+
+  absl::StatusOr<std::optional<sensor::SensorMessage>> Next() override;
+  double Progress() const override;
+  const sensor::SourceReport& report() const override { return report_; }
+
+ private:
+  enum class Role { kLaser, kImu, kOdometry, kImage, kCameraInfo };
+
+  RosbagSource(const proto::ThermalSlamOptions& options,
+               std::vector<std::string> bag_paths);
+
+  // The role and configured name of a bag topic, if the setup names it.
+  std::optional<std::pair<Role, std::string>> Lookup(
+      const std::string& topic) const;
+  // Converts one message; nullopt when it was rejected (and counted), an
+  // error when the bag is damaged.
+  absl::StatusOr<std::optional<sensor::SensorMessage>> Convert(
+      const RawBagMessage& raw);
+
+  proto::ThermalSlamOptions options_;
+  std::vector<std::string> bag_paths_;
+  // Normalized topic (no leading '/') -> role and configured topic name.
+  std::map<std::string, std::pair<Role, std::string>> topics_;
+  size_t bag_index_ = 0;
+  std::unique_ptr<BagMessageReader> reader_;
+  int64_t read_in_bag_ = 0;
+  std::map<std::string, common::Time> last_time_;
+  absl::Status error_;
+  bool finished_ = false;
+  sensor::SourceReport report_;
+};
+
+// Registers RosbagSource as the source type "rosbag" (source.type in Lua).
+void RegisterRosbagSource();
+
+}  // namespace io
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_IO_ROSBAG_SOURCE_H_
