@@ -10,5 +10,7 @@ SOURCE = {
   carmen = {
     laser_message = "FLASER",
     order_by_line = true,
+    stamp_step_seconds = 0.001,
+    max_stamp_jump_seconds = 60.,
   },
 }
