@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -130,6 +131,7 @@ void ExpectStrictlyIncreasingPerSensor(const ReadResult& result) {
 TEST(CarmenLogSourceTest, EveryLogParsesWithTheCountsOfTheShell) {
   ASSERT_EQ(AllLogs().size(), 14u);
   double total_seconds = 0.;
+  double total_cpu_seconds = 0.;
   int64_t total_bytes = 0;
   for (const std::string& path : AllLogs()) {
     SCOPED_TRACE(path);
@@ -141,7 +143,10 @@ TEST(CarmenLogSourceTest, EveryLogParsesWithTheCountsOfTheShell) {
         MakeSource(MakeOptions("FLASER", "ODOM"), {path});
     ASSERT_NE(source, nullptr);
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     const ReadResult result = ReadAll(source.get());
+    total_cpu_seconds +=
+        static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     total_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
             .count();
@@ -167,8 +172,8 @@ TEST(CarmenLogSourceTest, EveryLogParsesWithTheCountsOfTheShell) {
     EXPECT_EQ(source->stats().comment_lines, comments);
     ExpectStrictlyIncreasingPerSensor(result);
   }
-  std::printf("parsed 14 logs (%.1f MB on disk) in %.3f s\n", total_bytes / 1e6,
-              total_seconds);
+  std::printf("parsed 14 logs (%.1f MB on disk) in %.3f s wall, %.3f s CPU\n",
+              total_bytes / 1e6, total_seconds, total_cpu_seconds);
 }
 
 TEST(CarmenLogSourceTest, MitCsailHas1988ScansOver424SecondsWithExactStamps) {
