@@ -171,6 +171,19 @@ TEST(CarmenLogSourceTest, EveryLogParsesWithTheCountsOfTheShell) {
     EXPECT_EQ(source->stats().malformed_lines, 0);
     EXPECT_EQ(source->stats().comment_lines, comments);
     ExpectStrictlyIncreasingPerSensor(result);
+    int64_t replaced = 0;
+    for (const auto& [id, count] : source->stats().replaced_stamps) {
+      replaced += count;
+    }
+    std::printf(
+        "%-36s %5lld FLASER %6lld ODOM %9.3f s, %lld stamps replaced\n",
+        std::filesystem::path(path).filename().c_str(),
+        static_cast<long long>(scans), static_cast<long long>(odometry),
+        result.messages.empty()
+            ? 0.
+            : common::ToSeconds(sensor::GetTime(result.messages.back()) -
+                                sensor::GetTime(result.messages.front())),
+        static_cast<long long>(replaced));
   }
   std::printf("parsed 14 logs (%.1f MB on disk) in %.3f s wall, %.3f s CPU\n",
               total_bytes / 1e6, total_seconds, total_cpu_seconds);
