@@ -4,6 +4,9 @@
 #include "gflags/gflags.h"
 #include "thermal_slam/app/command.h"
 #include "thermal_slam/app/config_command.h"
+#include "thermal_slam/app/evaluate_command.h"
+#include "thermal_slam/app/run_command.h"
+#include "thermal_slam/app/simulate_command.h"
 
 namespace thermal_slam {
 namespace app {
@@ -22,6 +25,30 @@ const std::vector<Command>& AllCommands() {
        "--configuration_basename=ROBOT.lua [--as_lua]",
        {"configuration_directory", "configuration_basename", "as_lua"},
        &RunConfigCommand},
+      {"simulate",
+       "Simulate a construction-site scenario: a ROS bag, its ground truth "
+       "trajectory and the true wall temperatures.",
+       "thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR "
+       "[--duration_s=S] [--hours_since_pour=H] "
+       "[--configuration_directory=DIR]",
+       {"scenario", "seed", "output_dir", "duration_s", "hours_since_pour",
+        "configuration_directory"},
+       &RunSimulateCommand},
+      {"run",
+       "Run SLAM over recorded inputs; writes trajectory.tum and map.png/pgm/yaml.",
+       "thermal_slam run [--configuration_directory=DIR] "
+       "--configuration_basename=ROBOT.lua --input=FILE [--input=FILE2 ...] "
+       "--output_dir=OUT",
+       {"configuration_directory", "configuration_basename", "input", "output_dir",
+        "progress"},
+       &RunRunCommand},
+      {"evaluate",
+       "Accuracy of a TUM trajectory: ATE against ground truth, relations metric.",
+       "thermal_slam evaluate --trajectory=OUT/trajectory.tum "
+       "[--ground_truth=GT.tum] [--relations=FILE.relations]",
+       {"trajectory", "ground_truth", "relations", "max_time_difference_s",
+        "max_interpolation_gap_s"},
+       &RunEvaluateCommand},
   };
   return *commands;
 }

@@ -1,0 +1,208 @@
+#include "thermal_slam/app/simulate_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "common/lua_configuration.h"
+#include "gflags/gflags.h"
+#include "io/ply_writer.h"
+#include "io/rosbag_writer.h"
+#include "io/tum_trajectory.h"
+#include "sensor/simulation/scenario.h"
+#include "sensor/simulation/simulator.h"
+#include "thermal_slam/app/configuration_flags.h"
+
+DEFINE_string(
+    scenario, "",
+    "simulate: scenario name (configuration_files/scenarios/NAME.lua, "
+    "--configuration_directory searched first) or path to a .lua file.");
+DEFINE_uint64(seed, 0,
+              "simulate: seed of the sensor noise (the site is the same for "
+              "every seed).");
+DEFINE_string(
+    output_dir, "",
+    "simulate: directory for NAME.bag, ground_truth.tum and wall_truth.ply.");
+DEFINE_double(
+    duration_s, 0.,
+    "simulate: length of the recording in seconds (default: the scenario's).");
+DEFINE_double(
+    hours_since_pour, 0.,
+    "simulate: hours since the concrete was poured (default: the scenario's); "
+    "the run starts that much later and sees the site's later thermal state.");
+
+namespace thermal_slam {
+namespace app {
+namespace {
+
+using sensor::simulation::SimulatedLaserScan;
+
+// Writes the sensor streams into the bag and keeps the ground truth.
+class BagSink : public sensor::simulation::SimulationSink {
+ public:
+  BagSink(io::RosbagWriter* writer, const proto::SimTopicsOptions& topics)
+      : writer_(writer), topics_(topics) {}
+
+  absl::Status OnLaserScan(const SimulatedLaserScan& scan) override {
+    return writer_->WriteLaserScan(topics_.laser(), scan);
+  }
+  absl::Status OnImu(const sensor::ImuData& imu) override {
+    return writer_->WriteImu(topics_.imu(), imu);
+  }
+  absl::Status OnThermalImage(
+      const sensor::ThermalImage& image,
+      const sensor::CameraCalibration& calibration) override {
+    const absl::Status status =
+        writer_->WriteThermalImage(topics_.thermal_image(), image);
+    if (!status.ok()) return status;
+    return writer_->WriteCameraInfo(topics_.thermal_camera_info(), calibration);
+  }
+  absl::Status OnGroundTruth(common::Time time,
+                             const common::Rigid3d& world_from_laser) override {
+    poses.push_back(io::TimedPose{time, world_from_laser});
+    return absl::OkStatus();
+  }
+
+  std::vector<io::TimedPose> poses;
+
+ private:
+  io::RosbagWriter* writer_;
+  const proto::SimTopicsOptions& topics_;
+};
+
+}  // namespace
+
+absl::StatusOr<SimulationSummary> Simulate(
+    const proto::SimulationOptions& options, uint64_t seed,
+    const std::string& output_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  std::error_code error;
+  std::filesystem::create_directories(output_dir, error);
+  if (error) {
+    return absl::UnavailableError(absl::StrCat(
+        "cannot create --output_dir '", output_dir, "': ", error.message()));
+  }
+  absl::StatusOr<std::unique_ptr<sensor::simulation::Simulator>> simulator =
+      sensor::simulation::Simulator::Create(options, seed);
+  if (!simulator.ok()) return simulator.status();
+  SimulationSummary summary;
+  summary.bag_path =
+      (std::filesystem::path(output_dir) / (options.name() + ".bag")).string();
+  summary.ground_truth_path =
+      (std::filesystem::path(output_dir) / "ground_truth.tum").string();
+  summary.wall_truth_path =
+      (std::filesystem::path(output_dir) / "wall_truth.ply").string();
+  absl::StatusOr<std::unique_ptr<io::RosbagWriter>> writer =
+      io::RosbagWriter::Open(summary.bag_path,
+                             io::RosbagWriter::Compression::kNone);
+  if (!writer.ok()) return writer.status();
+  BagSink sink(writer->get(), options.topics());
+  absl::Status status = (*simulator)->Run(&sink);
+  if (!status.ok()) return status;
+  status = (*writer)->Close();
+  if (!status.ok()) return status;
+  status = io::WriteTumTrajectory(summary.ground_truth_path, sink.poses);
+  if (!status.ok()) return status;
+
+  const std::vector<sensor::simulation::WallTruthPoint> truth =
+      (*simulator)
+          ->SampleFaces((*simulator)->SeenConcreteFaces(),
+                        options.wall_truth_spacing());
+  std::vector<float> x, y, z, temperature;
+  for (const auto& point : truth) {
+    x.push_back(point.position.x());
+    y.push_back(point.position.y());
+    z.push_back(point.position.z());
+    temperature.push_back(point.temperature);
+  }
+  io::PlyVertices vertices;
+  for (const absl::Status& added :
+       {vertices.AddFloatProperty("x", std::move(x)),
+        vertices.AddFloatProperty("y", std::move(y)),
+        vertices.AddFloatProperty("z", std::move(z)),
+        vertices.AddFloatProperty("temperature", std::move(temperature))}) {
+    if (!added.ok()) return added;
+  }
+  status = io::WritePly(
+      summary.wall_truth_path, vertices,
+      absl::StrFormat(
+          "thermal_slam simulate: true wall temperature (degC) of scenario "
+          "%s at %g h since pour, every %g m",
+          options.name(), options.hours_since_pour(),
+          options.wall_truth_spacing()));
+  if (!status.ok()) return status;
+
+  const auto& counts = (*simulator)->counts();
+  summary.laser_scans = counts.laser_scans;
+  summary.imu_readings = counts.imu_readings;
+  summary.thermal_images = counts.thermal_images;
+  summary.ground_truth_poses = counts.ground_truth_poses;
+  summary.wall_truth_points = static_cast<int64_t>(truth.size());
+  summary.duration_s = options.duration_s();
+  summary.path_length_m = (*simulator)->trajectory().length();
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  return summary;
+}
+
+int RunSimulateCommand(const std::vector<std::string>& arguments) {
+  if (!arguments.empty()) {
+    std::cerr << "simulate takes no positional arguments (got '" << arguments[0]
+              << "')\n";
+    return 1;
+  }
+  if (FLAGS_output_dir.empty()) {
+    std::cerr << "--output_dir is required\n";
+    return 1;
+  }
+  const common::ConfigurationFileResolver resolver =
+      common::MakeConfigurationFileResolver(FLAGS_configuration_directory);
+  absl::StatusOr<proto::SimulationOptions> options =
+      sensor::simulation::LoadScenario(resolver, FLAGS_scenario);
+  if (!options.ok()) {
+    std::cerr << options.status().message() << "\n";
+    return 1;
+  }
+  if (!gflags::GetCommandLineFlagInfoOrDie("duration_s").is_default) {
+    if (!(FLAGS_duration_s > 0.) || !std::isfinite(FLAGS_duration_s)) {
+      std::cerr << "--duration_s must be > 0 (got " << FLAGS_duration_s
+                << ")\n";
+      return 1;
+    }
+    options->set_duration_s(FLAGS_duration_s);
+  }
+  if (!gflags::GetCommandLineFlagInfoOrDie("hours_since_pour").is_default) {
+    if (!std::isfinite(FLAGS_hours_since_pour)) {
+      std::cerr << "--hours_since_pour must be a finite number\n";
+      return 1;
+    }
+    options->set_hours_since_pour(FLAGS_hours_since_pour);
+  }
+  const absl::StatusOr<SimulationSummary> summary =
+      Simulate(*options, FLAGS_seed, FLAGS_output_dir);
+  if (!summary.ok()) {
+    std::cerr << summary.status().message() << "\n";
+    return 1;
+  }
+  std::cout << absl::StrFormat(
+      "scenario %s, seed %d, %.1f h since pour: %.1f s of data, path %.1f m\n"
+      "  %s: %d scans, %d IMU readings, %d thermal images (+ camera info)\n"
+      "  %s: %d poses\n"
+      "  %s: %d wall samples\n"
+      "  wall time %.1f s (%.1fx real time)\n",
+      options->name(), FLAGS_seed, options->hours_since_pour(),
+      summary->duration_s, summary->path_length_m, summary->bag_path,
+      summary->laser_scans, summary->imu_readings, summary->thermal_images,
+      summary->ground_truth_path, summary->ground_truth_poses,
+      summary->wall_truth_path, summary->wall_truth_points,
+      summary->wall_time_s,
+      summary->duration_s / std::max(summary->wall_time_s, 1e-9));
+  return 0;
+}
+
+}  // namespace app
+}  // namespace thermal_slam

@@ -1,0 +1,40 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_APP_SIMULATE_COMMAND_H_
+#define THERMAL_SLAM_THERMAL_SLAM_APP_SIMULATE_COMMAND_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "proto/simulation_options.pb.h"
+
+namespace thermal_slam {
+namespace app {
+
+struct SimulationSummary {
+  std::string bag_path;
+  std::string ground_truth_path;
+  std::string wall_truth_path;
+  int64_t laser_scans = 0;
+  int64_t imu_readings = 0;
+  int64_t thermal_images = 0;
+  int64_t ground_truth_poses = 0;
+  int64_t wall_truth_points = 0;
+  double duration_s = 0.;
+  double path_length_m = 0.;
+  double wall_time_s = 0.;
+};
+
+// Runs a scenario and writes DIR/NAME.bag, DIR/ground_truth.tum and
+// DIR/wall_truth.ply (see `thermal_slam help simulate`).
+absl::StatusOr<SimulationSummary> Simulate(
+    const proto::SimulationOptions& options, uint64_t seed,
+    const std::string& output_dir);
+
+// `thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR
+// [--duration_s=S] [--hours_since_pour=H]`.
+int RunSimulateCommand(const std::vector<std::string>& arguments);
+
+}  // namespace app
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_APP_SIMULATE_COMMAND_H_
