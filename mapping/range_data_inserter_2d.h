@@ -2,8 +2,10 @@
 #define THERMAL_SLAM_MAPPING_RANGE_DATA_INSERTER_2D_H_
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "mapping/probability_grid.h"
 #include "proto/submaps_options.pb.h"
 #include "sensor/range_data.h"
@@ -15,12 +17,26 @@ namespace mapping {
 // cells crossed by each beam before it (and by each miss) are misses. Every
 // cell changes at most once per scan, hits taking precedence (Hess et al. 2016,
 // Sec. III-B).
+// OK if 0.5 < hit_probability < 1 and 0 < miss_probability < 0.5; otherwise an
+// error naming the field and the value.
+absl::Status ValidateRangeDataInserterOptions(
+    const proto::RangeDataInserterOptions2D& options);
+
+// Calls 'visitor' with every cell the segment from 'begin' to 'end' (grid
+// frame) passes through, in order, the cell of 'begin' first; the cell of 'end'
+// last if 'include_end', else not at all (Amanatides & Woo 1987).
+template <typename Visitor>
+void CastRay(const MapLimits& limits, const Eigen::Vector2f& begin,
+             const Eigen::Vector2f& end, bool include_end, Visitor&& visitor);
+
 class ProbabilityGridRangeDataInserter2D {
  public:
   explicit ProbabilityGridRangeDataInserter2D(
       const proto::RangeDataInserterOptions2D& options);
 
-  // 'range_data' in the grid's frame (x, y used). Grows 'grid' as needed.
+  // Dies on invalid options (see ValidateRangeDataInserterOptions).
+  // 'range_data' in the grid's frame (x, y used). Grows 'grid' as needed;
+  // non-finite points are skipped.
   void Insert(const sensor::RangeData& range_data, ProbabilityGrid* grid) const;
 
  private:
@@ -28,6 +44,53 @@ class ProbabilityGridRangeDataInserter2D {
   std::vector<uint16_t> hit_table_;
   std::vector<uint16_t> miss_table_;
 };
+
+template <typename Visitor>
+void CastRay(const MapLimits& limits, const Eigen::Vector2f& begin,
+             const Eigen::Vector2f& end, const bool include_end,
+             Visitor&& visitor) {
+  const Eigen::Array2i begin_cell = limits.GetCellIndex(begin);
+  const Eigen::Array2i end_cell = limits.GetCellIndex(end);
+  // Continuous cell coordinates: cell (i, j) spans [i, i + 1) x [j, j + 1).
+  const double inverse_resolution = 1. / limits.resolution();
+  const Eigen::Vector2d from =
+      (begin.cast<double>() - limits.min()) * inverse_resolution;
+  const Eigen::Vector2d delta =
+      (end - begin).cast<double>() * inverse_resolution;
+  const Eigen::Array2i step(delta.x() > 0. ? 1 : -1, delta.y() > 0. ? 1 : -1);
+  // Ray parameter t in [0, 1] at the next cell border in x and y, and its
+  // increment per cell.
+  Eigen::Array2d t_max;
+  Eigen::Array2d t_delta;
+  for (int i = 0; i < 2; ++i) {
+    if (delta[i] == 0.) {
+      t_max[i] = std::numeric_limits<double>::infinity();
+      t_delta[i] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double border = step[i] > 0 ? begin_cell[i] + 1. : begin_cell[i];
+    t_max[i] = (border - from[i]) / delta[i];
+    t_delta[i] = step[i] / delta[i];
+  }
+  // Exactly |dx| + |dy| unit steps lead to the end cell; an axis whose index
+  // already matches is never stepped, which keeps rounding at corners from
+  // leaving the path.
+  Eigen::Array2i cell = begin_cell;
+  const int num_steps = (end_cell - begin_cell).abs().sum();
+  for (int n = 0; n < num_steps; ++n) {
+    visitor(cell);
+    const bool step_x = cell.y() == end_cell.y() ||
+                        (cell.x() != end_cell.x() && t_max.x() < t_max.y());
+    if (step_x) {
+      cell.x() += step.x();
+      t_max.x() += t_delta.x();
+    } else {
+      cell.y() += step.y();
+      t_max.y() += t_delta.y();
+    }
+  }
+  if (include_end) visitor(cell);
+}
 
 }  // namespace mapping
 }  // namespace thermal_slam

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/rigid_transform.h"
 #include "mapping/probability_grid.h"
@@ -46,11 +47,16 @@ class Submap2D {
   bool insertion_finished_ = false;
 };
 
+// OK if num_range_data >= 1, resolution > 0, initial_size_in_cells >= 1 and the
+// inserter options are valid; otherwise an error naming the field.
+absl::Status ValidateSubmapsOptions(const proto::SubmapsOptions& options);
+
 // The (up to) two submaps scans are inserted into: a new one starts every
 // 'num_range_data' scans, so each finished submap holds 2 * num_range_data
 // scans and consecutive submaps overlap by half.
 class ActiveSubmaps2D {
  public:
+  // Dies on invalid options (see ValidateSubmapsOptions).
   explicit ActiveSubmaps2D(const proto::SubmapsOptions& options);
 
   ActiveSubmaps2D(const ActiveSubmaps2D&) = delete;

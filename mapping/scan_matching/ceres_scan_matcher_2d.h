@@ -2,6 +2,7 @@
 #define THERMAL_SLAM_MAPPING_SCAN_MATCHING_CERES_SCAN_MATCHER_2D_H_
 
 #include "Eigen/Core"
+#include "absl/status/status.h"
 #include "ceres/ceres.h"
 #include "common/rigid_transform.h"
 #include "mapping/probability_grid.h"
@@ -11,6 +12,11 @@
 namespace thermal_slam {
 namespace mapping {
 namespace scan_matching {
+
+// OK if the weights are non-negative, max_num_iterations >= 1 and num_threads
+// >= 1; otherwise an error naming the field.
+absl::Status ValidateCeresScanMatcherOptions(
+    const proto::CeresScanMatcherOptions2D& options);
 
 // Aligns a scan to a probability grid by non-linear least squares (Hess et al.
 // 2016, Sec. IV-A, eq. (CS)): minimize sum_k (1 - M_smooth(T p_k))^2, with

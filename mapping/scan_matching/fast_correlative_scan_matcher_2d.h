@@ -5,9 +5,11 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "absl/status/status.h"
 #include "common/rigid_transform.h"
 #include "mapping/map_limits.h"
 #include "mapping/probability_grid.h"
+#include "mapping/probability_values.h"
 #include "mapping/scan_matching/correlative_scan_matcher_2d.h"
 #include "proto/scan_matching_options.pb.h"
 #include "sensor/range_data.h"
@@ -15,6 +17,11 @@
 namespace thermal_slam {
 namespace mapping {
 namespace scan_matching {
+
+// OK if the windows are non-negative and 1 <= branch_and_bound_depth <= 16;
+// otherwise an error naming the field.
+absl::Status ValidateFastCorrelativeScanMatcherOptions(
+    const proto::FastCorrelativeScanMatcherOptions2D& options);
 
 // One level of the multi-resolution pyramid: cell (x, y) holds the maximum
 // probability over the width x width cells of the grid starting at (x, y), so
@@ -25,8 +32,8 @@ class PrecomputationGrid2D {
   PrecomputationGrid2D(const ProbabilityGrid& grid, const CellLimits& limits,
                        int width);
 
-  // Probability (quantized to 0..255) at 'cell', in the probability grid's cell
-  // indices; 0 outside.
+  // The bound at 'cell' (in the probability grid's cell indices), quantized:
+  // 0..255 for probabilities kMinProbability..kMaxProbability; 0 outside.
   int GetValue(const Eigen::Array2i& cell) const {
     const Eigen::Array2i offset_cell = cell - offset_;
     if (static_cast<unsigned>(offset_cell.x()) >=
@@ -37,7 +44,11 @@ class PrecomputationGrid2D {
     }
     return cells_[offset_cell.x() + offset_cell.y() * wide_limits_.num_x_cells];
   }
-  static float ToScore(float value) { return value / 255.f; }
+  // The probability a (mean) quantized value stands for.
+  static float ToScore(float value) {
+    return kMinProbability +
+           (kMaxProbability - kMinProbability) * value / 255.f;
+  }
 
  private:
   // Origin of the stored cells in the probability grid's indices: (-width + 1,

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "absl/status/status.h"
 #include "common/rigid_transform.h"
 #include "mapping/probability_grid.h"
 #include "mapping/scan_matching/correlative_scan_matcher_2d.h"
@@ -12,6 +13,11 @@
 namespace thermal_slam {
 namespace mapping {
 namespace scan_matching {
+
+// OK if the windows and weights are non-negative; otherwise an error naming
+// the field.
+absl::Status ValidateRealTimeCorrelativeScanMatcherOptions(
+    const proto::RealTimeCorrelativeScanMatcherOptions2D& options);
 
 // Exhaustive correlative search in a small window around the initial estimate
 // (Olson 2009), used by local SLAM before the Ceres matcher when the motion

@@ -1,0 +1,91 @@
+#include "mapping/range_data_inserter_2d.h"
+
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "glog/logging.h"
+#include "mapping/probability_values.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace {
+
+bool IsFinite(const Eigen::Vector3f& point) {
+  return std::isfinite(point.x()) && std::isfinite(point.y());
+}
+
+}  // namespace
+
+absl::Status ValidateRangeDataInserterOptions(
+    const proto::RangeDataInserterOptions2D& options) {
+  if (!(options.hit_probability() > 0.5 && options.hit_probability() < 1.)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "range_data_inserter.hit_probability: expected a value in (0.5, 1), "
+        "got ",
+        options.hit_probability()));
+  }
+  if (!(options.miss_probability() > 0. && options.miss_probability() < 0.5)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "range_data_inserter.miss_probability: expected a value in (0, 0.5), "
+        "got ",
+        options.miss_probability()));
+  }
+  return absl::OkStatus();
+}
+
+ProbabilityGridRangeDataInserter2D::ProbabilityGridRangeDataInserter2D(
+    const proto::RangeDataInserterOptions2D& options)
+    : options_(options) {
+  const absl::Status status = ValidateRangeDataInserterOptions(options);
+  CHECK(status.ok()) << status;
+  hit_table_ = ComputeLookupTableToApplyOdds(
+      Odds(static_cast<float>(options.hit_probability())));
+  miss_table_ = ComputeLookupTableToApplyOdds(
+      Odds(static_cast<float>(options.miss_probability())));
+}
+
+void ProbabilityGridRangeDataInserter2D::Insert(
+    const sensor::RangeData& range_data, ProbabilityGrid* grid) const {
+  if (!IsFinite(range_data.origin)) {
+    LOG(WARNING) << "Skipping range data with a non-finite origin.";
+    return;
+  }
+  // Grow once to the bounding box of everything inserted.
+  Eigen::Vector2f min = range_data.origin.head<2>();
+  Eigen::Vector2f max = min;
+  for (const sensor::PointCloud* cloud :
+       {&range_data.returns, &range_data.misses}) {
+    for (const Eigen::Vector3f& point : *cloud) {
+      if (!IsFinite(point)) continue;
+      min = min.cwiseMin(point.head<2>());
+      max = max.cwiseMax(point.head<2>());
+    }
+  }
+  grid->GrowLimits(min);
+  grid->GrowLimits(max);
+
+  const MapLimits& limits = grid->limits();
+  // Hits first, so that no beam of this scan clears a hit cell.
+  for (const Eigen::Vector3f& hit : range_data.returns) {
+    if (!IsFinite(hit)) continue;
+    grid->ApplyLookupTable(limits.GetCellIndex(hit.head<2>()), hit_table_);
+  }
+  if (options_.insert_free_space()) {
+    const auto apply_miss = [&](const Eigen::Array2i& cell) {
+      grid->ApplyLookupTable(cell, miss_table_);
+    };
+    const Eigen::Vector2f origin = range_data.origin.head<2>();
+    for (const Eigen::Vector3f& hit : range_data.returns) {
+      if (!IsFinite(hit)) continue;
+      CastRay(limits, origin, hit.head<2>(), /*include_end=*/false, apply_miss);
+    }
+    for (const Eigen::Vector3f& miss : range_data.misses) {
+      if (!IsFinite(miss)) continue;
+      CastRay(limits, origin, miss.head<2>(), /*include_end=*/true, apply_miss);
+    }
+  }
+  grid->FinishUpdate();
+}
+
+}  // namespace mapping
+}  // namespace thermal_slam

@@ -1,0 +1,130 @@
+#include "mapping/range_data_inserter_2d.h"
+
+#include <set>
+#include <tuple>
+
+#include "gtest/gtest.h"
+#include "mapping/probability_values.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace {
+
+proto::RangeDataInserterOptions2D Options() {
+  proto::RangeDataInserterOptions2D options;
+  options.set_hit_probability(0.7);
+  options.set_miss_probability(0.4);
+  options.set_insert_free_space(true);
+  return options;
+}
+
+ProbabilityGrid MakeGrid() {
+  return ProbabilityGrid(
+      MapLimits(0.1, Eigen::Vector2d(1., 1.), CellLimits{20, 20}));
+}
+
+std::vector<std::tuple<int, int>> Ray(const MapLimits& limits,
+                                      const Eigen::Vector2f& begin,
+                                      const Eigen::Vector2f& end,
+                                      bool include_end) {
+  std::vector<std::tuple<int, int>> cells;
+  CastRay(limits, begin, end, include_end,
+          [&](const Eigen::Array2i& c) { cells.emplace_back(c.x(), c.y()); });
+  return cells;
+}
+
+TEST(CastRayTest, VisitsEveryCrossedCellOnce) {
+  const MapLimits limits(1., Eigen::Vector2d(10., 10.), CellLimits{10, 10});
+  // Axis-aligned.
+  EXPECT_EQ(Ray(limits, {0.5f, 0.5f}, {3.5f, 0.5f}, false),
+            (std::vector<std::tuple<int, int>>{{0, 0}, {1, 0}, {2, 0}}));
+  EXPECT_EQ(Ray(limits, {0.5f, 0.5f}, {3.5f, 0.5f}, true).size(), 4u);
+  // Diagonal, slightly off the corners: a 4-connected staircase.
+  EXPECT_EQ(Ray(limits, {0.5f, 0.6f}, {2.5f, 2.4f}, true),
+            (std::vector<std::tuple<int, int>>{
+                {0, 0}, {0, 1}, {1, 1}, {2, 1}, {2, 2}}));
+  // Backwards with a shallow slope: each crossed cell, no more.
+  const auto cells = Ray(limits, {7.9f, 5.2f}, {1.1f, 6.7f}, true);
+  EXPECT_EQ(cells.front(), (std::make_tuple(7, 5)));
+  EXPECT_EQ(cells.back(), (std::make_tuple(1, 6)));
+  EXPECT_EQ(cells.size(), 8u);  // 6 steps in x, 1 in y, plus the start
+  const std::set<std::tuple<int, int>> unique(cells.begin(), cells.end());
+  EXPECT_EQ(unique.size(), cells.size());
+  // Within one cell.
+  EXPECT_TRUE(Ray(limits, {0.2f, 0.2f}, {0.7f, 0.8f}, false).empty());
+}
+
+TEST(RangeDataInserter2DTest, HitIsProbableAndBeamIsFree) {
+  const ProbabilityGridRangeDataInserter2D inserter(Options());
+  ProbabilityGrid grid = MakeGrid();
+  sensor::RangeData range_data;
+  range_data.origin = Eigen::Vector3f(0.05f, 0.05f, 0.f);
+  range_data.returns = {Eigen::Vector3f(1.55f, 0.05f, 0.f),
+                        Eigen::Vector3f(0.05f, 0.95f, 0.f)};
+  range_data.misses = {Eigen::Vector3f(-0.95f, 0.05f, 0.f)};
+  inserter.Insert(range_data, &grid);
+  const MapLimits& limits = grid.limits();
+  const auto probability = [&](float x, float y) {
+    return grid.GetProbability(limits.GetCellIndex(Eigen::Vector2f(x, y)));
+  };
+  EXPECT_NEAR(probability(1.55f, 0.05f), 0.7f, 1e-3f);
+  EXPECT_NEAR(probability(0.05f, 0.95f), 0.7f, 1e-3f);
+  for (float x = 0.05f; x < 1.5f; x += 0.1f) {
+    EXPECT_NEAR(probability(x, 0.05f), 0.4f, 1e-3f) << x;
+  }
+  for (float x = -0.95f; x < 0.f; x += 0.1f) {
+    EXPECT_NEAR(probability(x, 0.05f), 0.4f, 1e-3f) << x;
+  }
+  // Off the beams: unknown.
+  EXPECT_FALSE(grid.IsKnown(limits.GetCellIndex(Eigen::Vector2f(0.5f, 0.5f))));
+  // The origin cell is crossed by three beams but updated once.
+  EXPECT_NEAR(probability(0.05f, 0.05f), 0.4f, 1e-3f);
+  // The grid grew to hold the miss (starts at x = -1).
+  EXPECT_LT(limits.min().x(), -0.95);
+}
+
+TEST(RangeDataInserter2DTest, HitWinsOverFreeSpaceOfTheSameScan) {
+  const ProbabilityGridRangeDataInserter2D inserter(Options());
+  ProbabilityGrid grid = MakeGrid();
+  sensor::RangeData range_data;
+  range_data.origin = Eigen::Vector3f(0.05f, 0.05f, 0.f);
+  // The second beam passes through the first one's hit cell.
+  range_data.returns = {Eigen::Vector3f(0.55f, 0.05f, 0.f),
+                        Eigen::Vector3f(1.05f, 0.05f, 0.f)};
+  inserter.Insert(range_data, &grid);
+  EXPECT_NEAR(grid.GetProbability(grid.limits().GetCellIndex({0.55f, 0.05f})),
+              0.7f, 1e-3f);
+}
+
+TEST(RangeDataInserter2DTest, RepeatedScansAccumulateAndNoFreeSpaceOption) {
+  proto::RangeDataInserterOptions2D options = Options();
+  options.set_insert_free_space(false);
+  const ProbabilityGridRangeDataInserter2D inserter(options);
+  ProbabilityGrid grid = MakeGrid();
+  sensor::RangeData range_data;
+  range_data.returns = {Eigen::Vector3f(0.55f, 0.05f, 0.f),
+                        Eigen::Vector3f(std::nanf(""), 0.f, 0.f)};
+  inserter.Insert(range_data, &grid);
+  inserter.Insert(range_data, &grid);
+  EXPECT_NEAR(grid.GetProbability(grid.limits().GetCellIndex({0.55f, 0.05f})),
+              ProbabilityFromOdds(Odds(0.7f) * Odds(0.7f)), 1e-3f);
+  EXPECT_FALSE(grid.IsKnown(grid.limits().GetCellIndex({0.25f, 0.05f})));
+}
+
+TEST(RangeDataInserter2DTest, ValidatesOptions) {
+  proto::RangeDataInserterOptions2D options = Options();
+  EXPECT_TRUE(ValidateRangeDataInserterOptions(options).ok());
+  options.set_hit_probability(0.4);
+  EXPECT_NE(ValidateRangeDataInserterOptions(options).message().find(
+                "hit_probability"),
+            std::string::npos);
+  options = Options();
+  options.set_miss_probability(0.6);
+  EXPECT_NE(ValidateRangeDataInserterOptions(options).message().find(
+                "miss_probability"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mapping
+}  // namespace thermal_slam

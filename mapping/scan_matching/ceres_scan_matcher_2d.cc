@@ -1,0 +1,212 @@
+#include "mapping/scan_matching/ceres_scan_matcher_2d.h"
+
+#include <cmath>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "ceres/cubic_interpolation.h"
+#include "glog/logging.h"
+#include "mapping/probability_values.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace scan_matching {
+namespace {
+
+// The grid's correspondence costs (1 - probability) as a function on integer
+// (row = y, column = x) cell indices for ceres::BiCubicInterpolator; cells
+// outside the grid cost the maximum, so points off the map are pulled back
+// only by the regularisation.
+class GridAdapter {
+ public:
+  enum { DATA_DIMENSION = 1 };
+
+  explicit GridAdapter(const ProbabilityGrid& grid)
+      : cells_(grid.correspondence_cost_cells()),
+        cost_table_(ValueToCorrespondenceCostTable()),
+        num_x_(grid.limits().cell_limits().num_x_cells),
+        num_y_(grid.limits().cell_limits().num_y_cells) {}
+
+  void GetValue(const int row, const int column, double* value) const {
+    if (static_cast<unsigned>(column) >= static_cast<unsigned>(num_x_) ||
+        static_cast<unsigned>(row) >= static_cast<unsigned>(num_y_)) {
+      *value = kMaxCorrespondenceCost;
+      return;
+    }
+    *value = cost_table_[cells_[column + row * num_x_]];
+  }
+
+ private:
+  const std::vector<uint16_t>& cells_;
+  const std::vector<float>& cost_table_;
+  const int num_x_;
+  const int num_y_;
+};
+
+// Residual k: weight * M(T p_k) with M the interpolated cost; the pose is (x,
+// y, theta).
+class OccupiedSpaceCostFunction {
+ public:
+  OccupiedSpaceCostFunction(const double scaling_factor,
+                            const sensor::PointCloud& point_cloud,
+                            const ProbabilityGrid& grid)
+      : scaling_factor_(scaling_factor),
+        point_cloud_(point_cloud),
+        adapter_(grid),
+        interpolator_(adapter_),
+        min_(grid.limits().min()),
+        inverse_resolution_(1. / grid.limits().resolution()) {}
+
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    using std::cos;
+    using std::sin;
+    const T c = cos(pose[2]);
+    const T s = sin(pose[2]);
+    for (size_t i = 0; i < point_cloud_.size(); ++i) {
+      const double px = point_cloud_[i].x();
+      const double py = point_cloud_[i].y();
+      const T x = c * px - s * py + pose[0];
+      const T y = s * px + c * py + pose[1];
+      // Cell (i, j) has its centre at min + r (i + 0.5, j + 0.5), which the
+      // interpolator puts at integer (j, i).
+      const T column = (x - min_.x()) * inverse_resolution_ - 0.5;
+      const T row = (y - min_.y()) * inverse_resolution_ - 0.5;
+      interpolator_.Evaluate(row, column, &residual[i]);
+      residual[i] = scaling_factor_ * residual[i];
+    }
+    return true;
+  }
+
+ private:
+  const double scaling_factor_;
+  const sensor::PointCloud& point_cloud_;
+  const GridAdapter adapter_;
+  const ceres::BiCubicInterpolator<GridAdapter> interpolator_;
+  const Eigen::Vector2d min_;
+  const double inverse_resolution_;
+};
+
+class TranslationDeltaCostFunction {
+ public:
+  TranslationDeltaCostFunction(const double weight,
+                               const Eigen::Vector2d& target_translation)
+      : weight_(weight), target_translation_(target_translation) {}
+
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    residual[0] = weight_ * (pose[0] - target_translation_.x());
+    residual[1] = weight_ * (pose[1] - target_translation_.y());
+    return true;
+  }
+
+ private:
+  const double weight_;
+  const Eigen::Vector2d target_translation_;
+};
+
+class RotationDeltaCostFunction {
+ public:
+  RotationDeltaCostFunction(const double weight, const double target_angle)
+      : weight_(weight), target_angle_(target_angle) {}
+
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    residual[0] = weight_ * (pose[2] - target_angle_);
+    return true;
+  }
+
+ private:
+  const double weight_;
+  const double target_angle_;
+};
+
+}  // namespace
+
+absl::Status ValidateCeresScanMatcherOptions(
+    const proto::CeresScanMatcherOptions2D& options) {
+  const std::pair<const char*, double> weights[] = {
+      {"occupied_space_weight", options.occupied_space_weight()},
+      {"translation_weight", options.translation_weight()},
+      {"rotation_weight", options.rotation_weight()}};
+  for (const auto& [name, value] : weights) {
+    if (!(value >= 0.) || !std::isfinite(value)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("ceres_scan_matcher.", name,
+                       ": expected a finite number >= 0, got ", value));
+    }
+  }
+  if (options.ceres_solver_options().max_num_iterations() < 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "ceres_scan_matcher.ceres_solver_options.max_num_iterations: expected "
+        ">= 1, got ",
+        options.ceres_solver_options().max_num_iterations()));
+  }
+  if (options.ceres_solver_options().num_threads() < 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "ceres_scan_matcher.ceres_solver_options.num_threads: expected >= 1, "
+        "got ",
+        options.ceres_solver_options().num_threads()));
+  }
+  return absl::OkStatus();
+}
+
+CeresScanMatcher2D::CeresScanMatcher2D(
+    const proto::CeresScanMatcherOptions2D& options)
+    : options_(options) {
+  const absl::Status status = ValidateCeresScanMatcherOptions(options);
+  CHECK(status.ok()) << status;
+  ceres_solver_options_.use_nonmonotonic_steps =
+      options.ceres_solver_options().use_nonmonotonic_steps();
+  ceres_solver_options_.max_num_iterations =
+      options.ceres_solver_options().max_num_iterations();
+  ceres_solver_options_.num_threads =
+      options.ceres_solver_options().num_threads();
+  ceres_solver_options_.linear_solver_type = ceres::DENSE_QR;
+  ceres_solver_options_.logging_type = ceres::SILENT;
+  ceres_solver_options_.minimizer_progress_to_stdout = false;
+}
+
+void CeresScanMatcher2D::Match(const Eigen::Vector2d& target_translation,
+                               const common::Rigid2d& initial_pose_estimate,
+                               const sensor::PointCloud& point_cloud,
+                               const ProbabilityGrid& grid,
+                               common::Rigid2d* pose_estimate,
+                               ceres::Solver::Summary* summary) const {
+  CHECK(pose_estimate != nullptr);
+  double pose[3] = {initial_pose_estimate.translation().x(),
+                    initial_pose_estimate.translation().y(),
+                    initial_pose_estimate.rotation().angle()};
+  ceres::Problem problem;
+  if (!point_cloud.empty() && options_.occupied_space_weight() > 0.) {
+    // Scaled so that the weight does not depend on the number of points.
+    const double scaling_factor =
+        options_.occupied_space_weight() /
+        std::sqrt(static_cast<double>(point_cloud.size()));
+    auto* cost_function =
+        new ceres::AutoDiffCostFunction<OccupiedSpaceCostFunction,
+                                        ceres::DYNAMIC, 3>(
+            new OccupiedSpaceCostFunction(scaling_factor, point_cloud, grid),
+            static_cast<int>(point_cloud.size()));
+    problem.AddResidualBlock(cost_function, nullptr, pose);
+  }
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<TranslationDeltaCostFunction, 2, 3>(
+          new TranslationDeltaCostFunction(options_.translation_weight(),
+                                           target_translation)),
+      nullptr, pose);
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<RotationDeltaCostFunction, 1, 3>(
+          new RotationDeltaCostFunction(
+              options_.rotation_weight(),
+              initial_pose_estimate.rotation().angle())),
+      nullptr, pose);
+  ceres::Solver::Summary local_summary;
+  ceres::Solve(ceres_solver_options_, &problem,
+               summary != nullptr ? summary : &local_summary);
+  *pose_estimate = common::Rigid2d(Eigen::Vector2d(pose[0], pose[1]), pose[2]);
+}
+
+}  // namespace scan_matching
+}  // namespace mapping
+}  // namespace thermal_slam

@@ -1,0 +1,275 @@
+#include "mapping/scan_matching/fast_correlative_scan_matcher_2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <functional>
+
+#include "absl/strings/str_cat.h"
+#include "common/math.h"
+#include "glog/logging.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace scan_matching {
+namespace {
+
+// Deeper pyramids would have cells wider than any sensible submap.
+constexpr int kMaxBranchAndBoundDepth = 16;
+constexpr int kMaxQuantizedValue = 255;
+
+// The probability of a grid cell quantized to 0..255 over [kMinProbability,
+// kMaxProbability] (unknown cells: 0).
+uint8_t QuantizedProbability(const float probability) {
+  const float normalized =
+      (probability - kMinProbability) / (kMaxProbability - kMinProbability);
+  return static_cast<uint8_t>(common::Clamp(
+      static_cast<int>(std::lround(normalized * kMaxQuantizedValue)), 0,
+      kMaxQuantizedValue));
+}
+
+// out[i] = max(in[i - width + 1 .. i]) with out-of-range entries as 0, for i
+// in [0, in.size() + width - 1): a sliding window maximum with a monotonic
+// queue, O(n) whatever the width.
+void SlidingWindowMax(const uint8_t* in, const int size, const int width,
+                      const int stride_in, uint8_t* out, const int stride_out,
+                      std::deque<int>* queue) {
+  queue->clear();
+  for (int i = 0; i < size + width - 1; ++i) {
+    if (i < size) {
+      const uint8_t value = in[i * stride_in];
+      while (!queue->empty() && in[queue->back() * stride_in] <= value) {
+        queue->pop_back();
+      }
+      queue->push_back(i);
+    }
+    while (queue->front() <= i - width) queue->pop_front();
+    out[i * stride_out] = queue->empty() ? 0 : in[queue->front() * stride_in];
+  }
+}
+
+}  // namespace
+
+absl::Status ValidateFastCorrelativeScanMatcherOptions(
+    const proto::FastCorrelativeScanMatcherOptions2D& options) {
+  if (!(options.linear_search_window() >= 0.) ||
+      !std::isfinite(options.linear_search_window())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "fast_correlative_scan_matcher.linear_search_window: expected a "
+        "finite number >= 0, got ",
+        options.linear_search_window()));
+  }
+  if (!(options.angular_search_window() >= 0.) ||
+      !std::isfinite(options.angular_search_window())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "fast_correlative_scan_matcher.angular_search_window: expected a "
+        "finite number >= 0, got ",
+        options.angular_search_window()));
+  }
+  if (options.branch_and_bound_depth() < 1 ||
+      options.branch_and_bound_depth() > kMaxBranchAndBoundDepth) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "fast_correlative_scan_matcher.branch_and_bound_depth: expected 1 to ",
+        kMaxBranchAndBoundDepth, ", got ", options.branch_and_bound_depth()));
+  }
+  return absl::OkStatus();
+}
+
+PrecomputationGrid2D::PrecomputationGrid2D(const ProbabilityGrid& grid,
+                                           const CellLimits& limits,
+                                           const int width)
+    : offset_(-width + 1, -width + 1),
+      wide_limits_{limits.num_x_cells + width - 1,
+                   limits.num_y_cells + width - 1} {
+  CHECK_GE(width, 1);
+  const int num_x = limits.num_x_cells;
+  const int num_y = limits.num_y_cells;
+  std::vector<uint8_t> quantized(static_cast<size_t>(num_x) * num_y);
+  for (int y = 0; y < num_y; ++y) {
+    for (int x = 0; x < num_x; ++x) {
+      quantized[x + y * num_x] =
+          QuantizedProbability(grid.GetProbability(Eigen::Array2i(x, y)));
+    }
+  }
+  // Stored cell s stands for grid cell p = s + offset_ and holds the maximum
+  // over [p, p + width)^2, i.e. over grid cells [s - width + 1, s] in each
+  // axis: first along x, then along y.
+  std::vector<uint8_t> rows(static_cast<size_t>(wide_limits_.num_x_cells) *
+                            num_y);
+  std::deque<int> queue;
+  for (int y = 0; y < num_y; ++y) {
+    SlidingWindowMax(&quantized[y * num_x], num_x, width, 1,
+                     &rows[y * wide_limits_.num_x_cells], 1, &queue);
+  }
+  cells_.resize(static_cast<size_t>(wide_limits_.num_x_cells) *
+                wide_limits_.num_y_cells);
+  for (int x = 0; x < wide_limits_.num_x_cells; ++x) {
+    SlidingWindowMax(&rows[x], num_y, width, wide_limits_.num_x_cells,
+                     &cells_[x], wide_limits_.num_x_cells, &queue);
+  }
+}
+
+FastCorrelativeScanMatcher2D::FastCorrelativeScanMatcher2D(
+    const ProbabilityGrid& grid,
+    const proto::FastCorrelativeScanMatcherOptions2D& options)
+    : options_(options), limits_(grid.limits()) {
+  const absl::Status status =
+      ValidateFastCorrelativeScanMatcherOptions(options);
+  CHECK(status.ok()) << status;
+  precomputation_grids_.reserve(options.branch_and_bound_depth());
+  for (int i = 0; i < options.branch_and_bound_depth(); ++i) {
+    precomputation_grids_.emplace_back(grid, limits_.cell_limits(), 1 << i);
+  }
+}
+
+bool FastCorrelativeScanMatcher2D::Match(
+    const common::Rigid2d& initial_pose_estimate,
+    const sensor::PointCloud& point_cloud, const float min_score, float* score,
+    common::Rigid2d* pose_estimate) const {
+  // The angular step depends only on the points' ranges.
+  const SearchParameters search_parameters(options_.linear_search_window(),
+                                           options_.angular_search_window(),
+                                           point_cloud, limits_.resolution());
+  return MatchWithSearchParameters(search_parameters, initial_pose_estimate,
+                                   point_cloud, min_score, score,
+                                   pose_estimate);
+}
+
+bool FastCorrelativeScanMatcher2D::MatchFullSubmap(
+    const sensor::PointCloud& point_cloud, const float min_score, float* score,
+    common::Rigid2d* pose_estimate) const {
+  // Centred on the grid, a window reaching past every border (ShrinkToFit
+  // then drops the offsets that put the whole scan outside), all rotations.
+  const CellLimits& cell_limits = limits_.cell_limits();
+  const Eigen::Vector2d center =
+      limits_.max() -
+      0.5 * limits_.resolution() *
+          Eigen::Vector2d(cell_limits.num_x_cells, cell_limits.num_y_cells);
+  const double linear_window =
+      limits_.resolution() *
+      (std::max(cell_limits.num_x_cells, cell_limits.num_y_cells) + 1);
+  const SearchParameters search_parameters(linear_window, common::kPi,
+                                           point_cloud, limits_.resolution());
+  return MatchWithSearchParameters(search_parameters,
+                                   common::Rigid2d(center, 0.), point_cloud,
+                                   min_score, score, pose_estimate);
+}
+
+bool FastCorrelativeScanMatcher2D::MatchWithSearchParameters(
+    SearchParameters search_parameters,
+    const common::Rigid2d& initial_pose_estimate,
+    const sensor::PointCloud& point_cloud, const float min_score, float* score,
+    common::Rigid2d* pose_estimate) const {
+  CHECK(score != nullptr);
+  CHECK(pose_estimate != nullptr);
+  if (point_cloud.empty()) return false;
+  const Eigen::Matrix2f rotation =
+      initial_pose_estimate.rotation().cast<float>().toRotationMatrix();
+  sensor::PointCloud rotated;
+  rotated.reserve(point_cloud.size());
+  for (const Eigen::Vector3f& point : point_cloud) {
+    const Eigen::Vector2f xy = rotation * point.head<2>();
+    rotated.emplace_back(xy.x(), xy.y(), 0.f);
+  }
+  const std::vector<sensor::PointCloud> rotated_scans =
+      GenerateRotatedScans(rotated, search_parameters);
+  const std::vector<DiscreteScan2D> discrete_scans = DiscretizeScans(
+      limits_, rotated_scans,
+      Eigen::Translation2f(initial_pose_estimate.translation().cast<float>()));
+  search_parameters.ShrinkToFit(discrete_scans, limits_.cell_limits());
+
+  const std::vector<Candidate2D> lowest_resolution_candidates =
+      ComputeLowestResolutionCandidates(discrete_scans, search_parameters);
+  const Candidate2D best = BranchAndBound(
+      discrete_scans, search_parameters, lowest_resolution_candidates,
+      static_cast<int>(precomputation_grids_.size()) - 1, min_score);
+  if (best.score <= min_score) return false;
+  *score = best.score;
+  *pose_estimate = common::Rigid2d(
+      initial_pose_estimate.translation() + Eigen::Vector2d(best.x, best.y),
+      initial_pose_estimate.rotation().angle() + best.orientation);
+  return true;
+}
+
+std::vector<Candidate2D>
+FastCorrelativeScanMatcher2D::ComputeLowestResolutionCandidates(
+    const std::vector<DiscreteScan2D>& discrete_scans,
+    const SearchParameters& search_parameters) const {
+  const int step = 1 << (precomputation_grids_.size() - 1);
+  std::vector<Candidate2D> candidates;
+  for (int scan_index = 0; scan_index < search_parameters.num_scans;
+       ++scan_index) {
+    const LinearBounds& bounds = search_parameters.linear_bounds[scan_index];
+    for (int x = bounds.min_x; x <= bounds.max_x; x += step) {
+      for (int y = bounds.min_y; y <= bounds.max_y; y += step) {
+        candidates.emplace_back(scan_index, x, y, search_parameters);
+      }
+    }
+  }
+  ScoreCandidates(precomputation_grids_.back(), discrete_scans,
+                  search_parameters, &candidates);
+  return candidates;
+}
+
+void FastCorrelativeScanMatcher2D::ScoreCandidates(
+    const PrecomputationGrid2D& precomputation_grid,
+    const std::vector<DiscreteScan2D>& discrete_scans,
+    const SearchParameters& /*search_parameters*/,
+    std::vector<Candidate2D>* candidates) const {
+  for (Candidate2D& candidate : *candidates) {
+    const DiscreteScan2D& scan = discrete_scans[candidate.scan_index];
+    int sum = 0;
+    const Eigen::Array2i offset(candidate.x_index_offset,
+                                candidate.y_index_offset);
+    for (const Eigen::Array2i& cell : scan) {
+      sum += precomputation_grid.GetValue(cell + offset);
+    }
+    candidate.score = PrecomputationGrid2D::ToScore(
+        static_cast<float>(sum) / static_cast<float>(scan.size()));
+  }
+  std::sort(candidates->begin(), candidates->end(),
+            std::greater<Candidate2D>());
+}
+
+Candidate2D FastCorrelativeScanMatcher2D::BranchAndBound(
+    const std::vector<DiscreteScan2D>& discrete_scans,
+    const SearchParameters& search_parameters,
+    const std::vector<Candidate2D>& candidates, const int candidate_depth,
+    const float min_score) const {
+  if (candidate_depth == 0) {
+    // Leaves: scored on the grid itself, sorted best first.
+    return candidates.empty() ? Candidate2D(0, 0, 0, search_parameters)
+                              : candidates.front();
+  }
+  Candidate2D best(0, 0, 0, search_parameters);
+  best.score = min_score;
+  const int half_width = 1 << (candidate_depth - 1);
+  std::vector<Candidate2D> children;
+  for (const Candidate2D& candidate : candidates) {
+    // Sorted: no later candidate (nor any of its children) can do better.
+    if (candidate.score <= best.score) break;
+    const LinearBounds& bounds =
+        search_parameters.linear_bounds[candidate.scan_index];
+    children.clear();
+    for (const int dx : {0, half_width}) {
+      const int x = candidate.x_index_offset + dx;
+      if (x > bounds.max_x) break;
+      for (const int dy : {0, half_width}) {
+        const int y = candidate.y_index_offset + dy;
+        if (y > bounds.max_y) break;
+        children.emplace_back(candidate.scan_index, x, y, search_parameters);
+      }
+    }
+    ScoreCandidates(precomputation_grids_[candidate_depth - 1], discrete_scans,
+                    search_parameters, &children);
+    const Candidate2D child_best =
+        BranchAndBound(discrete_scans, search_parameters, children,
+                       candidate_depth - 1, best.score);
+    if (child_best.score > best.score) best = child_best;
+  }
+  return best;
+}
+
+}  // namespace scan_matching
+}  // namespace mapping
+}  // namespace thermal_slam

@@ -1,0 +1,139 @@
+#include "mapping/submap_2d.h"
+
+#include "common/lua_configuration.h"
+#include "gtest/gtest.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace {
+
+proto::SubmapsOptions Options(int num_range_data) {
+  proto::SubmapsOptions options;
+  options.set_num_range_data(num_range_data);
+  options.set_resolution(0.05);
+  options.set_initial_size_in_cells(20);
+  options.mutable_range_data_inserter()->set_hit_probability(0.55);
+  options.mutable_range_data_inserter()->set_miss_probability(0.49);
+  options.mutable_range_data_inserter()->set_insert_free_space(true);
+  return options;
+}
+
+sensor::RangeData ScanAt(float x) {
+  sensor::RangeData range_data;
+  range_data.origin = Eigen::Vector3f(x, 0.f, 0.f);
+  for (int i = 0; i < 36; ++i) {
+    const float angle = i * 10.f * 3.14159265f / 180.f;
+    range_data.returns.push_back(
+        range_data.origin +
+        2.f * Eigen::Vector3f(std::cos(angle), std::sin(angle), 0.f));
+  }
+  return range_data;
+}
+
+TEST(Submap2DTest, TwoActiveSubmapsLifeCycle) {
+  constexpr int kNumRangeData = 3;
+  ActiveSubmaps2D active_submaps(Options(kNumRangeData));
+  EXPECT_TRUE(active_submaps.submaps().empty());
+  std::vector<std::shared_ptr<const Submap2D>> all;
+  for (int i = 0; i < 10; ++i) {
+    const auto inserted = active_submaps.InsertRangeData(ScanAt(0.1f * i));
+    ASSERT_FALSE(inserted.empty());
+    if (all.empty() || all.back() != inserted.back()) {
+      all.push_back(inserted.back());
+      // A new submap starts at the scan's origin.
+      EXPECT_NEAR(inserted.back()->local_pose().translation().x(), 0.1 * i,
+                  1e-6);
+      EXPECT_EQ(inserted.back()->local_pose().rotation().w(), 1.);
+    }
+    if (i < kNumRangeData) {
+      EXPECT_EQ(inserted.size(), 1u);
+    } else {
+      EXPECT_EQ(inserted.size(), 2u);
+    }
+    // The oldest submap finishes with 2 * num_range_data scans, in the call
+    // that inserts its last scan.
+    EXPECT_EQ(inserted.front()->insertion_finished(),
+              inserted.front()->num_range_data() == 2 * kNumRangeData);
+  }
+  // Scans 0..9: submaps start at 0, 3, 6, 9.
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_TRUE(all[0]->insertion_finished());
+  EXPECT_EQ(all[0]->num_range_data(), 6);
+  EXPECT_TRUE(all[1]->insertion_finished());
+  EXPECT_FALSE(all[2]->insertion_finished());
+  EXPECT_EQ(all[2]->num_range_data(), 4);
+  EXPECT_EQ(all[3]->num_range_data(), 1);
+  EXPECT_EQ(active_submaps.submaps().size(), 2u);
+  EXPECT_EQ(active_submaps.submaps().front(), all[2]);
+}
+
+TEST(Submap2DTest, FinishedSubmapIsCroppedAndKeepsItsCells) {
+  ActiveSubmaps2D active_submaps(Options(1));
+  active_submaps.InsertRangeData(ScanAt(0.f));
+  const auto unfinished = active_submaps.submaps().front();
+  const float before = unfinished->grid().GetProbability(
+      unfinished->grid().limits().GetCellIndex(Eigen::Vector2f(2.f, 0.f)));
+  const auto inserted = active_submaps.InsertRangeData(ScanAt(0.f));
+  const Submap2D& finished = *inserted.front();
+  ASSERT_TRUE(finished.insertion_finished());
+  // The ring of radius 2 m at 5 cm: about 81 x 81 cells.
+  const CellLimits& limits = finished.grid().limits().cell_limits();
+  EXPECT_LE(limits.num_x_cells, 82);
+  EXPECT_GE(limits.num_x_cells, 80);
+  const float after = finished.grid().GetProbability(
+      finished.grid().limits().GetCellIndex(Eigen::Vector2f(2.f, 0.f)));
+  EXPECT_GT(after, before);  // two hits now
+}
+
+TEST(Submap2DTest, ProtoRoundTrip) {
+  ActiveSubmaps2D active_submaps(Options(2));
+  for (int i = 0; i < 4; ++i) active_submaps.InsertRangeData(ScanAt(0.2f));
+  const auto submaps = active_submaps.submaps();
+  for (const auto& submap : submaps) {
+    const absl::StatusOr<std::unique_ptr<Submap2D>> restored =
+        Submap2D::FromProto(submap->ToProto());
+    ASSERT_TRUE(restored.ok()) << restored.status();
+    EXPECT_EQ((*restored)->num_range_data(), submap->num_range_data());
+    EXPECT_EQ((*restored)->insertion_finished(), submap->insertion_finished());
+    EXPECT_EQ((*restored)->local_pose().translation(),
+              submap->local_pose().translation());
+    EXPECT_EQ((*restored)->grid().correspondence_cost_cells(),
+              submap->grid().correspondence_cost_cells());
+  }
+  proto::Submap2D bad = submaps.front()->ToProto();
+  bad.mutable_grid()->mutable_cells()->RemoveLast();
+  const auto result = Submap2D::FromProto(bad);
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.status().message().find("Submap2D.grid"), std::string::npos);
+  bad = submaps.front()->ToProto();
+  bad.mutable_local_pose()->mutable_rotation()->set_z(0.5);
+  bad.mutable_local_pose()->mutable_rotation()->set_w(0.8);
+  EXPECT_FALSE(Submap2D::FromProto(bad).ok());
+}
+
+TEST(Submap2DTest, ValidatesOptions) {
+  EXPECT_TRUE(ValidateSubmapsOptions(Options(3)).ok());
+  proto::SubmapsOptions options = Options(0);
+  EXPECT_NE(ValidateSubmapsOptions(options).message().find("num_range_data"),
+            std::string::npos);
+  options = Options(3);
+  options.mutable_range_data_inserter()->set_hit_probability(1.5);
+  EXPECT_NE(ValidateSubmapsOptions(options).message().find(
+                "submaps.range_data_inserter.hit_probability"),
+            std::string::npos);
+}
+
+TEST(Submap2DTest, ShippedDefaultsLoadAndAreValid) {
+  const common::ConfigurationFileResolver resolver(
+      {std::string(THERMAL_SLAM_SOURCE_DIR) + "/configuration_files"});
+  proto::SubmapsOptions options;
+  const absl::Status status = common::LoadLuaConfigurationFromString(
+      resolver, "include \"mapping_2d.lua\"\nreturn SUBMAPS_2D", "test.lua",
+      &options);
+  ASSERT_TRUE(status.ok()) << status;
+  EXPECT_TRUE(ValidateSubmapsOptions(options).ok());
+}
+
+}  // namespace
+}  // namespace mapping
+}  // namespace thermal_slam
