@@ -515,12 +515,16 @@ TEST(CarmenLogSourceTest, FlippedBytesInGzipEndWithAnError) {
       MakeSource(MakeOptions("FLASER", "ODOM"), {path});
   ASSERT_NE(source, nullptr);
   const ReadResult result = ReadAll(source.get());
-  // Either zlib notices (data error or CRC) or the damaged text is rejected
-  // line by line; it never crashes and the lines before are kept.
-  EXPECT_FALSE(result.end.ok() && source->stats().malformed_lines == 0);
-  if (!result.end.ok()) {
-    EXPECT_NE(std::string(result.end.message()).find(path), std::string::npos);
-  }
+  // gzip checks its CRC only at the end of the stream, so the damaged text
+  // before it is parsed (lines that do not parse are rejected one by one); the
+  // input then ends with an error naming the file and the last line.
+  ASSERT_FALSE(result.end.ok());
+  EXPECT_EQ(result.end.code(), absl::StatusCode::kDataLoss);
+  const std::string message(result.end.message());
+  EXPECT_NE(message.find(path + "' is damaged after line "), std::string::npos)
+      << message;
+  EXPECT_EQ(message.find(path + ": "), std::string::npos) << message;
+  EXPECT_GT(source->stats().malformed_lines, 0);
   EXPECT_GT(result.messages.size(), 1000u);
 }
 

@@ -97,9 +97,14 @@ absl::StatusOr<bool> TextLineReader::Fill() {
   int zlib_error = Z_OK;
   const char* zlib_message = gzerror(AsGzFile(file_), &zlib_error);
   if (read < 0 || (zlib_error != Z_OK && zlib_error != Z_STREAM_END)) {
-    pending_reason_ = absl::StrCat(
-        compressed() ? "gzip: " : "",
-        zlib_error == Z_ERRNO ? std::strerror(errno) : zlib_message);
+    std::string reason =
+        zlib_error == Z_ERRNO ? std::strerror(errno) : zlib_message;
+    // zlib starts its messages with the path, which our message names already.
+    const std::string prefix = path_ + ": ";
+    if (reason.compare(0, prefix.size(), prefix) == 0) {
+      reason.erase(0, prefix.size());
+    }
+    pending_reason_ = absl::StrCat(compressed() ? "gzip: " : "", reason);
     if (pending_reason_.empty()) pending_reason_ = "read error";
   }
   if (read <= 0) {
