@@ -336,8 +336,9 @@ absl::StatusOr<CarmenLaserLine> ParseRobotLaserLine(
       !s.ok()) {
     return s;
   }
-  if (n > 0 && !(line.angular_resolution > 0.) && n > 1) {
-    return FieldError(fields, 4, "angular_resolution", "a positive number");
+  // Negative steps (a scanner turning clockwise) are fine; zero is not a scan.
+  if (n > 1 && line.angular_resolution == 0.) {
+    return FieldError(fields, 4, "angular_resolution", "a non-zero number");
   }
   return line;
 }

@@ -155,6 +155,13 @@ TEST(ParseRobotLaserLineTest, ReadsGeometryRemissionsAndPoses) {
              "0 0 7.5 host 7.5"));
   ASSERT_TRUE(plain.ok()) << plain.status();
   EXPECT_TRUE(plain->remissions.empty());
+  // Zero angular resolution with several beams is not a scan.
+  const auto zero_step = ParseRobotLaserLine(
+      Fields("ROBOTLASER1 0 -1.0 1.0 0 4.0 0.01 0 2 1 2 0 1 2 0 1 2 0 0 0 0 "
+             "0 0 7.5 host 7.5"));
+  ASSERT_FALSE(zero_step.ok());
+  EXPECT_NE(zero_step.status().message().find("angular_resolution"),
+            std::string::npos);
   // A field missing.
   EXPECT_FALSE(ParseRobotLaserLine(
                    Fields("ROBOTLASER1 0 -1.0 1.0 0.5 4.0 0.01 0 2 1 2 0 1 2 "
