@@ -9,7 +9,7 @@ include "scenarios/scenario_defaults.lua"
 scenario = SCENARIO
 scenario.name = "large_site"
 scenario.duration_s = 2000.
-scenario.site.grid_cell_size = 4.
+scenario.site.grid_cell_size = 2.
 
 local sx, sy = 120., 70.
 local function windows(length, step)

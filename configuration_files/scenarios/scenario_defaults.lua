@@ -83,7 +83,7 @@ SCENARIO = {
       },
     },
     ceiling = { present = true, height = 3.0 },
-    grid_cell_size = 2.0,
+    grid_cell_size = 1.0,
   },
   trajectory = {
     waypoints = {},

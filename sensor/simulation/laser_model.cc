@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/math.h"
+#include "sensor/simulation/parallel_for.h"
 
 namespace thermal_slam {
 namespace sensor {
@@ -38,7 +39,8 @@ LaserModel::LaserModel(const proto::SimLaserOptions& options,
 }
 
 SimulatedLaserScan LaserModel::Scan(common::Time run_start, double elapsed,
-                                    std::mt19937_64* random) const {
+                                    std::mt19937_64* random,
+                                    common::ThreadPool* pool) const {
   SimulatedLaserScan scan;
   scan.time = run_start + common::FromSeconds(elapsed);
   scan.frame_id = options_.frame_id();
@@ -55,39 +57,45 @@ SimulatedLaserScan LaserModel::Scan(common::Time run_start, double elapsed,
   std::uniform_real_distribution<double> uniform(0., 1.);
   std::normal_distribution<double> noise(0., 1.);
   const double angle_min = common::DegToRad(options_.angle_min_degrees());
-  for (int i = 0; i < options_.num_beams(); ++i) {
-    // Three draws per beam, always, so one beam's outcome never shifts the
-    // random stream of the next.
-    const bool dropout = uniform(*random) < options_.dropout_probability();
-    const bool glass_returns =
-        uniform(*random) < options_.glass_return_probability();
-    const double range_noise = options_.range_noise_stddev() * noise(*random);
-    const common::Rigid3d world_from_laser =
-        trajectory_->WorldFromLaser(elapsed + i * time_increment_);
-    const double angle = angle_min + i * angle_increment_;
-    const Eigen::Vector3d direction =
-        world_from_laser.rotation() *
-        Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.);
-    const std::optional<RayHit> hit = scene_->CastRay(
-        world_from_laser.translation(), direction, options_.max_range(),
-        /*through_glass=*/!glass_returns);
-    float range;
-    if (dropout) {
-      range = std::numeric_limits<float>::quiet_NaN();
-    } else if (!hit.has_value()) {
-      range = std::numeric_limits<float>::infinity();
-    } else {
-      const double measured = hit->distance + range_noise;
-      if (measured > options_.max_range()) {
-        range = std::numeric_limits<float>::infinity();
-      } else if (measured < options_.min_range()) {
-        range = -std::numeric_limits<float>::infinity();
-      } else {
-        range = static_cast<float>(measured);
-      }
-    }
-    scan.ranges[i] = range;
+  const int n = options_.num_beams();
+  // Three draws per beam in beam order, so one beam's outcome never shifts the
+  // random stream of the next and the scan does not depend on the threads.
+  std::vector<char> dropout(n), glass_returns(n);
+  std::vector<double> range_noise(n);
+  for (int i = 0; i < n; ++i) {
+    dropout[i] = uniform(*random) < options_.dropout_probability();
+    glass_returns[i] = uniform(*random) < options_.glass_return_probability();
+    range_noise[i] = options_.range_noise_stddev() * noise(*random);
   }
+  ParallelFor(pool, n, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const common::Rigid3d world_from_laser =
+          trajectory_->WorldFromLaser(elapsed + i * time_increment_);
+      const double angle = angle_min + i * angle_increment_;
+      const Eigen::Vector3d direction =
+          world_from_laser.rotation() *
+          Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.);
+      const std::optional<RayHit> hit = scene_->CastRay(
+          world_from_laser.translation(), direction, options_.max_range(),
+          /*through_glass=*/!glass_returns[i]);
+      float range;
+      if (dropout[i]) {
+        range = std::numeric_limits<float>::quiet_NaN();
+      } else if (!hit.has_value()) {
+        range = std::numeric_limits<float>::infinity();
+      } else {
+        const double measured = hit->distance + range_noise[i];
+        if (measured > options_.max_range()) {
+          range = std::numeric_limits<float>::infinity();
+        } else if (measured < options_.min_range()) {
+          range = -std::numeric_limits<float>::infinity();
+        } else {
+          range = static_cast<float>(measured);
+        }
+      }
+      scan.ranges[i] = range;
+    }
+  });
   return scan;
 }
 

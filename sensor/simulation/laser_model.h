@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/thread_pool.h"
 #include "common/time.h"
 #include "proto/simulation_options.pb.h"
 #include "sensor/laser_scan.h"
@@ -43,9 +44,11 @@ class LaserModel {
              const Trajectory* trajectory);
 
   // The scan whose first beam is measured at 'time' = 'run_start' + 'elapsed'
-  // seconds; draws noise from 'random'.
+  // seconds; draws noise from 'random'. Beams are cast on 'pool' (inline when
+  // null); the scan does not depend on it.
   SimulatedLaserScan Scan(common::Time run_start, double elapsed,
-                          std::mt19937_64* random) const;
+                          std::mt19937_64* random,
+                          common::ThreadPool* pool = nullptr) const;
 
   double time_increment() const { return time_increment_; }
 

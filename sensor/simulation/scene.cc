@@ -254,6 +254,11 @@ std::optional<RayHit> Scene::CastRay(const Eigen::Vector3d& origin,
       hit.material = Material::kCeiling;
     }
   }
+  // Below the floor's lowest point the ray has surely met the floor: no box
+  // beyond that can be the nearest surface.
+  if (direction.z() < 0.) {
+    limit = std::min(limit, (floor_.min_height() - origin.z()) / direction.z());
+  }
   // Walk the grid cells the ray's footprint crosses, nearest first.
   const Eigen::Vector2d o = origin.head<2>();
   const Eigen::Vector2d d = direction.head<2>();
@@ -344,7 +349,7 @@ std::optional<RayHit> Scene::CastRay(const Eigen::Vector3d& origin,
   }
   const std::optional<double> floor_t =
       floor_.Intersect(origin, direction, limit);
-  if (floor_t.has_value() && *floor_t < limit) {
+  if (floor_t.has_value() && *floor_t <= limit) {
     found = true;
     hit.distance = *floor_t;
     hit.material = Material::kFloor;

@@ -45,18 +45,21 @@ constexpr double kContactProbe = 0.01;
 
 }  // namespace
 
-Simulator::Simulator(const proto::SimulationOptions& options, uint64_t seed)
+Simulator::Simulator(const proto::SimulationOptions& options, uint64_t seed,
+                     int num_threads)
     : options_(options),
       seed_(seed),
+      pool_(std::make_unique<common::ThreadPool>(num_threads)),
       laser_random_(MakeEngine(seed, "laser")),
       imu_random_(MakeEngine(seed, "imu")),
       camera_random_(MakeEngine(seed, "thermal_camera")) {}
 
 absl::StatusOr<std::unique_ptr<Simulator>> Simulator::Create(
-    const proto::SimulationOptions& options, uint64_t seed) {
+    const proto::SimulationOptions& options, uint64_t seed, int num_threads) {
   const absl::Status valid = ValidateScenario(options);
   if (!valid.ok()) return valid;
-  std::unique_ptr<Simulator> simulator(new Simulator(options, seed));
+  std::unique_ptr<Simulator> simulator(
+      new Simulator(options, seed, num_threads));
   const proto::SimulationOptions& o = simulator->options_;
   simulator->start_time_ = common::FromNanoseconds(std::llround(
       (o.start_time_unix_s() + 3600. * o.hours_since_pour()) * 1e9));
@@ -111,12 +114,12 @@ absl::Status Simulator::Run(SimulationSink* sink) {
       status = sink->OnImu(imu_->Measure(start_time_, elapsed, &imu_random_));
       ++counts_.imu_readings;
     } else if (next == &laser) {
-      status =
-          sink->OnLaserScan(laser_->Scan(start_time_, elapsed, &laser_random_));
+      status = sink->OnLaserScan(
+          laser_->Scan(start_time_, elapsed, &laser_random_, pool_.get()));
       ++counts_.laser_scans;
     } else {
-      const ThermalImage image =
-          camera_->Render(start_time_, elapsed, &camera_random_, &faces);
+      const ThermalImage image = camera_->Render(
+          start_time_, elapsed, &camera_random_, &faces, pool_.get());
       for (const FaceId& face : faces) {
         if (face.box >= 0) ++face_pixels_[int64_t{face.box} * 6 + face.face];
       }

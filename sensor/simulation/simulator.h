@@ -11,6 +11,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "common/rigid_transform.h"
+#include "common/thread_pool.h"
 #include "common/time.h"
 #include "proto/simulation_options.pb.h"
 #include "sensor/camera_calibration.h"
@@ -59,8 +60,11 @@ struct SimulationCounts {
 // another's).
 class Simulator {
  public:
+  // Ray casting runs on 'num_threads' worker threads (0: on the calling
+  // thread); the data do not depend on the number.
   static absl::StatusOr<std::unique_ptr<Simulator>> Create(
-      const proto::SimulationOptions& options, uint64_t seed);
+      const proto::SimulationOptions& options, uint64_t seed,
+      int num_threads = 0);
 
   // Generates every message of the run and hands it to 'sink'.
   absl::Status Run(SimulationSink* sink);
@@ -88,7 +92,8 @@ class Simulator {
   const ThermalCameraModel& camera() const { return *camera_; }
 
  private:
-  Simulator(const proto::SimulationOptions& options, uint64_t seed);
+  Simulator(const proto::SimulationOptions& options, uint64_t seed,
+            int num_threads);
 
   proto::SimulationOptions options_;
   uint64_t seed_;
@@ -99,6 +104,7 @@ class Simulator {
   std::unique_ptr<LaserModel> laser_;
   std::unique_ptr<ImuModel> imu_;
   std::unique_ptr<ThermalCameraModel> camera_;
+  std::unique_ptr<common::ThreadPool> pool_;
   std::mt19937_64 laser_random_;
   std::mt19937_64 imu_random_;
   std::mt19937_64 camera_random_;

@@ -57,7 +57,7 @@ class RecordingSink : public SimulationSink {
 class SimulatorTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    auto simulator = Simulator::Create(SiteFloor(20.), 42);
+    auto simulator = Simulator::Create(SiteFloor(20.), 42, /*num_threads=*/2);
     CHECK(simulator.ok()) << simulator.status();
     simulator_ = simulator->release();
     sink_ = new RecordingSink;
@@ -224,8 +224,9 @@ TEST_F(SimulatorTest, PixelsMatchTheWallTruth) {
 TEST(SimulatorDeterminismTest, SameSeedSameDataOtherSeedOtherNoise) {
   const proto::SimulationOptions options = SiteFloor(1.);
   RecordingSink a, b, c;
-  ASSERT_TRUE((*Simulator::Create(options, 5))->Run(&a).ok());
-  ASSERT_TRUE((*Simulator::Create(options, 5))->Run(&b).ok());
+  // Same seed, with and without worker threads: the same data.
+  ASSERT_TRUE((*Simulator::Create(options, 5, 0))->Run(&a).ok());
+  ASSERT_TRUE((*Simulator::Create(options, 5, 2))->Run(&b).ok());
   ASSERT_TRUE((*Simulator::Create(options, 6))->Run(&c).ok());
   ASSERT_EQ(a.scans.size(), b.scans.size());
   for (size_t i = 0; i < a.scans.size(); ++i) {
@@ -234,7 +235,14 @@ TEST(SimulatorDeterminismTest, SameSeedSameDataOtherSeedOtherNoise) {
       EXPECT_TRUE(x == y || (std::isnan(x) && std::isnan(y)));
     }
   }
-  EXPECT_EQ(cv::norm(a.images[0].pixels, b.images[0].pixels, cv::NORM_L1), 0.);
+  ASSERT_EQ(a.images.size(), b.images.size());
+  for (size_t i = 0; i < a.images.size(); ++i) {
+    EXPECT_EQ(cv::norm(a.images[i].pixels, b.images[i].pixels, cv::NORM_L1),
+              0.);
+  }
+  ASSERT_EQ(a.imus.size(), b.imus.size());
+  EXPECT_EQ(a.imus.back().linear_acceleration,
+            b.imus.back().linear_acceleration);
   EXPECT_GT(cv::norm(a.images[0].pixels, c.images[0].pixels, cv::NORM_L1), 0.);
   EXPECT_NE(a.imus[0].linear_acceleration, c.imus[0].linear_acceleration);
 }

@@ -5,6 +5,7 @@
 
 #include "common/math.h"
 #include "common/transform_proto.h"
+#include "sensor/simulation/parallel_for.h"
 
 namespace thermal_slam {
 namespace sensor {
@@ -92,7 +93,8 @@ CameraCalibration ThermalCameraModel::Calibration(common::Time time) const {
 
 ThermalImage ThermalCameraModel::Render(common::Time run_start, double elapsed,
                                         std::mt19937_64* random,
-                                        std::vector<FaceId>* faces) const {
+                                        std::vector<FaceId>* faces,
+                                        common::ThreadPool* pool) const {
   ThermalImage image;
   image.time = run_start + common::FromSeconds(elapsed);
   image.frame_id = options_.frame_id();
@@ -103,23 +105,34 @@ ThermalImage ThermalCameraModel::Render(common::Time run_start, double elapsed,
   const Eigen::Matrix3d rotation =
       world_from_camera.rotation().toRotationMatrix();
   const Eigen::Vector3d origin = world_from_camera.translation();
-  if (faces != nullptr) faces->assign(rays_.size(), FaceId());
+  // The true temperature of every pixel (in parallel), then the noise in
+  // pixel order from the one engine: the same image for any thread count.
+  std::vector<double> temperatures(rays_.size());
+  std::vector<FaceId> pixel_faces(rays_.size());
+  ParallelFor(pool, options_.height(), [&](int row_begin, int row_end) {
+    for (int v = row_begin; v < row_end; ++v) {
+      for (int u = 0; u < options_.width(); ++u) {
+        const size_t index = static_cast<size_t>(v) * options_.width() + u;
+        const std::optional<RayHit> hit =
+            scene_->CastRay(origin, rotation * rays_[index], kCameraMaxDistance,
+                            /*through_glass=*/false);
+        temperatures[index] = options_.sky_temperature();
+        if (hit.has_value()) {
+          temperatures[index] = field_->Temperature(*hit);
+          pixel_faces[index] = hit->face;
+        }
+      }
+    }
+  });
   std::normal_distribution<double> noise(0., options_.netd_kelvin());
   for (int v = 0; v < options_.height(); ++v) {
     uint16_t* row = image.pixels.ptr<uint16_t>(v);
     for (int u = 0; u < options_.width(); ++u) {
       const size_t index = static_cast<size_t>(v) * options_.width() + u;
-      const std::optional<RayHit> hit =
-          scene_->CastRay(origin, rotation * rays_[index], kCameraMaxDistance,
-                          /*through_glass=*/false);
-      double temperature = options_.sky_temperature();
-      if (hit.has_value()) {
-        temperature = field_->Temperature(*hit);
-        if (faces != nullptr) (*faces)[index] = hit->face;
-      }
-      row[u] = CelsiusToCentikelvin(temperature + noise(*random));
+      row[u] = CelsiusToCentikelvin(temperatures[index] + noise(*random));
     }
   }
+  if (faces != nullptr) *faces = std::move(pixel_faces);
   return image;
 }
 

@@ -6,6 +6,7 @@
 
 #include "Eigen/Core"
 #include "common/rigid_transform.h"
+#include "common/thread_pool.h"
 #include "common/time.h"
 #include "proto/simulation_options.pb.h"
 #include "sensor/camera_calibration.h"
@@ -45,10 +46,11 @@ class ThermalCameraModel {
   }
 
   // The frame at 'run_start' + 'elapsed'. When 'faces' is not null, it gets
-  // the face each pixel looked at (box -1 for floor, ceiling and sky).
+  // the face each pixel looked at (box -1 for floor, ceiling and sky). Rays
+  // are cast on 'pool' (inline when null); the image does not depend on it.
   ThermalImage Render(common::Time run_start, double elapsed,
-                      std::mt19937_64* random,
-                      std::vector<FaceId>* faces) const;
+                      std::mt19937_64* random, std::vector<FaceId>* faces,
+                      common::ThreadPool* pool = nullptr) const;
 
   // The unit ray of pixel (u, v) in the optical frame.
   const Eigen::Vector3d& PixelRay(int u, int v) const {

@@ -32,18 +32,20 @@ const std::vector<Command>& AllCommands() {
        "[--duration_s=S] [--hours_since_pour=H] "
        "[--configuration_directory=DIR]",
        {"scenario", "seed", "output_dir", "duration_s", "hours_since_pour",
-        "configuration_directory"},
+        "simulation_threads", "configuration_directory"},
        &RunSimulateCommand},
       {"run",
-       "Run SLAM over recorded inputs; writes trajectory.tum and map.png/pgm/yaml.",
+       "Run SLAM over recorded inputs; writes trajectory.tum and "
+       "map.png/pgm/yaml.",
        "thermal_slam run [--configuration_directory=DIR] "
        "--configuration_basename=ROBOT.lua --input=FILE [--input=FILE2 ...] "
        "--output_dir=OUT",
-       {"configuration_directory", "configuration_basename", "input", "output_dir",
-        "progress"},
+       {"configuration_directory", "configuration_basename", "input",
+        "output_dir", "progress"},
        &RunRunCommand},
       {"evaluate",
-       "Accuracy of a TUM trajectory: ATE against ground truth, relations metric.",
+       "Accuracy of a TUM trajectory: ATE against ground truth, relations "
+       "metric.",
        "thermal_slam evaluate --trajectory=OUT/trajectory.tum "
        "[--ground_truth=GT.tum] [--relations=FILE.relations]",
        {"trajectory", "ground_truth", "relations", "max_time_difference_s",

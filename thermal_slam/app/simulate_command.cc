@@ -29,6 +29,9 @@ DEFINE_string(
 DEFINE_double(
     duration_s, 0.,
     "simulate: length of the recording in seconds (default: the scenario's).");
+DEFINE_int32(simulation_threads, 2,
+             "simulate: worker threads for ray casting (0: none); the output "
+             "does not depend on it.");
 DEFINE_double(
     hours_since_pour, 0.,
     "simulate: hours since the concrete was poured (default: the scenario's); "
@@ -77,7 +80,7 @@ class BagSink : public sensor::simulation::SimulationSink {
 
 absl::StatusOr<SimulationSummary> Simulate(
     const proto::SimulationOptions& options, uint64_t seed,
-    const std::string& output_dir) {
+    const std::string& output_dir, int num_threads) {
   const auto start = std::chrono::steady_clock::now();
   std::error_code error;
   std::filesystem::create_directories(output_dir, error);
@@ -86,7 +89,7 @@ absl::StatusOr<SimulationSummary> Simulate(
         "cannot create --output_dir '", output_dir, "': ", error.message()));
   }
   absl::StatusOr<std::unique_ptr<sensor::simulation::Simulator>> simulator =
-      sensor::simulation::Simulator::Create(options, seed);
+      sensor::simulation::Simulator::Create(options, seed, num_threads);
   if (!simulator.ok()) return simulator.status();
   SimulationSummary summary;
   summary.bag_path =
@@ -183,7 +186,8 @@ int RunSimulateCommand(const std::vector<std::string>& arguments) {
     options->set_hours_since_pour(FLAGS_hours_since_pour);
   }
   const absl::StatusOr<SimulationSummary> summary =
-      Simulate(*options, FLAGS_seed, FLAGS_output_dir);
+      Simulate(*options, FLAGS_seed, FLAGS_output_dir,
+               std::max(0, FLAGS_simulation_threads));
   if (!summary.ok()) {
     std::cerr << summary.status().message() << "\n";
     return 1;

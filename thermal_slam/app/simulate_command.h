@@ -25,10 +25,11 @@ struct SimulationSummary {
 };
 
 // Runs a scenario and writes DIR/NAME.bag, DIR/ground_truth.tum and
-// DIR/wall_truth.ply (see `thermal_slam help simulate`).
+// DIR/wall_truth.ply (see `thermal_slam help simulate`), casting rays on
+// 'num_threads' worker threads.
 absl::StatusOr<SimulationSummary> Simulate(
     const proto::SimulationOptions& options, uint64_t seed,
-    const std::string& output_dir);
+    const std::string& output_dir, int num_threads);
 
 // `thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR
 // [--duration_s=S] [--hours_since_pour=H]`.
