@@ -141,6 +141,7 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   data->time = scan.time;
   data->gravity_alignment = sensor::GravityAlignment(*up);
   data->filtered_gravity_aligned_point_cloud = matching_cloud;
+  data->gravity_aligned_returns = returns;
   data->local_pose = local_pose_3d;
   insertion->constant_data = std::move(data);
   result->insertion_result = std::move(insertion);

@@ -21,6 +21,9 @@ struct TrajectoryNode {
     // laser, projected on the horizontal plane (z = 0): what scan matching
     // uses.
     sensor::PointCloud filtered_gravity_aligned_point_cloud;
+    // The denser voxel-filtered returns (trajectory_builder.voxel_filter_size) in
+    // the same frame: what plugins (wall extrusion) use.
+    sensor::PointCloud gravity_aligned_returns;
     // Pose of the gravity-aligned laser frame in the trajectory's local frame
     // (a planar pose: z = 0, rotation about z).
     common::Rigid3d local_pose;

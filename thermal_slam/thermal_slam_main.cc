@@ -8,6 +8,7 @@
 #include "gflags/gflags.h"
 #include "glog/logging.h"
 #include "thermal_slam/app/command.h"
+#include "thermal_slam/app/repeated_flags.h"
 
 int main(int argc, char** argv) {
   google::InitGoogleLogging(argv[0]);
@@ -28,9 +29,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   // Parse the flags that follow the command name.
+  std::vector<std::string> flags(argv + 2, argv + argc);
+  thermal_slam::app::InputFlagValues() =
+      thermal_slam::app::TakeRepeatedFlag("input", &flags);
   std::vector<char*> args;
   args.push_back(argv[0]);
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  for (std::string& flag : flags) args.push_back(flag.data());
   int args_count = static_cast<int>(args.size());
   char** args_pointer = args.data();
   gflags::SetUsageMessage(

@@ -11,14 +11,14 @@ namespace thermal_slam {
 namespace evaluation {
 namespace {
 
-bool ByTime(const StampedPose& a, const StampedPose& b) {
+bool ByTime(const io::TimedPose& a, const io::TimedPose& b) {
   return a.time < b.time;
 }
 
 // The index of the pose nearest in time to 't' in a time-sorted list.
-size_t NearestIndex(const std::vector<StampedPose>& poses, common::Time t) {
-  const auto it =
-      std::lower_bound(poses.begin(), poses.end(), StampedPose{t, {}}, ByTime);
+size_t NearestIndex(const std::vector<io::TimedPose>& poses, common::Time t) {
+  const auto it = std::lower_bound(poses.begin(), poses.end(),
+                                   io::TimedPose{t, {}}, ByTime);
   if (it == poses.end()) return poses.size() - 1;
   if (it == poses.begin()) return 0;
   const auto before = std::prev(it);
@@ -52,16 +52,16 @@ ErrorStatistics ComputeStatistics(std::vector<double> errors) {
 }
 
 absl::StatusOr<AbsoluteTrajectoryError> ComputeAbsoluteTrajectoryError(
-    const std::vector<StampedPose>& estimate,
-    const std::vector<StampedPose>& ground_truth,
+    const std::vector<io::TimedPose>& estimate,
+    const std::vector<io::TimedPose>& ground_truth,
     const double max_interpolation_gap_s) {
-  std::vector<StampedPose> truth = ground_truth;
+  std::vector<io::TimedPose> truth = ground_truth;
   std::sort(truth.begin(), truth.end(), ByTime);
   if (truth.size() < 2)
     return absl::InvalidArgumentError("ground truth has < 2 poses");
   // Pairs (estimate, interpolated truth).
   std::vector<std::pair<common::Rigid2d, common::Rigid2d>> pairs;
-  for (const StampedPose& pose : estimate) {
+  for (const io::TimedPose& pose : estimate) {
     const auto it = std::lower_bound(truth.begin(), truth.end(), pose, ByTime);
     if (it == truth.end() || it == truth.begin()) {
       if (it != truth.end() && it->time == pose.time) {
@@ -69,8 +69,8 @@ absl::StatusOr<AbsoluteTrajectoryError> ComputeAbsoluteTrajectoryError(
       }
       continue;
     }
-    const StampedPose& after = *it;
-    const StampedPose& before = *std::prev(it);
+    const io::TimedPose& after = *it;
+    const io::TimedPose& before = *std::prev(it);
     const double gap = common::ToSeconds(after.time - before.time);
     if (gap > max_interpolation_gap_s) continue;
     const double f =
@@ -121,23 +121,23 @@ absl::StatusOr<AbsoluteTrajectoryError> ComputeAbsoluteTrajectoryError(
 }
 
 absl::StatusOr<RelationsError> ComputeRelationsError(
-    const std::vector<StampedPose>& estimate,
+    const std::vector<io::TimedPose>& estimate,
     const std::vector<io::Relation>& relations,
     const double max_time_difference_s) {
-  std::vector<StampedPose> poses = estimate;
+  std::vector<io::TimedPose> poses = estimate;
   std::sort(poses.begin(), poses.end(), ByTime);
   if (poses.empty())
     return absl::InvalidArgumentError("the estimate has no poses");
   const common::Duration tolerance = common::FromSeconds(max_time_difference_s);
-  const auto near = [&](const StampedPose& pose, common::Time t) {
+  const auto near = [&](const io::TimedPose& pose, common::Time t) {
     return (pose.time > t ? pose.time - t : t - pose.time) <= tolerance;
   };
   RelationsError result;
   std::vector<double> translation, rotation, squared_translation,
       squared_rotation;
   for (const io::Relation& relation : relations) {
-    const StampedPose& x1 = poses[NearestIndex(poses, relation.time1)];
-    const StampedPose& x2 = poses[NearestIndex(poses, relation.time2)];
+    const io::TimedPose& x1 = poses[NearestIndex(poses, relation.time1)];
+    const io::TimedPose& x2 = poses[NearestIndex(poses, relation.time2)];
     if (!near(x1, relation.time1) || !near(x2, relation.time2)) {
       ++result.num_relations_unmatched;
       continue;

@@ -8,14 +8,10 @@
 #include "common/rigid_transform.h"
 #include "common/time.h"
 #include "io/relations_file.h"
+#include "io/tum_trajectory.h"
 
 namespace thermal_slam {
 namespace evaluation {
-
-struct StampedPose {
-  common::Time time;
-  common::Rigid3d pose;
-};
 
 // Summary statistics of a list of errors.
 struct ErrorStatistics {
@@ -40,8 +36,8 @@ struct AbsoluteTrajectoryError {
   common::Rigid2d alignment;    // ground_truth_from_estimate
 };
 absl::StatusOr<AbsoluteTrajectoryError> ComputeAbsoluteTrajectoryError(
-    const std::vector<StampedPose>& estimate,
-    const std::vector<StampedPose>& ground_truth,
+    const std::vector<io::TimedPose>& estimate,
+    const std::vector<io::TimedPose>& ground_truth,
     double max_interpolation_gap_s);
 
 // The relations metric of Kuemmerle et al. 2009: for each relation (t1, t2,
@@ -56,7 +52,7 @@ struct RelationsError {
   int num_relations_unmatched = 0;      // no estimate near t1 or t2
 };
 absl::StatusOr<RelationsError> ComputeRelationsError(
-    const std::vector<StampedPose>& estimate,
+    const std::vector<io::TimedPose>& estimate,
     const std::vector<io::Relation>& relations, double max_time_difference_s);
 
 }  // namespace evaluation

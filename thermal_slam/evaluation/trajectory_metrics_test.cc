@@ -8,9 +8,9 @@ namespace {
 
 common::Time T(double s) { return common::TimeFromSeconds(100. + s); }
 
-std::vector<StampedPose> Circle(int n, const common::Rigid2d& transform,
-                                double noise) {
-  std::vector<StampedPose> poses;
+std::vector<io::TimedPose> Circle(int n, const common::Rigid2d& transform,
+                                  double noise) {
+  std::vector<io::TimedPose> poses;
   for (int i = 0; i < n; ++i) {
     const double a = 2. * M_PI * i / n;
     const common::Rigid2d pose(
@@ -19,7 +19,7 @@ std::vector<StampedPose> Circle(int n, const common::Rigid2d& transform,
         transform * pose *
         common::Rigid2d(Eigen::Vector2d(i % 2 ? noise : -noise, 0.), 0.);
     poses.push_back(
-        StampedPose{T(0.1 * i), common::Rigid3d::FromRigid2(moved)});
+        io::TimedPose{T(0.1 * i), common::Rigid3d::FromRigid2(moved)});
   }
   return poses;
 }
@@ -74,7 +74,7 @@ TEST(TrajectoryMetricsTest, RelationsOfAPerfectEstimateAreZero) {
 
 TEST(TrajectoryMetricsTest, RelationsErrorByHand) {
   // Estimate moved 1.1 m forward where the truth says 1.0 m.
-  const std::vector<StampedPose> estimate = {
+  const std::vector<io::TimedPose> estimate = {
       {T(0.), common::Rigid3d::Identity()},
       {T(1.), common::Rigid3d::Translation(Eigen::Vector3d(1.1, 0., 0.))}};
   const std::vector<io::Relation> relations = {

@@ -1,0 +1,35 @@
+-- A robot logged in CARMEN format with a front laser (FLASER lines): the public
+-- 2D datasets (MIT CSAIL, the Radish logs). SICK LMS class: 180 degrees, ranges
+-- up to 80 m (the logs mark "no return" with their maximum range). Laser only:
+-- odometry ignored, no IMU (scans are level).
+
+include "sensors.lua"
+include "sources.lua"
+include "trajectory_builder_2d.lua"
+include "pose_graph.lua"
+
+options = {
+  robot_name = "carmen_flaser",
+  sensors = SENSORS,
+  source = SOURCE,
+  trajectory_builder = TRAJECTORY_BUILDER_2D,
+  pose_graph = POSE_GRAPH,
+}
+
+options.source.type = "carmen"
+options.source.carmen.laser_message = "FLASER"
+options.sensors.laser.topic = "FLASER"
+options.sensors.laser.min_range = 0.05
+-- Beams at or beyond this are "no return" and dropped.
+options.sensors.laser.max_range = 50.
+options.sensors.imu.topic = ""
+options.sensors.odometry.topic = ""
+options.trajectory_builder.imu_gravity.use_imu = false
+options.trajectory_builder.pose_extrapolator.use_imu_yaw_rate = false
+-- No per-beam timing in CARMEN logs.
+options.trajectory_builder.use_per_beam_motion_compensation = false
+-- Without odometry or IMU the prediction is a constant velocity guess: let the
+-- correlative search catch fast turns.
+options.trajectory_builder.use_online_correlative_scan_matching = true
+
+return options

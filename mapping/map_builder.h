@@ -1,0 +1,104 @@
+#ifndef THERMAL_SLAM_MAPPING_MAP_BUILDER_H_
+#define THERMAL_SLAM_MAPPING_MAP_BUILDER_H_
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "common/thread_pool.h"
+#include "mapping/id.h"
+#include "mapping/local_trajectory_builder_2d.h"
+#include "mapping/pose_graph_2d.h"
+#include "proto/thermal_slam_options.pb.h"
+#include "sensor/sensor_message.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+// Plugins (the thermal plugin) observe the data flow through this interface.
+class MapBuilderObserver {
+ public:
+  virtual ~MapBuilderObserver() = default;
+  // Every sensor message of a trajectory, in the order it was added, before
+  // SLAM uses it (thermal images and camera calibrations reach plugins this
+  // way).
+  virtual void OnSensorData(int trajectory_id,
+                            const sensor::SensorMessage& message) {
+    (void)trajectory_id;
+    (void)message;
+  }
+  // A scan became a trajectory node.
+  virtual void OnNode(const NodeId& node_id, const TrajectoryNode::Data& data) {
+    (void)node_id;
+    (void)data;
+  }
+};
+
+// The one class a host program uses: local SLAM per trajectory feeding one
+// global pose graph. Create from options, add trajectories, push sensor data,
+// run the final optimisation, read the results.
+class MapBuilder {
+ public:
+  // Called for every matched scan (nodes and scans the motion filter dropped);
+  // 'node_id' is set when the scan became a node.
+  using LocalSlamResultCallback = std::function<void(
+      int trajectory_id, const LocalTrajectoryBuilder2D::MatchingResult& result,
+      std::optional<NodeId> node_id)>;
+
+  explicit MapBuilder(const proto::ThermalSlamOptions& options);
+  ~MapBuilder();
+
+  MapBuilder(const MapBuilder&) = delete;
+  MapBuilder& operator=(const MapBuilder&) = delete;
+
+  // Starts a trajectory whose sensors are described by 'sensors' (topics map
+  // sensor ids to laser, IMU and odometry). Returns its id.
+  int AddTrajectoryBuilder(const proto::SensorSetupOptions& sensors,
+                           LocalSlamResultCallback callback);
+
+  // Routes one message by its sensor id (the topics in the trajectory's sensor
+  // setup); messages of other sensors only reach the observers.
+  void AddSensorData(int trajectory_id, const sensor::SensorMessage& message);
+
+  // No more data for this trajectory.
+  void FinishTrajectory(int trajectory_id);
+
+  // Waits for background work and optimises the whole graph.
+  void RunFinalOptimization();
+
+  // Plugins; not owned, must outlive the map builder.
+  void AddObserver(MapBuilderObserver* observer);
+
+  PoseGraph2D* pose_graph() { return pose_graph_.get(); }
+  const PoseGraph2D* pose_graph() const { return pose_graph_.get(); }
+  const LocalTrajectoryBuilder2D* local_trajectory_builder(
+      int trajectory_id) const;
+  const proto::ThermalSlamOptions& options() const { return options_; }
+  int num_trajectories() const {
+    return static_cast<int>(trajectories_.size());
+  }
+
+ private:
+  struct Trajectory {
+    proto::SensorSetupOptions sensors;
+    std::unique_ptr<LocalTrajectoryBuilder2D> builder;
+    LocalSlamResultCallback callback;
+    bool finished = false;
+  };
+
+  void AddLaserScan(int trajectory_id, Trajectory* trajectory,
+                    const sensor::LaserScan& scan);
+
+  const proto::ThermalSlamOptions options_;
+  std::unique_ptr<common::ThreadPool> thread_pool_;
+  std::unique_ptr<PoseGraph2D> pose_graph_;
+  std::map<int, Trajectory> trajectories_;
+  std::vector<MapBuilderObserver*> observers_;
+};
+
+}  // namespace mapping
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_MAPPING_MAP_BUILDER_H_

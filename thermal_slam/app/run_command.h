@@ -1,0 +1,17 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_APP_RUN_COMMAND_H_
+#define THERMAL_SLAM_THERMAL_SLAM_APP_RUN_COMMAND_H_
+
+#include <string>
+#include <vector>
+
+namespace thermal_slam {
+namespace app {
+
+// `thermal_slam run`: SLAM over recorded inputs (any registered source),
+// writing OUT/trajectory.tum, OUT/map.png, OUT/map.pgm and OUT/map.yaml.
+int RunRunCommand(const std::vector<std::string>& arguments);
+
+}  // namespace app
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_APP_RUN_COMMAND_H_

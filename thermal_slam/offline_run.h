@@ -1,0 +1,49 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
+#define THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "common/rigid_transform.h"
+#include "common/time.h"
+#include "io/tum_trajectory.h"
+#include "proto/thermal_slam_options.pb.h"
+#include "sensor/source_report.h"
+
+namespace thermal_slam {
+
+struct OfflineRunOptions {
+  std::vector<std::string> inputs;
+  // Where trajectory.tum, map.png, map.pgm and map.yaml are written.
+  std::string output_dir;
+  // Print progress (percent of the input, real-time factor, ETA) to stderr.
+  bool show_progress = false;
+};
+
+struct OfflineRunResult {
+  int num_scans = 0;            // laser scans local SLAM matched
+  int num_nodes = 0;            // scans that became nodes
+  int num_constraints = 0;      // in the pose graph
+  int num_loop_closures = 0;    // inter-submap constraints
+  double data_duration_s = 0.;  // stamp of the last message minus the first
+  double wall_time_s = 0.;      // processing time, reading included
+  sensor::SourceReport report;
+  // A pose for every matched scan in time order, in the map frame.
+  std::vector<io::TimedPose> trajectory;
+  // OK, or the error that ended reading (outputs were still written from what
+  // was read before it).
+  absl::Status input_status;
+};
+
+// Reads the inputs with the source configured in 'options', runs local and
+// global SLAM, the final optimisation, and writes the outputs. Errors that
+// prevent writing outputs (no such source, cannot write the output folder) are
+// returned; a damaged input is reported in the result's input_status.
+absl::StatusOr<OfflineRunResult> RunOffline(
+    const proto::ThermalSlamOptions& options,
+    const OfflineRunOptions& run_options);
+
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
