@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <functional>
 
 #include "absl/strings/str_cat.h"
@@ -26,26 +25,6 @@ uint8_t QuantizedProbability(const float probability) {
   return static_cast<uint8_t>(common::Clamp(
       static_cast<int>(std::lround(normalized * kMaxQuantizedValue)), 0,
       kMaxQuantizedValue));
-}
-
-// out[i] = max(in[i - width + 1 .. i]) with out-of-range entries as 0, for i
-// in [0, in.size() + width - 1): a sliding window maximum with a monotonic
-// queue, O(n) whatever the width.
-void SlidingWindowMax(const uint8_t* in, const int size, const int width,
-                      const int stride_in, uint8_t* out, const int stride_out,
-                      std::deque<int>* queue) {
-  queue->clear();
-  for (int i = 0; i < size + width - 1; ++i) {
-    if (i < size) {
-      const uint8_t value = in[i * stride_in];
-      while (!queue->empty() && in[queue->back() * stride_in] <= value) {
-        queue->pop_back();
-      }
-      queue->push_back(i);
-    }
-    while (queue->front() <= i - width) queue->pop_front();
-    out[i * stride_out] = queue->empty() ? 0 : in[queue->front() * stride_in];
-  }
 }
 
 }  // namespace
@@ -76,36 +55,54 @@ absl::Status ValidateFastCorrelativeScanMatcherOptions(
 }
 
 PrecomputationGrid2D::PrecomputationGrid2D(const ProbabilityGrid& grid,
-                                           const CellLimits& limits,
-                                           const int width)
-    : offset_(-width + 1, -width + 1),
-      wide_limits_{limits.num_x_cells + width - 1,
-                   limits.num_y_cells + width - 1} {
-  CHECK_GE(width, 1);
-  const int num_x = limits.num_x_cells;
-  const int num_y = limits.num_y_cells;
-  std::vector<uint8_t> quantized(static_cast<size_t>(num_x) * num_y);
-  for (int y = 0; y < num_y; ++y) {
+                                           const CellLimits& limits)
+    : width_(1), offset_(0, 0), wide_limits_(limits) {
+  const std::vector<uint16_t>& values = grid.correspondence_cost_cells();
+  CHECK_EQ(values.size(),
+           static_cast<size_t>(limits.num_x_cells) * limits.num_y_cells);
+  cells_.resize(values.size());
+  for (size_t i = 0; i < values.size(); ++i) {
+    cells_[i] =
+        QuantizedProbability(1.f - ValueToCorrespondenceCost(values[i]));
+  }
+}
+
+PrecomputationGrid2D::PrecomputationGrid2D(const PrecomputationGrid2D& finer,
+                                           bool /*double_width*/)
+    : width_(2 * finer.width_),
+      offset_(-width_ + 1, -width_ + 1),
+      wide_limits_{finer.wide_limits_.num_x_cells + finer.width_,
+                   finer.wide_limits_.num_y_cells + finer.width_} {
+  // Stored cell s stands for grid cell p = s + offset_ and bounds [p, p +
+  // width)^2 = the max of the finer level at p and p + finer width, per axis.
+  const int half = finer.width_;
+  const int num_x = wide_limits_.num_x_cells;
+  const int num_y = wide_limits_.num_y_cells;
+  // First along x, for the finer level's rows.
+  const int finer_num_y = finer.wide_limits_.num_y_cells;
+  std::vector<uint8_t> rows(static_cast<size_t>(num_x) * finer_num_y);
+  for (int y = 0; y < finer_num_y; ++y) {
+    const int grid_y = y + finer.offset_.y();
     for (int x = 0; x < num_x; ++x) {
-      quantized[x + y * num_x] =
-          QuantizedProbability(grid.GetProbability(Eigen::Array2i(x, y)));
+      const int grid_x = x + offset_.x();
+      rows[x + y * num_x] = static_cast<uint8_t>(
+          std::max(finer.GetValue({grid_x, grid_y}),
+                   finer.GetValue({grid_x + half, grid_y})));
     }
   }
-  // Stored cell s stands for grid cell p = s + offset_ and holds the maximum
-  // over [p, p + width)^2, i.e. over grid cells [s - width + 1, s] in each
-  // axis: first along x, then along y.
-  std::vector<uint8_t> rows(static_cast<size_t>(wide_limits_.num_x_cells) *
-                            num_y);
-  std::deque<int> queue;
+  // Then along y.
+  cells_.resize(static_cast<size_t>(num_x) * num_y);
+  const auto row_value = [&](int x, int grid_y) -> uint8_t {
+    const int y = grid_y - finer.offset_.y();
+    if (y < 0 || y >= finer_num_y) return 0;
+    return rows[x + y * num_x];
+  };
   for (int y = 0; y < num_y; ++y) {
-    SlidingWindowMax(&quantized[y * num_x], num_x, width, 1,
-                     &rows[y * wide_limits_.num_x_cells], 1, &queue);
-  }
-  cells_.resize(static_cast<size_t>(wide_limits_.num_x_cells) *
-                wide_limits_.num_y_cells);
-  for (int x = 0; x < wide_limits_.num_x_cells; ++x) {
-    SlidingWindowMax(&rows[x], num_y, width, wide_limits_.num_x_cells,
-                     &cells_[x], wide_limits_.num_x_cells, &queue);
+    const int grid_y = y + offset_.y();
+    for (int x = 0; x < num_x; ++x) {
+      cells_[x + y * num_x] =
+          std::max(row_value(x, grid_y), row_value(x, grid_y + half));
+    }
   }
 }
 
@@ -117,8 +114,10 @@ FastCorrelativeScanMatcher2D::FastCorrelativeScanMatcher2D(
       ValidateFastCorrelativeScanMatcherOptions(options);
   CHECK(status.ok()) << status;
   precomputation_grids_.reserve(options.branch_and_bound_depth());
-  for (int i = 0; i < options.branch_and_bound_depth(); ++i) {
-    precomputation_grids_.emplace_back(grid, limits_.cell_limits(), 1 << i);
+  precomputation_grids_.emplace_back(grid, limits_.cell_limits());
+  for (int i = 1; i < options.branch_and_bound_depth(); ++i) {
+    precomputation_grids_.emplace_back(precomputation_grids_.back(),
+                                       /*double_width=*/true);
   }
 }
 

@@ -29,8 +29,14 @@ absl::Status ValidateFastCorrelativeScanMatcherOptions(
 // covers (Hess et al. 2016, Sec. V-C, eq. (14)-(15)).
 class PrecomputationGrid2D {
  public:
-  PrecomputationGrid2D(const ProbabilityGrid& grid, const CellLimits& limits,
-                       int width);
+  // Level 0 (width 1): the grid's probabilities, quantized.
+  PrecomputationGrid2D(const ProbabilityGrid& grid, const CellLimits& limits);
+  // The next level (width 2 * finer's): [p, p + 2w) = [p, p + w) u [p + w, p +
+  // 2w) in each axis, so two lookups per cell and axis.
+  explicit PrecomputationGrid2D(const PrecomputationGrid2D& finer,
+                                bool /*double_width*/);
+
+  int width() const { return width_; }
 
   // The bound at 'cell' (in the probability grid's cell indices), quantized:
   // 0..255 for probabilities kMinProbability..kMaxProbability; 0 outside.
@@ -51,6 +57,7 @@ class PrecomputationGrid2D {
   }
 
  private:
+  int width_;
   // Origin of the stored cells in the probability grid's indices: (-width + 1,
   // -width + 1), so candidates partly outside the grid are bounded too.
   Eigen::Array2i offset_;

@@ -32,11 +32,13 @@ TEST(PrecomputationGrid2DTest, IsTheMaximumOverTheWindow) {
       if ((x + y) % 3 != 0) grid.SetProbability({x, y}, probability(rng));
     }
   }
-  const PrecomputationGrid2D level0(grid, grid.limits().cell_limits(), 1);
-  for (const int width : {1, 2, 4, 8}) {
-    const PrecomputationGrid2D level(grid, grid.limits().cell_limits(), width);
-    for (int y = -10; y < 20; ++y) {
-      for (int x = -10; x < 20; ++x) {
+  const PrecomputationGrid2D level0(grid, grid.limits().cell_limits());
+  std::vector<PrecomputationGrid2D> levels = {level0};
+  for (int i = 1; i < 5; ++i) levels.emplace_back(levels.back(), true);
+  for (const PrecomputationGrid2D& level : levels) {
+    const int width = level.width();
+    for (int y = -20; y < 30; ++y) {
+      for (int x = -20; x < 30; ++x) {
         int expected = 0;
         for (int dy = 0; dy < width; ++dy) {
           for (int dx = 0; dx < width; ++dx) {
