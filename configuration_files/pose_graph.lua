@@ -20,10 +20,13 @@ POSE_GRAPH = {
     max_constraint_distance = 15.,
     min_score = 0.55,
     global_localization_min_score = 0.6,
-    -- Loop closures weigh more than a single intra-submap relation (the scan
-    -- matcher's result over a whole submap), in the ratio of Hess et al. 2016.
-    loop_closure_translation_weight = 110.,
-    loop_closure_rotation_weight = 25000.,
+    -- Loop closure residuals count quadratically up to 5 cm and 0.5 degrees
+    -- (optimization.huber_scale / translation weight, rotation_huber_scale /
+    -- rotation weight), then linearly: one closure then bends one
+    -- intra-submap relation by at most ~0.45 m and ~0.34 rad under the
+    -- method's intra-submap weights (about as in Cartographer's 2D defaults).
+    loop_closure_translation_weight = 15.,
+    loop_closure_rotation_weight = 2500.,
     fast_correlative_scan_matcher = copy_table(FAST_CORRELATIVE_SCAN_MATCHER_2D),
     ceres_scan_matcher = copy_table(CERES_SCAN_MATCHER_2D),
     log_matches = false,
@@ -32,7 +35,8 @@ POSE_GRAPH = {
     -- The method's weights (Lee, Cho, Myung): translation 5.0, rotation 400.0.
     translation_weight = 5.,
     rotation_weight = 400.,
-    huber_scale = 0.1,
+    huber_scale = 0.75,
+    rotation_huber_scale = 22.,
     max_num_iterations = 50,
     num_threads = 1,
     local_slam_pose_translation_weight = 0.,

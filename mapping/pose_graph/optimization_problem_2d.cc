@@ -73,13 +73,26 @@ ceres::Solver::Summary OptimizationProblem2D::Solve(
         is_frozen(constraint.node_id.trajectory_id)) {
       continue;  // both ends constant: no information
     }
-    ceres::LossFunction* loss =
-        constraint.tag == Constraint::INTER_SUBMAP &&
-                options_.huber_scale() > 0.
-            ? new ceres::HuberLoss(options_.huber_scale())
-            : nullptr;
-    problem.AddResidualBlock(SpaCostFunction2D::Create(constraint.pose), loss,
-                             submap_it->second.data(), node_it->second.data());
+    if (constraint.tag == Constraint::INTER_SUBMAP) {
+      // Separate Huber losses on the translation and the rotation: each
+      // turns linear at its own error level (huber_scale / weight).
+      problem.AddResidualBlock(
+          SpaCostFunction2D::CreateTranslation(constraint.pose),
+          options_.huber_scale() > 0.
+              ? new ceres::HuberLoss(options_.huber_scale())
+              : nullptr,
+          submap_it->second.data(), node_it->second.data());
+      problem.AddResidualBlock(
+          SpaCostFunction2D::CreateRotation(constraint.pose),
+          options_.rotation_huber_scale() > 0.
+              ? new ceres::HuberLoss(options_.rotation_huber_scale())
+              : nullptr,
+          submap_it->second.data(), node_it->second.data());
+      continue;
+    }
+    problem.AddResidualBlock(SpaCostFunction2D::Create(constraint.pose),
+                             nullptr, submap_it->second.data(),
+                             node_it->second.data());
   }
 
   // Relative poses of consecutive nodes from local SLAM.

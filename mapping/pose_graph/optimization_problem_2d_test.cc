@@ -1,7 +1,6 @@
 #include "mapping/pose_graph/optimization_problem_2d.h"
 
 #include <cmath>
-#include <iostream>
 #include <random>
 #include <vector>
 
@@ -19,7 +18,8 @@ proto::OptimizationOptions TestOptions() {
   proto::OptimizationOptions options;
   options.set_translation_weight(5.);
   options.set_rotation_weight(400.);
-  options.set_huber_scale(1.);
+  options.set_huber_scale(0.75);
+  options.set_rotation_huber_scale(22.);
   options.set_max_num_iterations(100);
   options.set_num_threads(1);
   options.set_function_tolerance(1e-10);
@@ -107,8 +107,8 @@ struct SquareLoop {
   static constexpr int kNumNodes = 40;
   static constexpr int kNodesPerSubmap = 5;
   static constexpr double kHeadingBias = 0.005;
-  static constexpr double kLoopTranslationWeight = 11.;
-  static constexpr double kLoopRotationWeight = 62500.;
+  static constexpr double kLoopTranslationWeight = 15.;
+  static constexpr double kLoopRotationWeight = 2500.;
   std::vector<Rigid2d> true_poses;
   std::vector<Rigid2d> local_poses;
 };
@@ -144,9 +144,12 @@ TEST(OptimizationProblem2DTest, HuberLossLimitsAWrongLoopClosure) {
   const SquareLoop loop(7);
   // Good closures at the end of the loop, and one wrong closure in the middle
   // that claims node 20 is 3 m and 30 degrees from where it is.
-  const auto solve = [&loop](double huber_scale, bool wrong_closure) {
+  const auto solve = [&loop](bool robust, bool wrong_closure) {
     proto::OptimizationOptions options = TestOptions();
-    options.set_huber_scale(huber_scale);
+    if (!robust) {  // 0: no loss function
+      options.set_huber_scale(0.);
+      options.set_rotation_huber_scale(0.);
+    }
     OptimizationProblem2D problem(options);
     std::vector<Constraint> constraints = loop.Build(0, &problem);
     for (int node = 36; node < SquareLoop::kNumNodes; ++node) {
@@ -159,9 +162,9 @@ TEST(OptimizationProblem2DTest, HuberLossLimitsAWrongLoopClosure) {
     problem.Solve(constraints, {}, {}, 100, false);
     return loop.MaxError(0, problem);
   };
-  const double clean_error = solve(1., false);
-  const double robust_error = solve(1., true);
-  const double plain_error = solve(0., true);  // 0: no loss function
+  const double clean_error = solve(true, false);
+  const double robust_error = solve(true, true);
+  const double plain_error = solve(false, true);
   EXPECT_LT(clean_error, 0.3);
   // The wrong closure moves the robust solution by a fraction of its 3 m.
   EXPECT_LT(robust_error, clean_error + 0.3);

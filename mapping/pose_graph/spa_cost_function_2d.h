@@ -53,6 +53,12 @@ class SpaCostFunction2D {
         new SpaCostFunction2D(observed));
   }
 
+  // The translational (2) and the rotational (1) residuals alone, so that
+  // each can get its own robust loss.
+  static ceres::CostFunction* CreateTranslation(
+      const Constraint::Pose& observed);
+  static ceres::CostFunction* CreateRotation(const Constraint::Pose& observed);
+
   template <typename T>
   bool operator()(const T* const start_pose, const T* const end_pose,
                   T* residual) const {
@@ -69,6 +75,38 @@ class SpaCostFunction2D {
   const double translation_weight_;
   const double rotation_weight_;
 };
+
+// Residuals [kBegin, kBegin + kSize) of SpaCostFunction2D.
+template <int kBegin, int kSize>
+class SpaCostFunction2DPart {
+ public:
+  explicit SpaCostFunction2DPart(const Constraint::Pose& observed)
+      : full_(observed) {}
+
+  template <typename T>
+  bool operator()(const T* const start_pose, const T* const end_pose,
+                  T* residual) const {
+    T all[3];
+    full_(start_pose, end_pose, all);
+    for (int i = 0; i < kSize; ++i) residual[i] = all[kBegin + i];
+    return true;
+  }
+
+ private:
+  const SpaCostFunction2D full_;
+};
+
+inline ceres::CostFunction* SpaCostFunction2D::CreateTranslation(
+    const Constraint::Pose& observed) {
+  return new ceres::AutoDiffCostFunction<SpaCostFunction2DPart<0, 2>, 2, 3, 3>(
+      new SpaCostFunction2DPart<0, 2>(observed));
+}
+
+inline ceres::CostFunction* SpaCostFunction2D::CreateRotation(
+    const Constraint::Pose& observed) {
+  return new ceres::AutoDiffCostFunction<SpaCostFunction2DPart<2, 1>, 1, 3, 3>(
+      new SpaCostFunction2DPart<2, 1>(observed));
+}
 
 }  // namespace mapping
 }  // namespace thermal_slam
