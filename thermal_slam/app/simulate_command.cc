@@ -146,6 +146,7 @@ absl::StatusOr<SimulationSummary> Simulate(
   summary.wall_truth_points = static_cast<int64_t>(truth.size());
   summary.duration_s = options.duration_s();
   summary.path_length_m = (*simulator)->trajectory().length();
+  summary.path_duration_s = (*simulator)->trajectory().duration();
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -193,17 +194,18 @@ int RunSimulateCommand(const std::vector<std::string>& arguments) {
     return 1;
   }
   std::cout << absl::StrFormat(
-      "scenario %s, seed %d, %.1f h since pour: %.1f s of data, path %.1f m\n"
+      "scenario %s, seed %d, %.1f h since pour: %.1f s of data, path %.1f m "
+      "(driven in %.1f s)\n"
       "  %s: %d scans, %d IMU readings, %d thermal images (+ camera info)\n"
       "  %s: %d poses\n"
       "  %s: %d wall samples\n"
       "  wall time %.1f s (%.1fx real time)\n",
       options->name(), FLAGS_seed, options->hours_since_pour(),
-      summary->duration_s, summary->path_length_m, summary->bag_path,
-      summary->laser_scans, summary->imu_readings, summary->thermal_images,
-      summary->ground_truth_path, summary->ground_truth_poses,
-      summary->wall_truth_path, summary->wall_truth_points,
-      summary->wall_time_s,
+      summary->duration_s, summary->path_length_m, summary->path_duration_s,
+      summary->bag_path, summary->laser_scans, summary->imu_readings,
+      summary->thermal_images, summary->ground_truth_path,
+      summary->ground_truth_poses, summary->wall_truth_path,
+      summary->wall_truth_points, summary->wall_time_s,
       summary->duration_s / std::max(summary->wall_time_s, 1e-9));
   return 0;
 }

@@ -21,6 +21,7 @@ struct SimulationSummary {
   int64_t wall_truth_points = 0;
   double duration_s = 0.;
   double path_length_m = 0.;
+  double path_duration_s = 0.;  // standstill plus driving the whole path
   double wall_time_s = 0.;
 };
 
