@@ -7,6 +7,7 @@ include "sensors.lua"
 include "sources.lua"
 include "trajectory_builder_2d.lua"
 include "pose_graph.lua"
+include "thermal.lua"
 
 options = {
   robot_name = "carmen_flaser",
@@ -14,6 +15,7 @@ options = {
   source = SOURCE,
   trajectory_builder = TRAJECTORY_BUILDER_2D,
   pose_graph = POSE_GRAPH,
+  thermal = THERMAL,
 }
 
 options.source.type = "carmen"
@@ -31,5 +33,7 @@ options.trajectory_builder.use_per_beam_motion_compensation = false
 -- Without odometry or IMU the prediction is a constant velocity guess: let the
 -- correlative search catch fast turns.
 options.trajectory_builder.use_online_correlative_scan_matching = true
+-- No thermal camera.
+options.thermal.enabled = false
 
 return options

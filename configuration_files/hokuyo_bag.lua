@@ -6,6 +6,7 @@ include "sensors.lua"
 include "sources.lua"
 include "trajectory_builder_2d.lua"
 include "pose_graph.lua"
+include "thermal.lua"
 
 options = {
   robot_name = "hokuyo_bag",
@@ -13,6 +14,7 @@ options = {
   source = SOURCE,
   trajectory_builder = TRAJECTORY_BUILDER_2D,
   pose_graph = POSE_GRAPH,
+  thermal = THERMAL,
 }
 
 options.source.type = "rosbag"
@@ -24,5 +26,7 @@ options.sensors.odometry.topic = ""
 options.trajectory_builder.imu_gravity.use_imu = false
 options.trajectory_builder.pose_extrapolator.use_imu_yaw_rate = false
 options.trajectory_builder.use_online_correlative_scan_matching = true
+-- No thermal camera.
+options.thermal.enabled = false
 
 return options

@@ -6,6 +6,7 @@ include "sensors.lua"
 include "sources.lua"
 include "trajectory_builder_2d.lua"
 include "pose_graph.lua"
+include "thermal.lua"
 
 options = {
   robot_name = "sim_robot",
@@ -13,6 +14,7 @@ options = {
   source = SOURCE,
   trajectory_builder = TRAJECTORY_BUILDER_2D,
   pose_graph = POSE_GRAPH,
+  thermal = THERMAL,
 }
 
 options.sensors.laser.topic = "/scan"

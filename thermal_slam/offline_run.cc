@@ -17,6 +17,8 @@
 #include "mapping/map_builder.h"
 #include "sensor/sensor_source.h"
 #include "thermal_slam/map_rendering.h"
+#include "thermal_slam/thermal/thermal_map_builder.h"
+#include "thermal_slam/thermal/thermal_plugin.h"
 
 namespace thermal_slam {
 namespace {
@@ -125,7 +127,19 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   OfflineRunResult result;
   std::vector<ScanRecord> scans;
   std::map<mapping::NodeId, sensor::RangeData> node_range_data;
+  // The thermal plugin (declared first: it outlives the map builder).
+  std::unique_ptr<thermal::ThermalPlugin> thermal_plugin;
+  if (options.thermal().enabled()) {
+    absl::StatusOr<std::unique_ptr<thermal::ThermalPlugin>> plugin =
+        thermal::ThermalPlugin::Create(options);
+    if (!plugin.ok()) return plugin.status();
+    thermal_plugin = std::move(*plugin);
+  }
   mapping::MapBuilder map_builder(options);
+  if (thermal_plugin != nullptr) {
+    map_builder.AddObserver(thermal_plugin.get());
+    map_builder.pose_graph()->AddResidualProvider(thermal_plugin.get());
+  }
   const int trajectory_id = map_builder.AddTrajectoryBuilder(
       options.sensors(),
       [&](int,
@@ -163,6 +177,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
                     common::ToSeconds(last_time - *first_time), wall_seconds());
   }
   map_builder.FinishTrajectory(trajectory_id);
+  if (thermal_plugin != nullptr) thermal_plugin->Flush();
   map_builder.RunFinalOptimization();
   progress.Finish();
   result.wall_time_s = wall_seconds();
@@ -207,6 +222,12 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   status = io::WriteRosMap((out / "map").string(), map.pixels, map.resolution,
                            map.origin);
   if (!status.ok()) return status;
+  if (thermal_plugin != nullptr) {
+    status = thermal::WriteThermalRunOutputs(
+        *thermal_plugin, nodes, options.sensors().laser_height_above_floor(),
+        run_options.output_dir);
+    if (!status.ok()) return status;
+  }
   return result;
 }
 

@@ -5,6 +5,7 @@
 #include "thermal_slam/app/command.h"
 #include "thermal_slam/app/config_command.h"
 #include "thermal_slam/app/evaluate_command.h"
+#include "thermal_slam/app/evaluate_thermal_command.h"
 #include "thermal_slam/app/run_command.h"
 #include "thermal_slam/app/simulate_command.h"
 
@@ -51,6 +52,16 @@ const std::vector<Command>& AllCommands() {
        {"trajectory", "ground_truth", "relations", "max_time_difference_s",
         "max_interpolation_gap_s"},
        &RunEvaluateCommand},
+      {"evaluate_thermal",
+       "Accuracy of a thermal map against the true wall temperatures of a "
+       "simulated run: error, coverage, points off the walls.",
+       "thermal_slam evaluate_thermal --thermal_map=OUT/thermal_map.ply "
+       "--wall_truth=DIR/wall_truth.ply [--trajectory=OUT/trajectory.tum "
+       "--ground_truth=DIR/ground_truth.tum] [--scenario=NAME]",
+       {"thermal_map", "wall_truth", "thermal_max_distance", "trajectory",
+        "ground_truth", "max_interpolation_gap_s", "scenario",
+        "configuration_directory"},
+       &RunEvaluateThermalCommand},
   };
   return *commands;
 }

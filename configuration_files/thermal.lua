@@ -1,0 +1,64 @@
+-- Defaults of the thermal plugin (proto thermal_slam.proto.ThermalOptions).
+-- A robot file includes this, sets `thermal = THERMAL` and may override keys;
+-- robots without a thermal camera set THERMAL.enabled = false.
+
+THERMAL = {
+  enabled = true,
+  extrusion = {
+    -- Wall columns every 5 cm from the floor to the ceiling.
+    vertical_spacing = 0.05,
+    floor_ceiling_margin = 0.05,
+    min_range = 0.3,
+    max_range = 12.,
+  },
+  projection = {
+    -- Half the period of an 8.7 Hz camera, plus slack.
+    max_image_time_offset_s = 0.1,
+    max_viewing_range = 10.,
+    max_incidence_angle = math.rad(75.),
+    border_pixels = 1.,
+    occlusion_splat_size = 0.08,
+    occlusion_depth_tolerance = 0.15,
+    occlusion_relative_depth_tolerance = 0.03,
+    normal_estimation_half_window = 3,
+    normal_estimation_radius = 0.15,
+  },
+  non_wall_filter = {
+    enabled = true,
+    max_temperature_stddev = 1.0,
+    min_viewpoint_baseline = 0.5,
+    max_inconsistent_fraction = 0.3,
+    min_segment_length = 0.3,
+    segment_connection_distance = 0.15,
+  },
+  map = {
+    voxel_size = 0.05,
+    reference_range = 4.,
+    min_views = 1,
+  },
+  residuals = {
+    use_in_periodic_optimization = true,
+    use_in_final_optimization = true,
+    max_node_distance = 4.,
+    min_node_index_separation = 3,
+    max_pairs_per_node = 4,
+    max_correspondences_per_pair = 60,
+    min_correspondences = 20,
+    -- 1 degC counts like 0.1 m when pairing points.
+    temperature_scale = 0.1,
+    max_correspondence_distance = 0.5,
+    normal_weight = 10.,
+    tangential_weight = 2.,
+    temperature_weight = 1.,
+    huber_scale = 1.,
+    gradient_neighbours = 8,
+  },
+  output = {
+    colour_scale_min = 10.,
+    colour_scale_max = 40.,
+    elevation_resolution = 0.05,
+    top_view_resolution = 0.05,
+    min_wall_length = 1.5,
+    wall_line_tolerance = 0.15,
+  },
+}

@@ -1,0 +1,219 @@
+#include "thermal_slam/thermal/thermal_cloud.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "Eigen/Eigenvalues"
+#include "glog/logging.h"
+#include "nanoflann.hpp"
+
+namespace thermal_slam {
+namespace thermal {
+
+namespace {
+
+struct ScanAdaptor {
+  const std::vector<Eigen::Vector2f>* points;
+  size_t kdtree_get_point_count() const { return points->size(); }
+  float kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][dim]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
+};
+using ScanTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<float, ScanAdaptor>, ScanAdaptor, 2>;
+
+}  // namespace
+
+std::vector<WallColumn> ComputeWallColumns(
+    const sensor::PointCloud& returns,
+    const proto::WallExtrusionOptions& extrusion,
+    const proto::ThermalProjectionOptions& projection) {
+  std::vector<Eigen::Vector2f> points;
+  points.reserve(returns.size());
+  for (const Eigen::Vector3f& p : returns) {
+    const float range = p.head<2>().norm();
+    if (range < extrusion.min_range() || range > extrusion.max_range() ||
+        !std::isfinite(range)) {
+      continue;
+    }
+    points.push_back(p.head<2>());
+  }
+  std::vector<WallColumn> columns;
+  if (points.empty()) return columns;
+  columns.reserve(points.size());
+  const ScanAdaptor adaptor{&points};
+  const ScanTree tree(2, adaptor,
+                      nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  // The nearest neighbours within the radius (the point itself included).
+  const size_t k = std::min(
+      points.size(),
+      static_cast<size_t>(2 * projection.normal_estimation_half_window() + 1));
+  const float radius_squared =
+      static_cast<float>(projection.normal_estimation_radius() *
+                         projection.normal_estimation_radius());
+  std::vector<uint32_t> indices(k);
+  std::vector<float> distances(k);
+  for (const Eigen::Vector2f& center : points) {
+    const size_t found =
+        tree.knnSearch(center.data(), k, indices.data(), distances.data());
+    Eigen::Vector2f sum = Eigen::Vector2f::Zero();
+    Eigen::Matrix2f outer = Eigen::Matrix2f::Zero();
+    int count = 0;
+    for (size_t n = 0; n < found; ++n) {
+      if (distances[n] > radius_squared) continue;
+      const Eigen::Vector2f q = points[indices[n]] - center;
+      sum += q;
+      outer += q * q.transpose();
+      ++count;
+    }
+    if (count < 3) continue;
+    const Eigen::Vector2f mean = sum / count;
+    const Eigen::Matrix2f covariance = outer / count - mean * mean.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2f> solver(covariance);
+    Eigen::Vector2f normal = solver.eigenvectors().col(0);
+    if (normal.dot(-center) < 0.f) normal = -normal;
+    columns.push_back(WallColumn{center, normal.normalized()});
+  }
+  return columns;
+}
+
+std::vector<float> ExtrusionHeights(
+    const double laser_height_above_floor, const double floor_to_ceiling_height,
+    const proto::WallExtrusionOptions& options) {
+  std::vector<float> heights;
+  const double spacing = options.vertical_spacing();
+  if (!(spacing > 0.)) return heights;
+  const double bottom =
+      -laser_height_above_floor + options.floor_ceiling_margin();
+  const double top = floor_to_ceiling_height - laser_height_above_floor -
+                     options.floor_ceiling_margin();
+  for (int i = 0;; ++i) {
+    const double z = bottom + i * spacing;
+    if (z > top + 1e-9) break;
+    heights.push_back(static_cast<float>(z));
+  }
+  return heights;
+}
+
+float SampleBilinear(const cv::Mat& image, const Eigen::Vector2d& pixel) {
+  CHECK_EQ(image.type(), CV_32FC1);
+  const double x0f = std::floor(pixel.x());
+  const double y0f = std::floor(pixel.y());
+  const int x0 = static_cast<int>(x0f);
+  const int y0 = static_cast<int>(y0f);
+  // At the last column/row the right/lower neighbour is the pixel itself.
+  if (x0 < -1 || y0 < -1 || x0 >= image.cols || y0 >= image.rows) {
+    return std::numeric_limits<float>::quiet_NaN();
+  }
+  const int xa = std::clamp(x0, 0, image.cols - 1);
+  const int xb = std::clamp(x0 + 1, 0, image.cols - 1);
+  const int ya = std::clamp(y0, 0, image.rows - 1);
+  const int yb = std::clamp(y0 + 1, 0, image.rows - 1);
+  const float fx = static_cast<float>(pixel.x() - x0f);
+  const float fy = static_cast<float>(pixel.y() - y0f);
+  const float* row_a = image.ptr<float>(ya);
+  const float* row_b = image.ptr<float>(yb);
+  const float top = (1.f - fx) * row_a[xa] + fx * row_a[xb];
+  const float bottom = (1.f - fx) * row_b[xa] + fx * row_b[xb];
+  return (1.f - fy) * top + fy * bottom;  // NaN if any neighbour is NaN
+}
+
+ThermalCloud ComputeThermalCloud(
+    const std::vector<WallColumn>& columns, const std::vector<float>& heights,
+    const common::Rigid3d& camera_from_node, const CameraProjector& camera,
+    const cv::Mat& celsius, const proto::ThermalProjectionOptions& options) {
+  CHECK_EQ(celsius.cols, camera.width());
+  CHECK_EQ(celsius.rows, camera.height());
+  ThermalCloud cloud;
+  cloud.camera_position =
+      camera_from_node.inverse().translation().cast<float>();
+
+  struct Candidate {
+    int column;
+    int height;
+    Eigen::Vector2d pixel;
+    float depth;
+    float range;
+  };
+  std::vector<Candidate> candidates;
+  const int width = camera.width();
+  const int height = camera.height();
+  std::vector<float> depth_buffer(static_cast<size_t>(width) * height,
+                                  std::numeric_limits<float>::infinity());
+  const Eigen::Matrix3d rotation = camera_from_node.rotation().matrix();
+  const Eigen::Vector3d translation = camera_from_node.translation();
+  const double max_range = options.max_viewing_range();
+  const double splat_pixels_metres =
+      0.5 * options.occlusion_splat_size() * camera.fx();
+  for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
+    const Eigen::Vector3d base_in_camera =
+        rotation * Eigen::Vector3d(columns[c].position.x(),
+                                   columns[c].position.y(), 0.) +
+        translation;
+    const Eigen::Vector3d up_in_camera = rotation.col(2);
+    for (int h = 0; h < static_cast<int>(heights.size()); ++h) {
+      const Eigen::Vector3d p = base_in_camera + heights[h] * up_in_camera;
+      const double range = p.norm();
+      if (range > max_range) continue;
+      const std::optional<Eigen::Vector2d> pixel =
+          camera.Project(p, options.border_pixels());
+      if (!pixel.has_value()) continue;
+      const float depth = static_cast<float>(p.z());
+      candidates.push_back(
+          Candidate{c, h, *pixel, depth, static_cast<float>(range)});
+      // Splat over the point's footprint (at least its own pixel).
+      const int radius = static_cast<int>(splat_pixels_metres / p.z());
+      const int u = static_cast<int>(std::lround(pixel->x()));
+      const int v = static_cast<int>(std::lround(pixel->y()));
+      for (int y = std::max(0, v - radius);
+           y <= std::min(height - 1, v + radius); ++y) {
+        float* row = &depth_buffer[static_cast<size_t>(y) * width];
+        for (int x = std::max(0, u - radius);
+             x <= std::min(width - 1, u + radius); ++x) {
+          row[x] = std::min(row[x], depth);
+        }
+      }
+    }
+  }
+
+  const double cos_max_incidence = std::cos(options.max_incidence_angle());
+  const Eigen::Vector3f camera_position = cloud.camera_position;
+  cloud.points.reserve(candidates.size());
+  for (const Candidate& candidate : candidates) {
+    const int u = std::clamp(static_cast<int>(std::lround(candidate.pixel.x())),
+                             0, width - 1);
+    const int v = std::clamp(static_cast<int>(std::lround(candidate.pixel.y())),
+                             0, height - 1);
+    const float nearest = depth_buffer[static_cast<size_t>(v) * width + u];
+    if (candidate.depth >
+        nearest + options.occlusion_depth_tolerance() +
+            options.occlusion_relative_depth_tolerance() * nearest) {
+      continue;  // hidden behind a nearer surface of this view
+    }
+    const WallColumn& column = columns[candidate.column];
+    const Eigen::Vector3f position(column.position.x(), column.position.y(),
+                                   heights[candidate.height]);
+    const Eigen::Vector3f ray = (position - camera_position) / candidate.range;
+    const Eigen::Vector3f normal(column.normal.x(), column.normal.y(), 0.f);
+    const float cos_incidence = -ray.dot(normal);
+    if (cos_incidence < cos_max_incidence) continue;
+    const float temperature = SampleBilinear(celsius, candidate.pixel);
+    if (!std::isfinite(temperature)) continue;
+    ThermalPoint point;
+    point.position = position;
+    point.normal = column.normal;
+    point.temperature = temperature;
+    point.range = candidate.range;
+    point.incidence = std::acos(std::min(1.f, cos_incidence));
+    point.footprint = static_cast<float>(candidate.depth / camera.fx());
+    point.column = candidate.column;
+    cloud.points.push_back(point);
+  }
+  return cloud;
+}
+
+}  // namespace thermal
+}  // namespace thermal_slam

@@ -1,0 +1,73 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_EXPORT_H_
+#define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_EXPORT_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "opencv2/core/mat.hpp"
+#include "proto/thermal_options.pb.h"
+#include "thermal_slam/thermal/thermal_map.h"
+
+namespace thermal_slam {
+namespace thermal {
+
+// The colour of 'celsius' on a fixed rainbow scale: blue at 'min', through
+// cyan, green, yellow to red at 'max' (clamped outside). {red, green, blue}.
+std::array<uint8_t, 3> RainbowColour(double celsius, double min, double max);
+
+// OUT/thermal_map.ply: binary little endian; float x, y, z, float temperature
+// (degC), uchar red, green, blue (rainbow on the output scale), float
+// view_count, float temperature_std (degC).
+absl::Status WriteThermalMapPly(const std::string& path,
+                                const std::vector<ThermalMapPoint>& points,
+                                const proto::ThermalOutputOptions& options);
+
+// OUT/thermal_map.pcd for PCL: binary; fields x y z temperature rgb (PCL's
+// packed float) view_count (uint32) temperature_std.
+absl::Status WriteThermalMapPcd(const std::string& path,
+                                const std::vector<ThermalMapPoint>& points,
+                                const proto::ThermalOutputOptions& options);
+
+// A straight wall face of the map: points whose normal is within a few
+// degrees of 'normal' and that lie within wall_line_tolerance of the line.
+struct WallFace {
+  Eigen::Vector2d start;   // left end seen from the room (facing -normal)
+  Eigen::Vector2d end;     // right end
+  Eigen::Vector2d normal;  // towards the room the camera looked from
+  std::vector<int> points;
+};
+
+// Straight wall faces of at least min_wall_length: lines voted by the points'
+// normals and offsets, split where the points along them leave a gap of more
+// than one metre. Largest first.
+std::vector<WallFace> ExtractWallFaces(
+    const std::vector<ThermalMapPoint>& points,
+    const proto::ThermalOutputOptions& options);
+
+// A wall unrolled: horizontal = along the wall from 'start' to 'end', vertical
+// = height, temperature as colour, a colour bar with its scale on the right
+// and the wall's ends in the title. BGR.
+cv::Mat RenderWallElevation(const WallFace& wall,
+                            const std::vector<ThermalMapPoint>& points,
+                            const proto::ThermalOutputOptions& options);
+
+// The map from above: each cell coloured by the mean temperature of its
+// points, with a colour bar. BGR.
+cv::Mat RenderTopView(const std::vector<ThermalMapPoint>& points,
+                      const proto::ThermalOutputOptions& options);
+
+// Writes thermal_map.ply, thermal_map.pcd, thermal_top_view.png and
+// thermal_wall_NN.png (one per wall face) into 'output_dir'.
+absl::Status WriteThermalMapOutputs(const std::string& output_dir,
+                                    const std::vector<ThermalMapPoint>& points,
+                                    const proto::ThermalOutputOptions& options);
+
+}  // namespace thermal
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_EXPORT_H_

@@ -1,0 +1,402 @@
+#include "thermal_slam/thermal/thermal_plugin.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "common/transform_proto.h"
+#include "glog/logging.h"
+#include "sensor/camera_model.h"
+#include "sensor/thermal_decoding.h"
+
+namespace thermal_slam {
+namespace thermal {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+bool SameCalibration(const sensor::CameraCalibration& a,
+                     const sensor::CameraCalibration& b) {
+  return a.width == b.width && a.height == b.height && a.K == b.K &&
+         a.distortion_model == b.distortion_model &&
+         a.distortion_coefficients == b.distortion_coefficients;
+}
+
+common::Rigid2d ToRigid2(const double* pose) {
+  return common::Rigid2d(Eigen::Vector2d(pose[0], pose[1]), pose[2]);
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<ThermalPlugin>> ThermalPlugin::Create(
+    const proto::ThermalSlamOptions& options) {
+  const proto::ThermalOptions& thermal = options.thermal();
+  const proto::ThermalCameraOptions& camera =
+      options.sensors().thermal_camera();
+  if (camera.image_topic().empty()) {
+    return absl::InvalidArgumentError(
+        "thermal.enabled is true but sensors.thermal_camera.image_topic is "
+        "empty: the thermal plugin needs a thermal camera");
+  }
+  absl::Status status = sensor::CheckThermalEncodingOptions(camera.encoding());
+  if (!status.ok()) return status;
+  if (!(thermal.extrusion().vertical_spacing() > 0.)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "thermal.extrusion.vertical_spacing must be positive, got ",
+        thermal.extrusion().vertical_spacing()));
+  }
+  if (!(thermal.map().voxel_size() > 0.) ||
+      !(thermal.map().reference_range() > 0.)) {
+    return absl::InvalidArgumentError(
+        "thermal.map.voxel_size and thermal.map.reference_range must be "
+        "positive");
+  }
+  std::vector<float> heights = ExtrusionHeights(
+      options.sensors().laser_height_above_floor(),
+      options.sensors().floor_to_ceiling_height(), thermal.extrusion());
+  if (heights.empty()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "thermal plugin: no wall points between the floor and the ceiling "
+        "(sensors.laser_height_above_floor = ",
+        options.sensors().laser_height_above_floor(),
+        ", sensors.floor_to_ceiling_height = ",
+        options.sensors().floor_to_ceiling_height(),
+        ", thermal.extrusion.floor_ceiling_margin = ",
+        thermal.extrusion().floor_ceiling_margin(), ")"));
+  }
+  std::optional<CameraProjector> lua_projector;
+  if (camera.has_intrinsics()) {
+    absl::StatusOr<sensor::CameraCalibration> calibration =
+        sensor::CameraCalibrationFromOptions(camera.intrinsics(),
+                                             "thermal_camera");
+    if (!calibration.ok()) return calibration.status();
+    absl::StatusOr<CameraProjector> projector =
+        CameraProjector::Create(*calibration);
+    if (!projector.ok()) return projector.status();
+    lua_projector = *projector;
+  } else if (camera.camera_info_topic().empty()) {
+    return absl::InvalidArgumentError(
+        "thermal plugin: sensors.thermal_camera has neither a "
+        "camera_info_topic nor intrinsics");
+  }
+  return std::unique_ptr<ThermalPlugin>(
+      new ThermalPlugin(options, lua_projector, std::move(heights)));
+}
+
+ThermalPlugin::ThermalPlugin(const proto::ThermalSlamOptions& options,
+                             std::optional<CameraProjector> lua_projector,
+                             std::vector<float> heights)
+    : options_(options.thermal()),
+      sensors_(options.sensors()),
+      laser_from_camera_(common::ToRigid3(
+          options.sensors().thermal_camera().laser_from_camera())),
+      lua_projector_(std::move(lua_projector)),
+      heights_(std::move(heights)) {}
+
+ThermalPlugin::TrajectoryState& ThermalPlugin::GetTrajectory(
+    const int trajectory_id) {
+  auto it = trajectories_.find(trajectory_id);
+  if (it == trajectories_.end()) {
+    // Keep node poses long enough to bracket any frame a pending node uses.
+    const common::Duration keep = common::FromSeconds(
+        10. * options_.projection().max_image_time_offset_s() + 10.);
+    it = trajectories_.emplace(trajectory_id, TrajectoryState(keep)).first;
+    it->second.projector = lua_projector_;
+  }
+  return it->second;
+}
+
+void ThermalPlugin::OnSensorData(const int trajectory_id,
+                                 const sensor::SensorMessage& message) {
+  const proto::ThermalCameraOptions& camera = sensors_.thermal_camera();
+  if (message.sensor_id == camera.image_topic()) {
+    const auto* image = std::get_if<sensor::ThermalImage>(&message.data);
+    if (image == nullptr) return;
+    TrajectoryState& trajectory = GetTrajectory(trajectory_id);
+    trajectory.images.push_back(Image{*image, cv::Mat(), false});
+    {
+      absl::MutexLock lock(&mutex_);
+      ++statistics_.num_images;
+    }
+    // Frames older than every pending node's window are not needed.
+    const common::Duration window =
+        common::FromSeconds(options_.projection().max_image_time_offset_s());
+    const common::Time oldest_needed =
+        trajectory.pending.empty()
+            ? image->time - window
+            : std::min(trajectory.pending.front().time, image->time) - window;
+    while (trajectory.images.size() > 1 &&
+           trajectory.images.front().raw.time < oldest_needed) {
+      trajectory.images.pop_front();
+    }
+  } else if (!camera.camera_info_topic().empty() &&
+             message.sensor_id == camera.camera_info_topic()) {
+    const auto* calibration =
+        std::get_if<sensor::CameraCalibration>(&message.data);
+    if (calibration == nullptr) return;
+    TrajectoryState& trajectory = GetTrajectory(trajectory_id);
+    if (trajectory.projector.has_value() &&
+        SameCalibration(trajectory.projector->calibration(), *calibration)) {
+      return;
+    }
+    absl::StatusOr<CameraProjector> projector =
+        CameraProjector::Create(*calibration);
+    if (!projector.ok()) {
+      absl::MutexLock lock(&mutex_);
+      if (statistics_.first_error.ok()) {
+        statistics_.first_error = absl::InvalidArgumentError(
+            absl::StrCat("camera info on ", camera.camera_info_topic(), " at ",
+                         common::ToString(calibration->time), ": ",
+                         projector.status().message()));
+        LOG(WARNING) << statistics_.first_error;
+      }
+      return;
+    }
+    trajectory.projector = *projector;
+  }
+}
+
+void ThermalPlugin::OnNode(const mapping::NodeId& node_id,
+                           const mapping::TrajectoryNode::Data& data) {
+  TrajectoryState& trajectory = GetTrajectory(node_id.trajectory_id);
+  const NodePoseHistory::Pose pose{data.local_pose, data.gravity_alignment};
+  trajectory.history.Add(data.time, pose);
+  trajectory.pending.push_back(
+      PendingNode{node_id, data.time, pose, data.gravity_aligned_returns});
+  ProcessPending(&trajectory, /*flush=*/false);
+}
+
+void ThermalPlugin::Flush() {
+  for (auto& [id, trajectory] : trajectories_) {
+    ProcessPending(&trajectory, /*flush=*/true);
+  }
+}
+
+void ThermalPlugin::ProcessPending(TrajectoryState* trajectory,
+                                   const bool flush) {
+  const common::Duration window =
+      common::FromSeconds(options_.projection().max_image_time_offset_s());
+  while (!trajectory->pending.empty()) {
+    const PendingNode& node = trajectory->pending.front();
+    // Every frame within the window has arrived and a later node brackets it
+    // once the newest node is a window ahead.
+    if (!flush && *trajectory->history.newest_time() < node.time + window) {
+      return;
+    }
+    ProcessNode(trajectory, node);
+    trajectory->pending.pop_front();
+  }
+}
+
+void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
+                                const PendingNode& node) {
+  const auto start = std::chrono::steady_clock::now();
+  const common::Duration window =
+      common::FromSeconds(options_.projection().max_image_time_offset_s());
+  Image* nearest = nullptr;
+  for (Image& image : trajectory->images) {
+    const common::Duration offset = image.raw.time > node.time
+                                        ? image.raw.time - node.time
+                                        : node.time - image.raw.time;
+    if (offset > window || image.decode_failed) continue;
+    if (nearest == nullptr || offset < (nearest->raw.time > node.time
+                                            ? nearest->raw.time - node.time
+                                            : node.time - nearest->raw.time)) {
+      nearest = &image;
+    }
+  }
+  absl::MutexLock lock(&mutex_);
+  ++statistics_.num_nodes;
+  if (nearest == nullptr) {
+    ++statistics_.num_nodes_without_image;
+    return;
+  }
+  if (!trajectory->projector.has_value()) {
+    ++statistics_.num_nodes_without_calibration;
+    return;
+  }
+  const CameraProjector& projector = *trajectory->projector;
+  if (nearest->celsius.empty()) {
+    absl::StatusOr<cv::Mat> celsius = sensor::DecodeThermalImage(
+        nearest->raw, sensors_.thermal_camera().encoding(),
+        sensors_.thermal_camera().image_topic());
+    if (celsius.ok() && (celsius->cols != projector.width() ||
+                         celsius->rows != projector.height())) {
+      celsius = absl::InvalidArgumentError(absl::StrCat(
+          "image on ", sensors_.thermal_camera().image_topic(), " is ",
+          celsius->cols, "x", celsius->rows, " but the calibration is ",
+          projector.width(), "x", projector.height()));
+    }
+    if (!celsius.ok()) {
+      nearest->decode_failed = true;
+      ++statistics_.num_decode_errors;
+      if (statistics_.first_error.ok()) {
+        statistics_.first_error = absl::InvalidArgumentError(absl::StrCat(
+            "thermal image at ", common::ToString(nearest->raw.time), ": ",
+            celsius.status().message()));
+        LOG(WARNING) << statistics_.first_error;
+      }
+      ++statistics_.num_nodes_without_image;
+      return;
+    }
+    nearest->celsius = *celsius;
+    ++statistics_.num_images_decoded;
+  }
+  const std::optional<NodePoseHistory::Pose> at_image =
+      trajectory->history.Interpolate(nearest->raw.time, window);
+  if (!at_image.has_value()) {
+    ++statistics_.num_nodes_without_image;
+    return;
+  }
+  const common::Rigid3d local_from_camera =
+      NodePoseHistory::LocalFromLaser(*at_image) * laser_from_camera_;
+  const common::Rigid3d camera_from_node =
+      local_from_camera.inverse() * node.pose.local_pose;
+  const std::vector<WallColumn> columns = ComputeWallColumns(
+      node.returns, options_.extrusion(), options_.projection());
+  auto cloud = std::make_shared<ThermalCloud>(
+      ComputeThermalCloud(columns, heights_, camera_from_node, projector,
+                          nearest->celsius, options_.projection()));
+  cloud->node_time = node.time;
+  cloud->image_time = nearest->raw.time;
+  statistics_.num_points += static_cast<int64_t>(cloud->points.size());
+  clouds_[node.id] = std::move(cloud);
+  statistics_.cloud_seconds += SecondsSince(start);
+}
+
+std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>
+ThermalPlugin::clouds() const {
+  absl::MutexLock lock(&mutex_);
+  return clouds_;
+}
+
+ThermalPlugin::Statistics ThermalPlugin::statistics() const {
+  absl::MutexLock lock(&mutex_);
+  return statistics_;
+}
+
+std::shared_ptr<const ThermalCloudIndex> ThermalPlugin::GetIndex(
+    const mapping::NodeId& id,
+    const std::shared_ptr<const ThermalCloud>& cloud) {
+  auto it = indices_.find(id);
+  if (it == indices_.end() || &it->second->cloud() != cloud.get()) {
+    it = indices_
+             .insert_or_assign(
+                 id, std::make_shared<ThermalCloudIndex>(
+                         cloud, options_.residuals().temperature_scale(),
+                         options_.residuals().gradient_neighbours()))
+             .first;
+  }
+  return it->second;
+}
+
+void ThermalPlugin::AddResiduals(
+    const mapping::ResidualProviderContext& context, ceres::Problem* problem) {
+  const proto::ThermalResidualOptions& options = options_.residuals();
+  if (context.is_final_optimization()
+          ? !options.use_in_final_optimization()
+          : !options.use_in_periodic_optimization()) {
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto clouds = this->clouds();
+  struct Node {
+    mapping::NodeId id;
+    double* pose;
+    std::shared_ptr<const ThermalCloud> cloud;
+  };
+  // Nodes with a cloud and a pose block, per trajectory (within one session
+  // only: concrete temperatures change between sessions).
+  std::map<int, std::vector<Node>> by_trajectory;
+  for (const auto& [id, cloud] : clouds) {
+    if (cloud->points.empty()) continue;
+    if (context.IsTrajectoryFrozen(id.trajectory_id)) continue;
+    double* pose = context.node_pose(id);
+    if (pose == nullptr) continue;
+    by_trajectory[id.trajectory_id].push_back(Node{id, pose, cloud});
+  }
+  int num_pairs = 0;
+  int num_correspondences = 0;
+  absl::MutexLock index_lock(&index_mutex_);
+  for (const auto& [trajectory_id, nodes] : by_trajectory) {
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      const Node& node_i = nodes[i];
+      const common::Rigid2d pose_i = ToRigid2(node_i.pose);
+      // The nearest later nodes, far enough apart in the sequence.
+      std::vector<std::pair<double, size_t>> partners;
+      for (size_t j = i + 1; j < nodes.size(); ++j) {
+        if (nodes[j].id.node_index - node_i.id.node_index <
+            options.min_node_index_separation()) {
+          continue;
+        }
+        const double distance =
+            (ToRigid2(nodes[j].pose).translation() - pose_i.translation())
+                .norm();
+        if (distance <= options.max_node_distance()) {
+          partners.emplace_back(distance, j);
+        }
+      }
+      std::sort(partners.begin(), partners.end());
+      if (static_cast<int>(partners.size()) > options.max_pairs_per_node()) {
+        partners.resize(options.max_pairs_per_node());
+      }
+      const std::vector<ThermalPoint>& points_i = node_i.cloud->points;
+      const size_t stride = std::max<size_t>(
+          1, points_i.size() /
+                 std::max(1, options.max_correspondences_per_pair()));
+      for (const auto& [distance, j] : partners) {
+        const Node& node_j = nodes[j];
+        const common::Rigid2d j_from_i =
+            ToRigid2(node_j.pose).inverse() * pose_i;
+        const std::shared_ptr<const ThermalCloudIndex> index =
+            GetIndex(node_j.id, node_j.cloud);
+        std::vector<ThermalCorrespondence> correspondences;
+        for (size_t k = stride / 2; k < points_i.size(); k += stride) {
+          const ThermalPoint& a = points_i[k];
+          const Eigen::Vector2d a_in_j =
+              j_from_i * a.position.head<2>().cast<double>();
+          const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a.position.z());
+          const std::optional<int> b = index->FindNearest(
+              query, a.temperature, options.max_correspondence_distance());
+          if (!b.has_value()) continue;
+          const ThermalPoint& pb = index->cloud().points[*b];
+          // Opposite faces of a thin wall are not the same surface.
+          const Eigen::Vector2d normal_a_in_j =
+              j_from_i.rotation() * a.normal.cast<double>();
+          if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
+          correspondences.push_back(ThermalCorrespondence{
+              a.position.cast<double>(), a.temperature,
+              pb.position.cast<double>(), pb.normal.cast<double>(),
+              index->gradient(*b), pb.temperature});
+        }
+        if (static_cast<int>(correspondences.size()) <
+            options.min_correspondences()) {
+          continue;
+        }
+        // A pair weighs like one constraint, whatever its number of points.
+        const double scale = 1. / std::sqrt(correspondences.size());
+        for (const ThermalCorrespondence& c : correspondences) {
+          problem->AddResidualBlock(
+              ThermalPairCost::Create(c, scale * options.normal_weight(),
+                                      scale * options.tangential_weight(),
+                                      scale * options.temperature_weight()),
+              new ceres::HuberLoss(scale * options.huber_scale()), node_i.pose,
+              node_j.pose);
+        }
+        ++num_pairs;
+        num_correspondences += static_cast<int>(correspondences.size());
+      }
+    }
+  }
+  absl::MutexLock lock(&mutex_);
+  statistics_.num_residual_pairs = num_pairs;
+  statistics_.num_correspondences = num_correspondences;
+  statistics_.residual_seconds += SecondsSince(start);
+}
+
+}  // namespace thermal
+}  // namespace thermal_slam

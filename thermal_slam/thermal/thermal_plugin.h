@@ -1,0 +1,126 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_PLUGIN_H_
+#define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_PLUGIN_H_
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/synchronization/mutex.h"
+#include "mapping/map_builder.h"
+#include "mapping/pose_graph/residual_provider.h"
+#include "proto/thermal_slam_options.pb.h"
+#include "thermal_slam/thermal/camera_projector.h"
+#include "thermal_slam/thermal/node_pose_history.h"
+#include "thermal_slam/thermal/thermal_cloud.h"
+#include "thermal_slam/thermal/thermal_residual.h"
+
+namespace thermal_slam {
+namespace thermal {
+
+// The thermal plugin: observes the map builder's data flow (thermal images,
+// camera calibrations, new nodes) and gives every node a thermal cloud
+// (extruded wall points coloured from the thermal frame nearest in time, the
+// camera placed with the local pose interpolated to that frame's stamp); as a
+// residual provider it adds thermal + geometric point-pair residuals between
+// overlapping nodes of one trajectory to the pose graph optimisations.
+//
+// Thread safety: OnSensorData/OnNode/Flush come from the thread that feeds the
+// map builder; AddResiduals may come from the optimisation thread.
+class ThermalPlugin : public mapping::MapBuilderObserver,
+                      public mapping::PoseGraphResidualProvider {
+ public:
+  struct Statistics {
+    int num_images = 0;
+    int num_images_decoded = 0;
+    int num_decode_errors = 0;
+    int num_nodes = 0;
+    int num_nodes_without_image = 0;  // no frame within the time offset
+    int num_nodes_without_calibration = 0;
+    int64_t num_points = 0;
+    double cloud_seconds = 0.;     // extrusion, projection, sampling
+    double residual_seconds = 0.;  // building residuals
+    int num_residual_pairs = 0;    // in the last optimisation
+    int num_correspondences = 0;   // in the last optimisation
+    absl::Status first_error;      // first bad image / calibration
+  };
+
+  // InvalidArgument if the options cannot work (no image topic, bad
+  // encoding, non-positive spacing or heights, bad Lua intrinsics).
+  static absl::StatusOr<std::unique_ptr<ThermalPlugin>> Create(
+      const proto::ThermalSlamOptions& options);
+
+  void OnSensorData(int trajectory_id,
+                    const sensor::SensorMessage& message) override;
+  void OnNode(const mapping::NodeId& node_id,
+              const mapping::TrajectoryNode::Data& data) override;
+  void AddResiduals(const mapping::ResidualProviderContext& context,
+                    ceres::Problem* problem) override;
+
+  // Colours the nodes still waiting for a later node (the end of the data);
+  // call before the final optimisation.
+  void Flush();
+
+  // Every thermal cloud so far (node frame).
+  std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>> clouds() const;
+  Statistics statistics() const;
+  const proto::ThermalOptions& options() const { return options_; }
+
+ private:
+  struct Image {
+    sensor::ThermalImage raw;
+    cv::Mat celsius;  // decoded on first use
+    bool decode_failed = false;
+  };
+  struct PendingNode {
+    mapping::NodeId id;
+    common::Time time;
+    NodePoseHistory::Pose pose;
+    sensor::PointCloud returns;
+  };
+  struct TrajectoryState {
+    explicit TrajectoryState(common::Duration keep) : history(keep) {}
+    NodePoseHistory history;
+    std::deque<Image> images;
+    std::deque<PendingNode> pending;
+    std::optional<CameraProjector> projector;
+  };
+
+  ThermalPlugin(const proto::ThermalSlamOptions& options,
+                std::optional<CameraProjector> lua_projector,
+                std::vector<float> heights);
+
+  TrajectoryState& GetTrajectory(int trajectory_id);
+  void ProcessPending(TrajectoryState* trajectory, bool flush);
+  void ProcessNode(TrajectoryState* trajectory, const PendingNode& node);
+  std::shared_ptr<const ThermalCloudIndex> GetIndex(
+      const mapping::NodeId& id,
+      const std::shared_ptr<const ThermalCloud>& cloud)
+      ABSL_EXCLUSIVE_LOCKS_REQUIRED(index_mutex_);
+
+  const proto::ThermalOptions options_;
+  const proto::SensorSetupOptions sensors_;
+  const common::Rigid3d laser_from_camera_;
+  const std::optional<CameraProjector> lua_projector_;
+  const std::vector<float> heights_;
+
+  // Feeding thread only.
+  std::map<int, TrajectoryState> trajectories_;
+
+  mutable absl::Mutex mutex_;
+  std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>> clouds_
+      ABSL_GUARDED_BY(mutex_);
+  Statistics statistics_ ABSL_GUARDED_BY(mutex_);
+
+  absl::Mutex index_mutex_;
+  std::map<mapping::NodeId, std::shared_ptr<const ThermalCloudIndex>> indices_
+      ABSL_GUARDED_BY(index_mutex_);
+};
+
+}  // namespace thermal
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_PLUGIN_H_

@@ -1,0 +1,111 @@
+#include "thermal_slam/thermal/thermal_residual.h"
+
+#include <cmath>
+
+#include "Eigen/Dense"
+
+namespace thermal_slam {
+namespace thermal {
+
+struct ThermalCloudIndex::Adaptor {
+  const std::vector<Eigen::Vector4f>* points;
+  size_t kdtree_get_point_count() const { return points->size(); }
+  float kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][dim]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
+};
+
+namespace {
+
+// A 3D tree over positions only, for the gradient fits.
+struct PositionAdaptor {
+  const ThermalCloud* cloud;
+  size_t kdtree_get_point_count() const { return cloud->points.size(); }
+  float kdtree_get_pt(size_t i, size_t dim) const {
+    return cloud->points[i].position[dim];
+  }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
+};
+using PositionTree = nanoflann::KDTreeSingleIndexAdaptor<
+    nanoflann::L2_Simple_Adaptor<float, PositionAdaptor>, PositionAdaptor, 3>;
+
+}  // namespace
+
+ThermalCloudIndex::ThermalCloudIndex(std::shared_ptr<const ThermalCloud> cloud,
+                                     const double temperature_scale,
+                                     const int gradient_neighbours)
+    : cloud_(std::move(cloud)), temperature_scale_(temperature_scale) {
+  const std::vector<ThermalPoint>& points = cloud_->points;
+  features_.reserve(points.size());
+  for (const ThermalPoint& p : points) {
+    features_.emplace_back(
+        p.position.x(), p.position.y(), p.position.z(),
+        static_cast<float>(temperature_scale_) * p.temperature);
+  }
+  gradients_.assign(points.size(), Eigen::Vector3d::Zero());
+  if (points.empty()) return;
+  adaptor_ = std::make_unique<Adaptor>(Adaptor{&features_});
+  // The constructor builds the index.
+  tree_ = std::make_unique<Tree>(4, *adaptor_,
+                                 nanoflann::KDTreeSingleIndexAdaptorParams(10));
+
+  // Gradients in the wall plane: T ~ T_b + alpha * (t . dp) + beta * dz.
+  if (gradient_neighbours < 3) return;
+  PositionAdaptor position_adaptor{cloud_.get()};
+  PositionTree position_tree(3, position_adaptor,
+                             nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  const size_t k =
+      std::min(points.size(), static_cast<size_t>(gradient_neighbours) + 1);
+  std::vector<uint32_t> indices(k);
+  std::vector<float> distances(k);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const ThermalPoint& b = points[i];
+    const size_t found = position_tree.knnSearch(
+        b.position.data(), k, indices.data(), distances.data());
+    const Eigen::Vector3d tangent(-b.normal.y(), b.normal.x(), 0.);
+    Eigen::Matrix2d normal_matrix = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (size_t n = 0; n < found; ++n) {
+      if (indices[n] == i) continue;
+      const ThermalPoint& q = points[indices[n]];
+      const Eigen::Vector3d dp = (q.position - b.position).cast<double>();
+      const Eigen::Vector2d basis(tangent.dot(dp), dp.z());
+      normal_matrix += basis * basis.transpose();
+      rhs += basis * (q.temperature - b.temperature);
+    }
+    // Rank-deficient neighbourhoods (one column) get no gradient across it.
+    const Eigen::Vector2d coefficients =
+        normal_matrix.completeOrthogonalDecomposition().solve(rhs);
+    if (coefficients.allFinite()) {
+      gradients_[i] = coefficients.x() * tangent +
+                      coefficients.y() * Eigen::Vector3d::UnitZ();
+    }
+  }
+}
+
+ThermalCloudIndex::~ThermalCloudIndex() = default;
+
+std::optional<int> ThermalCloudIndex::FindNearest(
+    const Eigen::Vector3d& p, const double temperature,
+    const double max_distance) const {
+  if (tree_ == nullptr) return std::nullopt;
+  const Eigen::Vector4f query(
+      static_cast<float>(p.x()), static_cast<float>(p.y()),
+      static_cast<float>(p.z()),
+      static_cast<float>(temperature_scale_ * temperature));
+  uint32_t index = 0;
+  float distance_squared = 0.f;
+  if (tree_->knnSearch(query.data(), 1, &index, &distance_squared) != 1) {
+    return std::nullopt;
+  }
+  if (distance_squared > max_distance * max_distance) return std::nullopt;
+  return static_cast<int>(index);
+}
+
+}  // namespace thermal
+}  // namespace thermal_slam

@@ -1,0 +1,128 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_RESIDUAL_H_
+#define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_RESIDUAL_H_
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "Eigen/Core"
+#include "ceres/ceres.h"
+#include "nanoflann.hpp"
+#include "proto/thermal_options.pb.h"
+#include "thermal_slam/thermal/thermal_cloud.h"
+
+namespace thermal_slam {
+namespace thermal {
+
+// One point pair between the clouds of nodes i and j: point a of node i (its
+// frame) and its partner b in node j (its frame) with j's wall normal and
+// j's temperature field linearised at b, T_j(p) ~ T_b + g . (p - b).
+struct ThermalCorrespondence {
+  Eigen::Vector3d a;
+  double temperature_a;
+  Eigen::Vector3d b;
+  Eigen::Vector2d normal_b;    // horizontal unit normal in j's frame
+  Eigen::Vector3d gradient_b;  // degC per m in j's frame
+  double temperature_b;
+};
+
+// The residuals of one correspondence over the planar poses {x, y, theta} of
+// nodes i and j (global frame): with a' = T_j^-1 T_i a and d = a' - b,
+//   r0 = normal_weight * n . d_xy            (point to wall plane)
+//   r1 = tangential_weight * t . d_xy        (along the wall, t = n rotated
+//                                             by 90 degrees)
+//   r2 = temperature_weight * (T_b + g . d - T_a)
+// The temperature term is differentiable in the poses through g: it slides a
+// along the wall to where j's field has a's temperature (the method's
+// ||T(x_i) - T(x_j)|| term, Lee, Cho, Myung).
+class ThermalPairCost {
+ public:
+  ThermalPairCost(const ThermalCorrespondence& correspondence,
+                  double normal_weight, double tangential_weight,
+                  double temperature_weight)
+      : c_(correspondence),
+        normal_weight_(normal_weight),
+        tangential_weight_(tangential_weight),
+        temperature_weight_(temperature_weight) {}
+
+  template <typename T>
+  bool operator()(const T* const pose_i, const T* const pose_j,
+                  T* residuals) const {
+    const T ci = cos(pose_i[2]);
+    const T si = sin(pose_i[2]);
+    const T wx = ci * c_.a.x() - si * c_.a.y() + pose_i[0];
+    const T wy = si * c_.a.x() + ci * c_.a.y() + pose_i[1];
+    const T cj = cos(pose_j[2]);
+    const T sj = sin(pose_j[2]);
+    const T dx_w = wx - pose_j[0];
+    const T dy_w = wy - pose_j[1];
+    // Into j's frame.
+    const T ax = cj * dx_w + sj * dy_w;
+    const T ay = -sj * dx_w + cj * dy_w;
+    const T dx = ax - c_.b.x();
+    const T dy = ay - c_.b.y();
+    const double dz = c_.a.z() - c_.b.z();
+    const double nx = c_.normal_b.x();
+    const double ny = c_.normal_b.y();
+    residuals[0] = normal_weight_ * (nx * dx + ny * dy);
+    residuals[1] = tangential_weight_ * (-ny * dx + nx * dy);
+    residuals[2] =
+        temperature_weight_ *
+        (c_.temperature_b + c_.gradient_b.x() * dx + c_.gradient_b.y() * dy +
+         c_.gradient_b.z() * dz - c_.temperature_a);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const ThermalCorrespondence& c,
+                                     double normal_weight,
+                                     double tangential_weight,
+                                     double temperature_weight) {
+    return new ceres::AutoDiffCostFunction<ThermalPairCost, 3, 3, 3>(
+        new ThermalPairCost(c, normal_weight, tangential_weight,
+                            temperature_weight));
+  }
+
+ private:
+  const ThermalCorrespondence c_;
+  const double normal_weight_;
+  const double tangential_weight_;
+  const double temperature_weight_;
+};
+
+// Nearest-neighbour search over one node's thermal cloud (nanoflann k-d trees)
+// and the spatial temperature gradient of each of its points, built once per
+// cloud.
+class ThermalCloudIndex {
+ public:
+  // 'temperature_scale' (m per degC) weighs temperature in the joint search;
+  // gradients are least-squares fits over 'gradient_neighbours' neighbours in
+  // the wall plane (horizontal tangent and vertical).
+  ThermalCloudIndex(std::shared_ptr<const ThermalCloud> cloud,
+                    double temperature_scale, int gradient_neighbours);
+  ~ThermalCloudIndex();
+
+  // The point of this cloud nearest to (p, temperature) in
+  // (x, y, z, temperature_scale * T), if within 'max_distance'; its index.
+  std::optional<int> FindNearest(const Eigen::Vector3d& p, double temperature,
+                                 double max_distance) const;
+
+  const ThermalCloud& cloud() const { return *cloud_; }
+  const Eigen::Vector3d& gradient(int i) const { return gradients_[i]; }
+
+ private:
+  struct Adaptor;
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<
+      nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 4>;
+
+  std::shared_ptr<const ThermalCloud> cloud_;
+  const double temperature_scale_;
+  std::vector<Eigen::Vector4f> features_;
+  std::unique_ptr<Adaptor> adaptor_;
+  std::unique_ptr<Tree> tree_;
+  std::vector<Eigen::Vector3d> gradients_;
+};
+
+}  // namespace thermal
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_RESIDUAL_H_

@@ -1,0 +1,121 @@
+#include "thermal_slam/thermal/thermal_residual.h"
+
+#include <cmath>
+#include <memory>
+
+#include "ceres/gradient_checker.h"
+#include "gtest/gtest.h"
+
+namespace thermal_slam {
+namespace thermal {
+namespace {
+
+TEST(ThermalResidualTest, GradientMatchesFiniteDifferences) {
+  ThermalCorrespondence c;
+  c.a = Eigen::Vector3d(2.1, -0.4, 1.2);
+  c.temperature_a = 24.;
+  c.b = Eigen::Vector3d(1.5, 0.3, 1.1);
+  c.normal_b = Eigen::Vector2d(0.6, -0.8);
+  c.gradient_b = Eigen::Vector3d(1.6, 1.2, -0.7);
+  c.temperature_b = 23.;
+  std::unique_ptr<ceres::CostFunction> cost(
+      ThermalPairCost::Create(c, 10., 2., 1.));
+  double pose_i[3] = {0.3, -0.2, 0.4};
+  double pose_j[3] = {0.9, 0.1, 0.1};
+  std::vector<const double*> parameters = {pose_i, pose_j};
+  ceres::NumericDiffOptions numeric_options;
+  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
+  ceres::GradientChecker checker(cost.get(), no_manifolds, numeric_options);
+  ceres::GradientChecker::ProbeResults results;
+  EXPECT_TRUE(checker.Probe(parameters.data(), 1e-7, &results))
+      << results.error_log;
+  // The temperature residual depends on the poses (it can move them).
+  const Eigen::MatrixXd& jacobian_j = results.jacobians[1];
+  EXPECT_GT(jacobian_j.row(2).norm(), 0.1);
+}
+
+TEST(ThermalResidualTest, ValueAtIdentity) {
+  ThermalCorrespondence c;
+  c.a = Eigen::Vector3d(1., 0.1, 0.5);
+  c.temperature_a = 21.;
+  c.b = Eigen::Vector3d(1., 0., 0.5);
+  c.normal_b = Eigen::Vector2d(-1., 0.);
+  c.gradient_b = Eigen::Vector3d(0., 5., 0.);
+  c.temperature_b = 20.;
+  const ThermalPairCost cost(c, 10., 2., 1.);
+  const double identity[3] = {0., 0., 0.};
+  double residuals[3];
+  ASSERT_TRUE(cost(identity, identity, residuals));
+  EXPECT_NEAR(residuals[0], 0., 1e-12);         // on the plane
+  EXPECT_NEAR(residuals[1], 2. * -0.1, 1e-12);  // t = (0, -1)
+  // T_b + g . d - T_a = 20 + 5 * 0.1 - 21.
+  EXPECT_NEAR(residuals[2], -0.5, 1e-12);
+}
+
+// A textured wall seen by two nodes: node j is shifted along the wall, which
+// geometry alone cannot see. Optimising the thermal residuals with the
+// correspondences from the cloud index recovers the shift.
+TEST(ThermalResidualTest, TemperatureTermSlidesAlongATexturedWall) {
+  const auto temperature = [](double y, double z) {
+    return 20. + 3. * std::sin(4. * y) + 1.5 * std::cos(3. * z + y);
+  };
+  constexpr double kShift = 0.12;
+  auto make_cloud = [&](double offset) {
+    auto cloud = std::make_shared<ThermalCloud>();
+    for (double y = -2.; y <= 2.; y += 0.025) {
+      for (double z = -0.3; z <= 2.5; z += 0.05) {
+        ThermalPoint p{};
+        // In this node's frame the wall point at world y sits at y - offset.
+        p.position = Eigen::Vector3f(3.f, static_cast<float>(y - offset),
+                                     static_cast<float>(z));
+        p.normal = Eigen::Vector2f(-1.f, 0.f);
+        p.temperature = static_cast<float>(temperature(y, z));
+        cloud->points.push_back(p);
+      }
+    }
+    return cloud;
+  };
+  const auto cloud_i = make_cloud(0.);
+  const ThermalCloudIndex index_j(make_cloud(kShift), 0.1, 8);
+  double pose_i[3] = {0., 0., 0.};
+  double pose_j[3] = {0., 0., 0.};  // truth: {0, kShift, 0}
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    ceres::Problem problem;
+    problem.AddParameterBlock(pose_i, 3);
+    problem.SetParameterBlockConstant(pose_i);
+    int num = 0;
+    for (size_t k = 0; k < cloud_i->points.size(); k += 37) {
+      const ThermalPoint& a = cloud_i->points[k];
+      if (std::abs(a.position.y()) > 1.5) continue;
+      const double c = std::cos(pose_j[2]), s = std::sin(pose_j[2]);
+      const Eigen::Vector2d d(a.position.x() - pose_j[0],
+                              a.position.y() - pose_j[1]);
+      const Eigen::Vector3d query(c * d.x() + s * d.y(), -s * d.x() + c * d.y(),
+                                  a.position.z());
+      const auto b = index_j.FindNearest(query, a.temperature, 0.5);
+      if (!b) continue;
+      const ThermalPoint& pb = index_j.cloud().points[*b];
+      problem.AddResidualBlock(
+          ThermalPairCost::Create(
+              ThermalCorrespondence{a.position.cast<double>(), a.temperature,
+                                    pb.position.cast<double>(),
+                                    pb.normal.cast<double>(),
+                                    index_j.gradient(*b), pb.temperature},
+              10., 0., 1.),
+          nullptr, pose_i, pose_j);
+      ++num;
+    }
+    ASSERT_GT(num, 100);
+    ceres::Solver::Options options;
+    options.max_num_iterations = 20;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+  }
+  EXPECT_NEAR(pose_j[1], kShift, 0.02);
+  EXPECT_NEAR(pose_j[0], 0., 0.01);
+  EXPECT_NEAR(pose_j[2], 0., 0.01);
+}
+
+}  // namespace
+}  // namespace thermal
+}  // namespace thermal_slam
