@@ -1,6 +1,7 @@
 #include "tests/testing/run_program.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -30,8 +31,11 @@ ProgramResult RunThermalSlam(const std::string& arguments) {
 }
 
 std::string MakeTemporaryDirectory(const std::string& name) {
+  // CTest runs each test of a binary in its own process, in parallel: the process
+  // id keeps their directories apart.
   const std::filesystem::path path =
-      std::filesystem::path(::testing::TempDir()) / ("thermal_slam_" + name);
+      std::filesystem::path(::testing::TempDir()) /
+      ("thermal_slam_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(path);
   std::filesystem::create_directories(path);
   return path.string();
