@@ -1,6 +1,7 @@
 #include "mapping/local_trajectory_builder_2d.h"
 
 #include <cmath>
+#include <limits>
 
 #include "common/transform_proto.h"
 #include "sensor/voxel_filter.h"
@@ -19,7 +20,17 @@ LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
       extrapolator_(options.pose_extrapolator()),
       gravity_estimator_(options.imu_gravity(), laser_from_imu_rotation_),
       real_time_matcher_(options.real_time_correlative_scan_matcher()),
-      ceres_matcher_(options.ceres_scan_matcher()) {}
+      ceres_matcher_(options.ceres_scan_matcher()),
+      // Heights relative to the laser; unknown heights (0) give no limit.
+      min_vertical_offset_(sensors.laser_height_above_floor() > 0.
+                               ? options.imu_gravity().floor_margin() -
+                                     sensors.laser_height_above_floor()
+                               : -std::numeric_limits<double>::infinity()),
+      max_vertical_offset_(sensors.floor_to_ceiling_height() > 0.
+                               ? sensors.floor_to_ceiling_height() -
+                                     sensors.laser_height_above_floor() -
+                                     options.imu_gravity().ceiling_margin()
+                               : std::numeric_limits<double>::infinity()) {}
 
 void LocalTrajectoryBuilder2D::AddImuData(const sensor::ImuData& imu_data) {
   if (!options_.imu_gravity().use_imu() &&
@@ -53,8 +64,8 @@ std::optional<common::Rigid2d> LocalTrajectoryBuilder2D::ExtrapolatePose(
 
 sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
     const sensor::LaserScan& scan, const Eigen::Vector3d& up) const {
-  const sensor::HorizontalProjector projector(
-      up, options_.imu_gravity().max_vertical_offset());
+  const sensor::HorizontalProjector projector(up, min_vertical_offset_,
+                                              max_vertical_offset_);
   const bool compensate =
       options_.use_per_beam_motion_compensation() && extrapolator_.HasPose();
   common::Rigid2d reference_from_local;

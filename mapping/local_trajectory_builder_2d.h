@@ -82,6 +82,10 @@ class LocalTrajectoryBuilder2D {
   sensor::GravityEstimator gravity_estimator_;
   const scan_matching::RealTimeCorrelativeScanMatcher2D real_time_matcher_;
   const scan_matching::CeresScanMatcher2D ceres_matcher_;
+  // Scan points below / above these heights relative to the laser (along
+  // gravity) are floor / ceiling hits and are dropped.
+  const double min_vertical_offset_;
+  const double max_vertical_offset_;
   Statistics statistics_;
 };
 

@@ -73,15 +73,17 @@ Eigen::Quaterniond GravityAlignment(const Eigen::Vector3d& up) {
 }
 
 HorizontalProjector::HorizontalProjector(const Eigen::Vector3d& up,
+                                         const double min_vertical_offset,
                                          const double max_vertical_offset)
     : up_(up.normalized().cast<float>()),
       alignment_(GravityAlignment(up.normalized()).cast<float>()),
+      min_vertical_offset_(static_cast<float>(min_vertical_offset)),
       max_vertical_offset_(static_cast<float>(max_vertical_offset)) {}
 
 std::optional<Eigen::Vector3f> HorizontalProjector::Project(
     const Eigen::Vector3f& point) const {
   const float vertical = point.dot(up_);
-  if (max_vertical_offset_ > 0.f && std::abs(vertical) > max_vertical_offset_) {
+  if (vertical < min_vertical_offset_ || vertical > max_vertical_offset_) {
     return std::nullopt;
   }
   Eigen::Vector3f projected = alignment_ * (point - vertical * up_);
@@ -91,8 +93,10 @@ std::optional<Eigen::Vector3f> HorizontalProjector::Project(
 
 PointCloud ProjectOntoHorizontalPlane(const PointCloud& points,
                                       const Eigen::Vector3d& up,
+                                      const double min_vertical_offset,
                                       const double max_vertical_offset) {
-  const HorizontalProjector projector(up, max_vertical_offset);
+  const HorizontalProjector projector(up, min_vertical_offset,
+                                      max_vertical_offset);
   PointCloud result;
   result.reserve(points.size());
   for (const Eigen::Vector3f& point : points) {

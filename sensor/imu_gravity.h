@@ -48,25 +48,29 @@ Eigen::Quaterniond GravityAlignment(const Eigen::Vector3d& up);
 
 // Projects points onto the plane through the laser orthogonal to gravity
 // (x_xy = x - (x.g / g.g) g, Lee, Cho, Myung) and expresses them in the
-// gravity-aligned frame (z = 0). A point whose distance from that plane exceeds
-// 'max_vertical_offset' (when > 0) is a floor or ceiling hit: std::nullopt.
+// gravity-aligned frame (z = 0). A point whose height above the laser (along
+// 'up') is outside [min_vertical_offset, max_vertical_offset] is a floor or
+// ceiling hit: std::nullopt.
 class HorizontalProjector {
  public:
-  HorizontalProjector(const Eigen::Vector3d& up, double max_vertical_offset);
+  HorizontalProjector(const Eigen::Vector3d& up, double min_vertical_offset,
+                      double max_vertical_offset);
   std::optional<Eigen::Vector3f> Project(const Eigen::Vector3f& point) const;
 
  private:
   Eigen::Vector3f up_;
   Eigen::Quaternionf alignment_;
+  float min_vertical_offset_;
   float max_vertical_offset_;
 };
 
 // Projects every point onto the plane through the laser orthogonal to gravity
 // (x_xy = x - (x.g / g.g) g) and expresses it in the gravity-aligned frame, so
 // all points have z = 0. Points whose distance from that plane exceeds
-// 'max_vertical_offset' (when > 0) are floor or ceiling hits and are dropped.
+// outside [min_vertical_offset, max_vertical_offset] are dropped.
 PointCloud ProjectOntoHorizontalPlane(const PointCloud& points,
                                       const Eigen::Vector3d& up,
+                                      double min_vertical_offset,
                                       double max_vertical_offset);
 
 }  // namespace sensor

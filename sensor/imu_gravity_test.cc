@@ -7,12 +7,15 @@ namespace thermal_slam {
 namespace sensor {
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 proto::ImuGravityOptions Options(double time_constant) {
   proto::ImuGravityOptions options;
   options.set_use_imu(true);
   options.set_max_imu_time_offset_s(0.05);
   options.set_orientation_filter_time_constant_s(time_constant);
-  options.set_max_vertical_offset(0.);
+  options.set_floor_margin(0.);
+  options.set_ceiling_margin(0.);
   options.set_buffer_duration_s(1.);
   return options;
 }
@@ -69,14 +72,18 @@ TEST(ProjectOntoHorizontalPlaneTest, TiltedScanLandsOnTheLevelPlane) {
   const Eigen::Vector3d up(std::sin(pitch), 0.,
                            std::cos(pitch));  // up in laser frame
   const PointCloud points = {{4.f, 0.f, 0.f}, {0.f, 2.f, 0.f}};
-  const PointCloud projected = ProjectOntoHorizontalPlane(points, up, 0.);
+  const PointCloud projected =
+      ProjectOntoHorizontalPlane(points, up, -kInfinity, kInfinity);
   ASSERT_EQ(projected.size(), 2u);
   EXPECT_NEAR(projected[0].x(), 4. * std::cos(pitch), 1e-5);
   EXPECT_NEAR(projected[0].y(), 0., 1e-6);
   EXPECT_EQ(projected[0].z(), 0.f);
   EXPECT_NEAR(projected[1].y(), 2., 1e-5);
-  // With a vertical limit the first point (0.35 m above the laser) is dropped.
-  EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, 0.3).size(), 1u);
+  // With a ceiling 0.3 m above the laser the first point (0.35 m above) is
+  // dropped; with the floor 0.3 m below, both stay.
+  EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, -kInfinity, 0.3).size(), 1u);
+  EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, -0.3, kInfinity).size(), 2u);
+  EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, 0.36, kInfinity).size(), 0u);
 }
 
 }  // namespace
