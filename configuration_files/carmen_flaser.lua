@@ -41,15 +41,17 @@ options.thermal.enabled = false
 -- (measured on MIT CSAIL: short-relation mean 0.041 -> 0.030 m local-only).
 options.trajectory_builder.ceres_scan_matcher.translation_weight = 0.1
 options.trajectory_builder.ceres_scan_matcher.rotation_weight = 0.1
--- Loop closures: a higher min_score prunes the branch-and-bound far earlier
--- and rejects the ambiguous corridor matches that bent local structure; fewer
--- but stronger closures (Huber knees at 20 cm / 2 degrees under the loop
--- closure weights) still close the large loops. MIT CSAIL: 160 s -> 14 s
--- wall, relations 0.127 m / 0.59 deg -> 0.123 m / 0.37 deg mean.
-options.pose_graph.constraint_builder.min_score = 0.65
-options.pose_graph.constraint_builder.sampling_ratio = 0.1
-options.pose_graph.optimization.huber_scale = 3.
-options.pose_graph.optimization.rotation_huber_scale = 88.
+-- Loop closures: a higher min_score prunes the branch-and-bound earlier and
+-- rejects ambiguous corridor matches; the Huber knees (huber_scale /
+-- loop_closure_translation_weight = 0.67 m, rotation_huber_scale /
+-- loop_closure_rotation_weight = 6.9 degrees) let the closures pull the
+-- accumulated drift back. MIT CSAIL, with the node-to-node constraints below:
+-- relations mean 0.070 m (min_score 0.65, sampling 0.1, knees 0.2 m / 2 deg)
+-- -> 0.0435 m, 0.350 deg (median 0.0255 m), 282 closures.
+options.pose_graph.constraint_builder.min_score = 0.6
+options.pose_graph.constraint_builder.sampling_ratio = 0.2
+options.pose_graph.optimization.huber_scale = 10.
+options.pose_graph.optimization.rotation_huber_scale = 300.
 -- Keep consecutive nodes where local SLAM put them (the log has no odometry
 -- to do it): closures then move whole stretches instead of bending single
 -- nodes. MIT CSAIL: short relations mean 0.071 -> 0.031 m, all relations
