@@ -58,5 +58,11 @@ options.pose_graph.optimization.rotation_huber_scale = 300.
 -- 0.123 -> 0.070 m.
 options.pose_graph.optimization.local_slam_pose_translation_weight = 100.
 options.pose_graph.optimization.local_slam_pose_rotation_weight = 4000.
+-- Loop closure search window: local SLAM drifts ~1.5 m and well under 10
+-- degrees between revisits on these logs, so 5 m / 20 degrees still covers
+-- it with margin at about half the search cost. MIT CSAIL: 38-41 s -> 21 s
+-- wall, relations mean 0.0435 -> 0.0401 m (fewer far, wrong candidates).
+options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window = 5.
+options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window = math.rad(20.)
 
 return options
