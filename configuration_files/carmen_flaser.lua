@@ -30,17 +30,9 @@ options.trajectory_builder.imu_gravity.use_imu = false
 options.trajectory_builder.pose_extrapolator.use_imu_yaw_rate = false
 -- No per-beam timing in CARMEN logs.
 options.trajectory_builder.use_per_beam_motion_compensation = false
--- Without odometry or IMU the prediction is a constant velocity guess: let the
--- correlative search catch fast turns.
-options.trajectory_builder.use_online_correlative_scan_matching = true
 -- No thermal camera.
 options.thermal.enabled = false
 
--- Laser only, so the prediction is a constant-velocity guess and the
--- correlative result a cell-quantised one: let the grid decide the refinement
--- (measured on MIT CSAIL: short-relation mean 0.041 -> 0.030 m local-only).
-options.trajectory_builder.ceres_scan_matcher.translation_weight = 0.1
-options.trajectory_builder.ceres_scan_matcher.rotation_weight = 0.1
 -- Loop closures: a higher min_score prunes the branch-and-bound earlier and
 -- rejects ambiguous corridor matches; the Huber knees (huber_scale /
 -- loop_closure_translation_weight = 0.67 m, rotation_huber_scale /
@@ -52,12 +44,6 @@ options.pose_graph.constraint_builder.min_score = 0.6
 options.pose_graph.constraint_builder.sampling_ratio = 0.2
 options.pose_graph.optimization.huber_scale = 10.
 options.pose_graph.optimization.rotation_huber_scale = 300.
--- Keep consecutive nodes where local SLAM put them (the log has no odometry
--- to do it): closures then move whole stretches instead of bending single
--- nodes. MIT CSAIL: short relations mean 0.071 -> 0.031 m, all relations
--- 0.123 -> 0.070 m.
-options.pose_graph.optimization.local_slam_pose_translation_weight = 100.
-options.pose_graph.optimization.local_slam_pose_rotation_weight = 4000.
 -- Loop closure search window: local SLAM drifts ~1.5 m and well under 10
 -- degrees between revisits on these logs, so 5 m / 20 degrees still covers
 -- it with margin at about half the search cost. MIT CSAIL: 38-41 s -> 21 s

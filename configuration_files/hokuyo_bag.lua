@@ -25,7 +25,6 @@ options.sensors.imu.topic = ""
 options.sensors.odometry.topic = ""
 options.trajectory_builder.imu_gravity.use_imu = false
 options.trajectory_builder.pose_extrapolator.use_imu_yaw_rate = false
-options.trajectory_builder.use_online_correlative_scan_matching = true
 -- No thermal camera.
 options.thermal.enabled = false
 

@@ -21,9 +21,19 @@ TRAJECTORY_BUILDER_2D = {
     max_range = 50.,
   },
   min_num_points = 20,
-  use_online_correlative_scan_matching = false,
+  -- Without wheel odometry the prediction is a constant-velocity guess: search
+  -- around it (laser-only robots fail without it on MIT CSAIL).
+  use_online_correlative_scan_matching = true,
   real_time_correlative_scan_matcher = REAL_TIME_CORRELATIVE_SCAN_MATCHER_2D,
-  ceres_scan_matcher = CERES_SCAN_MATCHER_2D,
+  -- Light regularisation: the constant-velocity prediction and the cell-quantised
+  -- correlative result are weak guesses, let the grid decide (MIT CSAIL: short
+  -- relations mean 0.041 -> 0.030 m, local SLAM only).
+  ceres_scan_matcher = {
+    occupied_space_weight = CERES_SCAN_MATCHER_2D.occupied_space_weight,
+    translation_weight = 0.1,
+    rotation_weight = 0.1,
+    ceres_solver_options = CERES_SCAN_MATCHER_2D.ceres_solver_options,
+  },
   motion_filter = {
     max_time_seconds = 5.,
     max_distance_meters = 0.2,
