@@ -1,5 +1,7 @@
 #include "io/rosbag_source.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,8 +27,11 @@ const std::string kPython = "/usr/bin/python3";
 const std::string kScripts =
     std::string(THERMAL_SLAM_SOURCE_DIR) + "/tests/python/";
 
+// One folder per test process: CTest runs the tests of this binary in parallel
+// processes, and they reuse file names ("counts.txt", "truncated.bag").
 std::string TempDir() {
-  const std::string dir = ::testing::TempDir() + "rosbag_source_test/";
+  const std::string dir = ::testing::TempDir() + "rosbag_source_test_" +
+                          std::to_string(::getpid()) + "/";
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -394,7 +399,8 @@ TEST(RosbagSourceTest, DamagedIndexEntryIsCaughtBeforeLibrosbag) {
   const ReadResult result = ReadAll(Options(), {path});
   EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
   EXPECT_THAT(std::string(result.status.message()), HasSubstr("index"));
-  EXPECT_THAT(std::string(result.status.message()), HasSubstr("chunk at byte 4117"));
+  EXPECT_THAT(std::string(result.status.message()),
+              HasSubstr("chunk at byte 4117"));
   // Chunk 1's records are intact; the damage stops the scan after it.
   EXPECT_EQ(result.messages.size(), 278u);
 }
