@@ -74,9 +74,16 @@ void AddBeam(const ScanGeometry& g, const proto::LaserOptions& laser, size_t i,
 
 }  // namespace
 
-absl::StatusOr<sensor::LaserScan> ConvertLaserScan(
-    const sensor_msgs::LaserScan& message, const proto::LaserOptions& laser,
-    std::map<std::string, int64_t>* dropped_beams) {
+namespace {
+
+// The part LaserScan and MultiEchoLaserScan share: stamp, geometry and size
+// checks, then one beam per index. 'read_beam(i, &range, &intensity)' gives
+// beam i's reading, or returns false (with the drop reason counted) when it has
+// none.
+template <typename ScanMessage, typename ReadBeam>
+absl::StatusOr<sensor::LaserScan> ConvertScan(
+    const ScanMessage& message, const proto::LaserOptions& laser,
+    std::map<std::string, int64_t>* dropped_beams, ReadBeam read_beam) {
   absl::StatusOr<common::Time> time = StampOf(message.header);
   if (!time.ok()) return time.status();
   const ScanGeometry geometry{message.angle_min, message.angle_increment,
@@ -95,49 +102,50 @@ absl::StatusOr<sensor::LaserScan> ConvertLaserScan(
   scan.beams.reserve(message.ranges.size());
   std::map<std::string, int64_t> dropped;
   for (size_t i = 0; i < message.ranges.size(); ++i) {
-    AddBeam(geometry, laser, i, message.ranges[i],
-            has_intensities ? message.intensities[i] : 0.f, &scan, &dropped);
+    float range = 0.f;
+    float intensity = 0.f;
+    if (!read_beam(i, has_intensities, &range, &intensity, &dropped)) continue;
+    AddBeam(geometry, laser, i, range, intensity, &scan, &dropped);
   }
   for (const auto& [reason, count] : dropped) (*dropped_beams)[reason] += count;
   if (scan.beams.empty()) return Reject("no valid beams");
   return scan;
 }
 
+}  // namespace
+
+absl::StatusOr<sensor::LaserScan> ConvertLaserScan(
+    const sensor_msgs::LaserScan& message, const proto::LaserOptions& laser,
+    std::map<std::string, int64_t>* dropped_beams) {
+  return ConvertScan(
+      message, laser, dropped_beams,
+      [&message](size_t i, bool has_intensities, float* range, float* intensity,
+                 std::map<std::string, int64_t>*) {
+        *range = message.ranges[i];
+        if (has_intensities) *intensity = message.intensities[i];
+        return true;
+      });
+}
+
 absl::StatusOr<sensor::LaserScan> ConvertMultiEchoLaserScan(
     const sensor_msgs::MultiEchoLaserScan& message,
     const proto::LaserOptions& laser,
     std::map<std::string, int64_t>* dropped_beams) {
-  absl::StatusOr<common::Time> time = StampOf(message.header);
-  if (!time.ok()) return time.status();
-  const ScanGeometry geometry{message.angle_min, message.angle_increment,
-                              message.time_increment, message.range_min,
-                              message.range_max};
-  if (absl::Status s = CheckGeometry(geometry); !s.ok()) return s;
-  if (message.ranges.empty()) return Reject("no beams");
-  const bool has_intensities = !message.intensities.empty();
-  if (has_intensities && message.intensities.size() != message.ranges.size()) {
-    return Reject("intensities and ranges differ in size");
-  }
-  sensor::LaserScan scan;
-  scan.time = *time;
-  scan.frame_id = message.header.frame_id;
-  scan.has_intensities = has_intensities;
-  std::map<std::string, int64_t> dropped;
-  for (size_t i = 0; i < message.ranges.size(); ++i) {
-    if (message.ranges[i].echoes.empty()) {
-      ++dropped["no echo"];
-      continue;
-    }
-    float intensity = 0.f;
-    if (has_intensities && !message.intensities[i].echoes.empty()) {
-      intensity = message.intensities[i].echoes[0];
-    }
-    AddBeam(geometry, laser, i, message.ranges[i].echoes[0], intensity, &scan,
-            &dropped);
-  }
-  for (const auto& [reason, count] : dropped) (*dropped_beams)[reason] += count;
-  if (scan.beams.empty()) return Reject("no valid beams");
-  return scan;
+  // The first echo of each beam.
+  return ConvertScan(
+      message, laser, dropped_beams,
+      [&message](size_t i, bool has_intensities, float* range, float* intensity,
+                 std::map<std::string, int64_t>* dropped) {
+        if (message.ranges[i].echoes.empty()) {
+          ++(*dropped)["no echo"];
+          return false;
+        }
+        *range = message.ranges[i].echoes[0];
+        if (has_intensities && !message.intensities[i].echoes.empty()) {
+          *intensity = message.intensities[i].echoes[0];
+        }
+        return true;
+      });
 }
 
 absl::StatusOr<sensor::ImuData> ConvertImu(const sensor_msgs::Imu& message,
