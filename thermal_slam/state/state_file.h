@@ -1,0 +1,60 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_FILE_H_
+#define THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_FILE_H_
+
+// A whole ThermalSLAM session in one file (OUT/state.pbstream): the records of
+// proto/state.proto, framed by io/proto_stream.h, in the order the schema
+// prescribes.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "proto/state.pb.h"
+#include "proto/thermal_slam_options.pb.h"
+
+namespace thermal_slam {
+namespace state {
+
+// The record layout this software writes and the newest it reads
+// (SerializationHeader.content_version).
+inline constexpr uint32_t kStateContentVersion = 1;
+
+struct SavedState {
+  proto::SerializationHeader header;
+  proto::ThermalSlamOptions options;
+  proto::SessionMetadata session;
+  // Ids ascending; submaps and nodes grouped by trajectory, ids ascending.
+  std::vector<proto::TrajectoryState> trajectories;
+  std::vector<proto::SubmapState> submaps;
+  std::vector<proto::NodeState> nodes;
+  // Sorted by (submap id, node id).
+  std::vector<proto::ConstraintState> constraints;
+  // One per node that has a thermal cloud, node ids ascending.
+  std::vector<proto::ThermalCloudState> thermal_clouds;
+  proto::ThermalMapState thermal_map;
+};
+
+// A header for this software: kStateContentVersion and kThermalSlamVersion.
+proto::SerializationHeader CurrentHeader();
+
+// Checks what ReadStateFile checks (order, ids, references, sizes of the
+// packed arrays, content_version); the error names the record ("node (0, 12):
+// ...").
+absl::Status ValidateSavedState(const SavedState& state);
+
+// Validates, then writes the records atomically (the old file stays intact on
+// any failure).
+absl::Status WriteStateFile(const SavedState& state, const std::string& path);
+
+// Reads and validates a state file. Errors name the file, the record index
+// and what is wrong: damaged framing (the stream reader's message), records
+// out of order, unknown ids, packed arrays of the wrong length, a newer
+// content version (with the software version that wrote it).
+absl::StatusOr<SavedState> ReadStateFile(const std::string& path);
+
+}  // namespace state
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_FILE_H_
