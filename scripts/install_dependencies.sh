@@ -11,6 +11,8 @@ PACKAGES=(
   libgflags-dev libgoogle-glog-dev liblua5.3-dev libnanoflann-dev
   libsqlite3-dev zlib1g-dev
   libopencv-dev
+  # The Bazel build (scripts/bazel_test.sh), offline with Bazel 4.2.3.
+  bazel-bootstrap
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # ROS 1 bags (C++ storage API and message headers) and Python's rosbag for tests.
