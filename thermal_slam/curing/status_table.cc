@@ -1,0 +1,62 @@
+// FormatStatusTable (declared in curing_report.h): the terminal summary.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "thermal_slam/curing/curing_report.h"
+#include "thermal_slam/curing/pour_time.h"
+#include "thermal_slam/curing/site_analysis.h"
+#include "thermal_slam/curing/wall_summary.h"
+
+namespace thermal_slam {
+namespace curing {
+
+std::string FormatStatusTable(const SiteSeries& site,
+                              const proto::CuringOptions& options) {
+  const absl::StatusOr<SiteAnalysis> analysis = AnalyseSite(site, options);
+  if (!analysis.ok()) {
+    return absl::StrCat("error: ", analysis.status().message(), "\n");
+  }
+  std::string out = absl::StrFormat("site %s: %d walls, %d points, %d sessions",
+                                    site.site_name, site.walls.size(),
+                                    site.points.size(), site.sessions.size());
+  if (!site.sessions.empty()) {
+    absl::StrAppend(&out, ", latest ", FormatIsoTime(site.sessions.back().time),
+                    " (session ", site.sessions.back().id, ")");
+  }
+  absl::StrAppendFormat(&out, "\nrequired strength %.1f MPa\n",
+                        options.strength().required_strength());
+  absl::StrAppendFormat(&out, "%-16s %6s %7s %21s %17s %11s %5s %5s %5s %5s\n",
+                        "wall", "points", "latest", "T min/mean/max degC",
+                        "maturity degC h", "at strength", "cold", "cool",
+                        "diff", "gaps");
+  for (const WallSummary& wall : SummariseWalls(site, *analysis)) {
+    const std::string temperatures =
+        wall.latest_count == 0
+            ? "-"
+            : absl::StrFormat("%.1f/%.1f/%.1f", wall.latest_min,
+                              wall.latest_mean, wall.latest_max);
+    const std::string maturity =
+        wall.maturity_count == 0
+            ? "-"
+            : absl::StrFormat("%.0f-%.0f", wall.maturity_min,
+                              wall.maturity_max);
+    const std::string latest = wall.latest_session_id < 0
+                                   ? "-"
+                                   : absl::StrCat("#", wall.latest_session_id);
+    absl::StrAppendFormat(
+        &out, "%-16s %6d %7s %21s %17s %11s %5d %5d %5d %5d\n",
+        wall.name.substr(0, 16), wall.num_points, latest, temperatures,
+        maturity, absl::StrCat(wall.num_at_strength, "/", wall.num_points),
+        wall.alerts_below_minimum, wall.alerts_cooling,
+        wall.alerts_differential, wall.num_long_gaps);
+  }
+  return out;
+}
+
+}  // namespace curing
+}  // namespace thermal_slam
