@@ -1,0 +1,180 @@
+// The curing report on a synthetic site: 2 walls, 360 points, 3 sessions.
+// Checks points.csv and renders report.html in headless Chromium.
+
+#include "thermal_slam/curing/curing_report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "absl/strings/str_split.h"
+#include "common/lua_configuration.h"
+#include "glog/logging.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/testing/run_program.h"
+#include "thermal_slam/curing/points_csv.h"
+
+namespace thermal_slam {
+namespace {
+
+using ::testing::HasSubstr;
+
+proto::CuringOptions Options() {
+  const common::ConfigurationFileResolver resolver(
+      {std::string(THERMAL_SLAM_SOURCE_DIR) + "/configuration_files"});
+  proto::CuringOptions options;
+  const absl::Status status = common::LoadLuaConfigurationFromString(
+      resolver,
+      "include \"curing.lua\"\n"
+      "CURING.pour.default_pour_time = \"2026-06-01T08:00:00Z\"\n"
+      "CURING.pour.pour_time_by_wall = { [\"core B\"] = "
+      "\"2026-06-01T20:00:00Z\" }\n"
+      "return CURING",
+      "test", &options);
+  CHECK(status.ok()) << status;
+  return options;
+}
+
+common::Time Hours(double h) {
+  return common::TimeFromSeconds(1780300800. + 3600. * h);
+}
+
+// Wall 1 "north" (6 m x 2.5 m), wall 2 "core B" (3 m x 2.5 m), 0.25 m grid:
+// 24 x 10 + 12 x 10 = 360 points. Sessions at 24, 48, 72 h. Temperatures: a
+// warm core in the middle of each wall cooling over time; on "north" one corner
+// drops below 5 degC in session 3 and one point is missing from session 2.
+curing::SiteSeries MakeSite() {
+  curing::SiteSeries site;
+  site.site_name = "synthetic site";
+  site.walls.resize(2);
+  site.walls[0] = {1, "north", {0., 0.}, {6., 0.}, {0., 1.}, 0., 2.5};
+  site.walls[1] = {2, "core B", {7., 1.}, {7., 4.}, {-1., 0.}, 0., 2.5};
+  for (int s = 0; s < 3; ++s) {
+    curing::Session session;
+    session.id = s + 1;
+    session.time = Hours(24. * (s + 1));
+    session.state_path = "/data/session" + std::to_string(s + 1) + ".state";
+    session.registration_rms_m = 0.02 * s;
+    session.registration_fitness = s == 0 ? 1. : 0.93;
+    site.sessions.push_back(session);
+  }
+  int64_t id = 1;
+  for (const curing::Wall& wall : site.walls) {
+    const double length = (wall.end - wall.start).norm();
+    const Eigen::Vector2d along = (wall.end - wall.start).normalized();
+    for (double u = 0.125; u < length; u += 0.25) {
+      for (double v = 0.125; v < wall.height; v += 0.25) {
+        curing::MeasurementPoint point;
+        point.id = id++;
+        point.wall_id = wall.id;
+        point.u = u;
+        point.v = v;
+        const Eigen::Vector2d xy = wall.start + u * along;
+        point.position = Eigen::Vector3d(xy.x(), xy.y(), v);
+        const double r2 = std::pow((u - 0.5 * length) / length, 2) +
+                          std::pow((v - 1.25) / 2.5, 2);
+        for (int s = 0; s < 3; ++s) {
+          if (wall.id == 1 && point.id == 5 && s == 1) continue;
+          curing::Sample sample;
+          sample.session_id = s + 1;
+          sample.time = site.sessions[s].time + common::FromSeconds(point.id);
+          sample.temperature =
+              static_cast<float>(15. + (30. - 6. * s) * std::exp(-4. * r2));
+          if (wall.id == 1 && u < 0.5 && v < 0.5 && s == 2) {
+            sample.temperature = 3.f;
+          }
+          sample.standard_deviation = 0.3f;
+          sample.num_views = 4;
+          point.samples.push_back(sample);
+        }
+        site.points.push_back(point);
+      }
+    }
+  }
+  return site;
+}
+
+TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
+  const curing::SiteSeries site = MakeSite();
+  ASSERT_EQ(site.points.size(), 24u * 10u + 12u * 10u);
+  const std::string dir = testing::MakeTemporaryDirectory("curing_report");
+  const absl::Status status = curing::WriteCuringReport(site, Options(), dir);
+  ASSERT_TRUE(status.ok()) << status;
+
+  // points.csv: header, 3 rows per point but one missing sample.
+  const std::string csv = testing::ReadFileOrEmpty(dir + "/points.csv");
+  const std::vector<std::string> lines =
+      absl::StrSplit(csv, '\n', absl::SkipEmpty());
+  ASSERT_EQ(lines.size(), 1u + 3u * 360u - 1u);
+  EXPECT_EQ(lines[0], curing::kPointsCsvHeader);
+  // Point 1 on "north" at u = v = 0.125, first sample at 24 h after the pour:
+  // ramp 20 degC -> T1 over 24 h; T1 = 15 + 30 exp(-4 (0.4792^2 + 0.45^2))
+  // = 15 + 30 exp(-1.7285) = 20.33 degC (it is not in the cold corner at
+  // 24 h); M = 24 h * ((20 + 20.33) / 2 + 10) = 723.9 degC h.
+  const std::vector<std::string> first = absl::StrSplit(lines[1], ',');
+  ASSERT_EQ(first.size(), 20u);
+  EXPECT_EQ(first[0], "1");
+  EXPECT_EQ(first[2], "\"north\"");
+  EXPECT_EQ(first[3], "0.125");  // x
+  EXPECT_EQ(first[5], "0.125");  // z
+  EXPECT_EQ(first[8], "1");      // session
+  EXPECT_EQ(first[9], "2026-06-02T08:00:01Z");
+  EXPECT_NEAR(std::stod(first[10]), 24., 1e-3);
+  EXPECT_NEAR(std::stod(first[11]), 20.33, 0.01);
+  EXPECT_NEAR(std::stod(first[14]), 24., 1e-2);  // gap from the pour
+  EXPECT_NEAR(std::stod(first[15]), 723.9, 0.2);
+  // "core B" points are 12 h younger: hours since pour 12 at session 1.
+  bool found_core = false;
+  for (const std::string& line : lines) {
+    if (line.find("\"core B\"") == std::string::npos) continue;
+    const std::vector<std::string> f = absl::StrSplit(line, ',');
+    EXPECT_NEAR(std::stod(f[10]), 12., 0.1);  // + id seconds
+    found_core = true;
+    break;
+  }
+  EXPECT_TRUE(found_core);
+
+  const std::string html = testing::ReadFileOrEmpty(dir + "/report.html");
+  EXPECT_THAT(html, HasSubstr("below minimum"));
+  EXPECT_THAT(html, HasSubstr("core B"));
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+
+  // Headless Chromium: every image decodes.
+  const testing::ProgramResult which =
+      testing::RunCommand("command -v chromium");
+  ASSERT_EQ(which.exit_code, 0)
+      << "chromium is not installed: run scripts/install_dependencies.sh";
+  const std::string flags =
+      "--headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update "
+      "--disable-sync --user-data-dir=" +
+      dir + "/chromium-profile --window-size=412,2000 ";
+  const testing::ProgramResult dom = testing::RunCommand(
+      "chromium " + flags + "--dump-dom file://" + dir + "/report.html");
+  ASSERT_EQ(dom.exit_code, 0) << dom.output;
+  // 2 walls x 3 images.
+  EXPECT_THAT(dom.output, HasSubstr("data-images-total=\"6\""));
+  EXPECT_THAT(dom.output, HasSubstr("data-images-decoded=\"6\""));
+  const testing::ProgramResult shot =
+      testing::RunCommand("chromium " + flags + "--screenshot=" + dir +
+                          "/report.png file://" + dir + "/report.html");
+  ASSERT_EQ(shot.exit_code, 0) << shot.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/report.png"));
+}
+
+TEST(CuringReportTest, StatusTable) {
+  const std::string table = curing::FormatStatusTable(MakeSite(), Options());
+  EXPECT_THAT(table, HasSubstr("site synthetic site: 2 walls, 360 points, 3 "
+                               "sessions"));
+  EXPECT_THAT(table, HasSubstr("north"));
+  EXPECT_THAT(table, HasSubstr("core B"));
+  proto::CuringOptions bad = Options();
+  bad.mutable_pour()->set_default_pour_time("June");
+  EXPECT_THAT(curing::FormatStatusTable(MakeSite(), bad),
+              HasSubstr("error: pour.default_pour_time: \"June\""));
+}
+
+}  // namespace
+}  // namespace thermal_slam
