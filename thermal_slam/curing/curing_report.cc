@@ -200,8 +200,11 @@ absl::StatusOr<std::string> WallSection(const SiteSeries& site,
   }
   const size_t listed =
       std::min<size_t>(alerts.size(), report.max_alerts_listed_per_wall());
+  // One ring per point, labelled with its first alert's number.
   std::vector<WallMarker> markers;
+  std::set<int64_t> marked;
   for (size_t k = 0; k < listed; ++k) {
+    if (!marked.insert(alerts[k]->point_id).second) continue;
     markers.push_back({alerts[k]->u, alerts[k]->v, absl::StrCat(k + 1)});
   }
 
