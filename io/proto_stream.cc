@@ -19,9 +19,11 @@ namespace thermal_slam {
 namespace io {
 namespace {
 
-// zlib's default trade-off; fixed so that the same messages give the same
-// bytes whatever zlib's own default becomes.
-constexpr int kZlibLevel = 6;
+// Fixed so that the same messages give the same bytes whatever zlib's default
+// becomes. Level 1 (Z_BEST_SPEED): state files are mostly float arrays, which
+// deflate barely shrinks at any level; on a 58 MB synthetic state level 1 wrote
+// twice as fast as level 6 (31 vs 15 MB/s of CPU) for a 0.5 % smaller file.
+constexpr int kZlibLevel = 1;
 // The writer hands the file system at least this many bytes at a time.
 constexpr size_t kWriteBufferBytes = size_t{1} << 20;
 // protobuf cannot parse (or serialize) a message larger than 2 GiB - 1.

@@ -43,6 +43,9 @@ std::string ReadBytes(const std::string& path) {
 }
 
 void WriteBytes(const std::string& path, const std::string& bytes) {
+  // A new file rather than a truncated one: ext4 (auto_da_alloc) flushes a
+  // truncated-and-rewritten file on close, which made the damage loops slow.
+  std::filesystem::remove(path);
   std::ofstream stream(path, std::ios::binary | std::ios::trunc);
   stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
