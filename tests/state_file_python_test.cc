@@ -1,0 +1,157 @@
+// scripts/read_state.py reads state files written by io::ProtoStreamWriter with
+// nothing but python3-protobuf and the .proto files (independently of the C++
+// reader), and rejects damaged ones.
+#include <string>
+
+#include "absl/strings/str_cat.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "io/proto_stream.h"
+#include "proto/state.pb.h"
+#include "tests/testing/run_program.h"
+
+namespace thermal_slam {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr int kNodesPerTrajectory = 4;
+constexpr int kPointsPerNode = 30;
+constexpr int kThermalCloudPoints = 25;
+constexpr int kThermalMapPoints = 1234;
+
+std::string ReadStateCommand(const std::string& path) {
+  return absl::StrCat("/usr/bin/python3 ", THERMAL_SLAM_SOURCE_DIR,
+                      "/scripts/read_state.py --json '", path, "'");
+}
+
+// A state in the documented record order: header, options, session, per
+// trajectory its trajectory, submaps and nodes, constraints, thermal clouds,
+// thermal map.
+void WriteState(const std::string& path) {
+  io::ProtoStreamWriter writer(path);
+  proto::StateRecord record;
+  record.mutable_header()->set_content_version(1);
+  record.mutable_header()->set_software_version("9.8.7");
+  ASSERT_TRUE(writer.WriteProto(record).ok());
+  record.Clear();
+  record.mutable_options()->set_robot_name("sim_robot");
+  ASSERT_TRUE(writer.WriteProto(record).ok());
+  record.Clear();
+  record.mutable_session()->set_site_name("site_floor");
+  record.mutable_session()->set_robot_name("sim_robot");
+  record.mutable_session()->set_hours_since_pour(48.0);
+  ASSERT_TRUE(writer.WriteProto(record).ok());
+  for (int trajectory = 0; trajectory < 2; ++trajectory) {
+    record.Clear();
+    record.mutable_trajectory()->set_trajectory_id(trajectory);
+    record.mutable_trajectory()->set_frozen(trajectory == 0);
+    ASSERT_TRUE(writer.WriteProto(record).ok());
+    for (int submap = 0; submap < 2; ++submap) {
+      record.Clear();
+      record.mutable_submap()->mutable_id()->set_trajectory_id(trajectory);
+      record.mutable_submap()->mutable_id()->set_submap_index(submap);
+      ASSERT_TRUE(writer.WriteProto(record).ok());
+    }
+    for (int node = 0; node < kNodesPerTrajectory; ++node) {
+      record.Clear();
+      proto::NodeState* state = record.mutable_node();
+      state->mutable_id()->set_trajectory_id(trajectory);
+      state->mutable_id()->set_node_index(node);
+      for (int i = 0; i < 3 * kPointsPerNode; ++i) {
+        state->mutable_filtered_gravity_aligned_point_cloud()->add_xyz(0.1f *
+                                                                       i);
+      }
+      ASSERT_TRUE(writer.WriteProto(record).ok());
+    }
+  }
+  for (int constraint = 0; constraint < 5; ++constraint) {
+    record.Clear();
+    record.mutable_constraint()->set_translation_weight(constraint);
+    ASSERT_TRUE(writer.WriteProto(record).ok());
+  }
+  for (int cloud = 0; cloud < 3; ++cloud) {
+    record.Clear();
+    for (int i = 0; i < kThermalCloudPoints; ++i) {
+      record.mutable_thermal_cloud()->add_temperature(20.f + i);
+    }
+    ASSERT_TRUE(writer.WriteProto(record).ok());
+  }
+  record.Clear();
+  for (int i = 0; i < kThermalMapPoints; ++i) {
+    record.mutable_thermal_map()->add_temperature(18.5f + 0.01f * i);
+  }
+  ASSERT_TRUE(writer.WriteProto(record).ok());
+  ASSERT_TRUE(writer.Close().ok());
+}
+
+TEST(StateFilePythonTest, PythonReadsTheCppWritersFile) {
+  const std::string path =
+      testing::MakeTemporaryDirectory("state_file_python") + "/state.pbstream";
+  WriteState(path);
+  const testing::ProgramResult result =
+      testing::RunCommand(ReadStateCommand(path));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string& out = result.output;
+  EXPECT_THAT(out, HasSubstr("\"format_version\": 1"));
+  EXPECT_THAT(out, HasSubstr("\"records\": 26"));
+  EXPECT_THAT(out, HasSubstr("\"records_by_kind\": {\"constraint\": 5, "
+                             "\"header\": 1, \"node\": 8, \"options\": 1, "
+                             "\"session\": 1, \"submap\": 4, "
+                             "\"thermal_cloud\": 3, \"thermal_map\": 1, "
+                             "\"trajectory\": 2}"));
+  EXPECT_THAT(out, HasSubstr("\"software_version\": \"9.8.7\""));
+  EXPECT_THAT(out, HasSubstr("\"site_name\": \"site_floor\""));
+  EXPECT_THAT(out, HasSubstr("\"hours_since_pour\": 48.0"));
+  EXPECT_THAT(out, HasSubstr("\"trajectories\": [0, 1]"));
+  EXPECT_THAT(out, HasSubstr("\"frozen_trajectories\": [0]"));
+  EXPECT_THAT(
+      out, HasSubstr(absl::StrCat("\"node_points\": ",
+                                  2 * kNodesPerTrajectory * kPointsPerNode)));
+  EXPECT_THAT(out, HasSubstr(absl::StrCat("\"thermal_cloud_points\": ",
+                                          3 * kThermalCloudPoints)));
+  EXPECT_THAT(out, HasSubstr(absl::StrCat("\"thermal_map_points\": ",
+                                          kThermalMapPoints)));
+  EXPECT_THAT(out, HasSubstr("\"thermal_map_temperature_min\": 18.5"));
+}
+
+TEST(StateFilePythonTest, PythonRejectsDamagedFiles) {
+  const std::string folder =
+      testing::MakeTemporaryDirectory("state_file_python_damaged");
+  const std::string path = folder + "/state.pbstream";
+  WriteState(path);
+  const std::string bytes = testing::ReadFileOrEmpty(path);
+  ASSERT_GT(bytes.size(), 100u);
+  const std::string damaged = folder + "/damaged.pbstream";
+  {
+    // A flip inside the first record's compressed body (after 12 + 12 bytes).
+    std::string flipped = bytes;
+    flipped[12 + 12 + 2] ^= 0x04;
+    ASSERT_TRUE(io::WriteFileAtomically(damaged, flipped).ok());
+    const testing::ProgramResult result =
+        testing::RunCommand(ReadStateCommand(damaged));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_THAT(result.output,
+                HasSubstr(damaged + ": record 0 at byte 12: CRC-32 mismatch"));
+  }
+  {
+    // Cut at the last record boundary: only the end marker is missing.
+    ASSERT_TRUE(
+        io::WriteFileAtomically(damaged, bytes.substr(0, bytes.size() - 20))
+            .ok());
+    const testing::ProgramResult result =
+        testing::RunCommand(ReadStateCommand(damaged));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_THAT(result.output, HasSubstr("no end marker"));
+  }
+  {
+    ASSERT_TRUE(io::WriteFileAtomically(damaged, "").ok());
+    const testing::ProgramResult result =
+        testing::RunCommand(ReadStateCommand(damaged));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_THAT(result.output, HasSubstr("is empty"));
+  }
+}
+
+}  // namespace
+}  // namespace thermal_slam
