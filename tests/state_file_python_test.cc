@@ -2,6 +2,8 @@
 // nothing but python3-protobuf and the .proto files (independently of the C++
 // reader), and rejects damaged ones.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "gmock/gmock.h"
@@ -95,11 +97,20 @@ TEST(StateFilePythonTest, PythonReadsTheCppWritersFile) {
   const std::string& out = result.output;
   EXPECT_THAT(out, HasSubstr("\"format_version\": 1"));
   EXPECT_THAT(out, HasSubstr("\"records\": 26"));
-  EXPECT_THAT(out, HasSubstr("\"records_by_kind\": {\"constraint\": 5, "
-                             "\"header\": 1, \"node\": 8, \"options\": 1, "
-                             "\"session\": 1, \"submap\": 4, "
-                             "\"thermal_cloud\": 3, \"thermal_map\": 1, "
-                             "\"trajectory\": 2}"));
+  // Records by kind (the quotes keep "node" apart from "node_points").
+  for (const auto& [kind, count] :
+       std::vector<std::pair<std::string, int>>{{"header", 1},
+                                                {"options", 1},
+                                                {"session", 1},
+                                                {"trajectory", 2},
+                                                {"submap", 4},
+                                                {"node", 8},
+                                                {"constraint", 5},
+                                                {"thermal_cloud", 3},
+                                                {"thermal_map", 1}}) {
+    EXPECT_THAT(out, HasSubstr(absl::StrCat("\"", kind, "\": ", count)))
+        << kind;
+  }
   EXPECT_THAT(out, HasSubstr("\"software_version\": \"9.8.7\""));
   EXPECT_THAT(out, HasSubstr("\"site_name\": \"site_floor\""));
   EXPECT_THAT(out, HasSubstr("\"hours_since_pour\": 48.0"));
