@@ -88,8 +88,10 @@ class ProtoStreamReader {
   uint32_t format_version() const { return format_version_; }
 
   // Reads the next record: true, or false at the end marker (and on every call
-  // after it). Errors (DataLoss / InvalidArgument) name the file, the record
-  // index and the byte offset: truncated length/body, CRC mismatch, zlib
+  // after it). Each record is checked on its own (CRC), but truncation and
+  // reordering show only at the end marker: accept a file's content only once
+  // this returned false. Errors (DataLoss / InvalidArgument) name the file, the
+  // record index and the byte offset: truncated length/body, CRC mismatch, zlib
   // failure, unparsable message, missing end marker, bytes after the end
   // marker, absurd length (no huge allocation from a flipped byte).
   absl::StatusOr<bool> ReadProto(google::protobuf::Message* message);
