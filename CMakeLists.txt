@@ -2,7 +2,15 @@
 # One library per folder, linked in the dependency order of DESIGN.md:
 #   proto <- common <- sensor <- {mapping, io} <- thermal_slam
 cmake_minimum_required(VERSION 3.16)
-project(thermal_slam VERSION 0.1.0 LANGUAGES C CXX)
+# The version is kThermalSlamVersion in common/version.h (one place for the
+# program, the state files and the installed package).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/common/version.h THERMAL_SLAM_VERSION_LINE
+     REGEX "kThermalSlamVersion\\[\\] = \"[0-9]+\\.[0-9]+\\.[0-9]+\";")
+if(NOT THERMAL_SLAM_VERSION_LINE MATCHES "\"([0-9]+\\.[0-9]+\\.[0-9]+)\"")
+  message(FATAL_ERROR "common/version.h: no line "
+          "'inline constexpr char kThermalSlamVersion[] = \"X.Y.Z\";'")
+endif()
+project(thermal_slam VERSION ${CMAKE_MATCH_1} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -135,3 +143,7 @@ target_compile_options(thermal_slam_program PRIVATE ${THERMAL_SLAM_WARNINGS})
 if(THERMAL_SLAM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# cmake --install: headers, libraries, program, configuration files, CMake
+# package and pkg-config file (docs/embedding.md).
+include(cmake/ThermalSlamInstall.cmake)

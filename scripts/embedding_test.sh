@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# Installs ThermalSLAM into a temporary prefix and checks what a host gets:
+#   1. the install layout (program, libraries, CMake package, pkg-config file,
+#      configuration files, public headers; no internal headers or tests);
+#   2. the installed program finds the installed configuration files without
+#      flags;
+#   3. the example host of tests/embedding/ (its own CMake project, only
+#      find_package(thermal_slam)) builds against the prefix, runs SLAM on a
+#      short simulated run and writes a thermal map and a state file;
+#   4. the installed `thermal_slam info` reads that state file;
+#   5. a small program builds with `pkg-config --cflags --libs thermal_slam`.
+# Usage: scripts/embedding_test.sh [BUILD_DIR]
+#   BUILD_DIR: an existing build of this tree to install from (default: build/,
+#   configured if needed); the program and libraries are built if out of date.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$(realpath -m "${1:-$root/build}")
+jobs=${THERMAL_SLAM_JOBS:-$(nproc)}
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/thermal_slam_embedding.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+start=$(date +%s.%N)
+step_start=$start
+step() {  # step NAME: prints the time the previous step took, starts NAME
+  local now
+  now=$(date +%s.%N)
+  if [[ -n ${step_name:-} ]]; then
+    awk -v a="$step_start" -v b="$now" -v n="$step_name" \
+      'BEGIN { printf "embedding_test: %-28s %6.1f s\n", n, b - a }'
+  fi
+  step_name=$1
+  step_start=$now
+}
+fail() {
+  echo "embedding_test: FAILED: $*" >&2
+  exit 1
+}
+
+step "build (install targets)"
+if [[ ! -f $build/CMakeCache.txt ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+fi
+cmake --build "$build" --target thermal_slam_program --parallel "$jobs" >"$tmp/build.log" \
+  || { tail -50 "$tmp/build.log"; fail "building $build"; }
+
+step "install"
+cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" \
+  || { cat "$tmp/install.log"; fail "cmake --install"; }
+version=$(sed -n 's/.*kThermalSlamVersion\[\] = "\([0-9.]*\)";.*/\1/p' "$root/common/version.h")
+[[ -n $version ]] || fail "no version in common/version.h"
+for file in bin/thermal_slam \
+    lib/cmake/thermal_slam/thermal_slamConfig.cmake \
+    lib/cmake/thermal_slam/thermal_slamConfigVersion.cmake \
+    lib/cmake/thermal_slam/thermal_slamTargets.cmake \
+    lib/pkgconfig/thermal_slam.pc \
+    lib/libthermal_slam_thermal_slam.a lib/libthermal_slam_proto.a \
+    share/thermal_slam/configuration_files/sim_robot.lua \
+    share/thermal_slam/configuration_files/scenarios/site_floor.lua \
+    include/thermal_slam/mapping/map_builder.h \
+    include/thermal_slam/common/lua_configuration.h \
+    include/thermal_slam/proto/thermal_slam_options.pb.h \
+    include/thermal_slam/proto/thermal_slam_options.proto \
+    include/thermal_slam/thermal_slam/thermal/thermal_plugin.h; do
+  [[ -e $prefix/$file ]] || fail "not installed: $file"
+done
+internal=$(cd "$prefix/include/thermal_slam" &&
+  find . \( -name '*_test.*' -o -name '*.cc' -o -path '*/testing/*' \
+            -o -path '*/app/*' \) -print)
+[[ -z $internal ]] || fail "internal files installed: $internal"
+echo "embedding_test: installed $(find "$prefix" -type f | wc -l) files," \
+  "$(find "$prefix/include" -name '*.h' | wc -l) headers, version $version"
+
+step "installed program lookup"
+# From a directory with no configuration files, without flags: the installed
+# folder must be the one searched.
+shipped=$prefix/share/thermal_slam/configuration_files
+(cd "$tmp" && "$prefix/bin/thermal_slam" config --configuration_basename=sim_robot.lua \
+  >"$tmp/config.txt") || fail "installed program cannot load sim_robot.lua"
+grep -q 'robot_name: "sim_robot"' "$tmp/config.txt" || fail "config output: $(head -3 "$tmp/config.txt")"
+if (cd "$tmp" && "$prefix/bin/thermal_slam" config \
+      --configuration_basename=no_such_robot.lua >/dev/null 2>"$tmp/config.err"); then
+  fail "config accepted a missing file"
+fi
+grep -qF "$shipped/no_such_robot.lua" "$tmp/config.err" \
+  || fail "the installed program did not search $shipped: $(cat "$tmp/config.err")"
+
+step "example: configure + build"
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=$tmp  # the temporary paths differ from run to run
+fi
+cmake -S "$root/tests/embedding" -B "$tmp/host-build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_PREFIX_PATH="$prefix" "${launcher[@]}" >"$tmp/host-configure.log" \
+  || { cat "$tmp/host-configure.log"; fail "configuring the example"; }
+grep -qF "thermal_slam $version: configuration files in $shipped" "$tmp/host-configure.log" \
+  || fail "the example did not find the package in $prefix: $(grep thermal_slam "$tmp/host-configure.log")"
+cmake --build "$tmp/host-build" --parallel "$jobs" >"$tmp/host-build.log" \
+  || { tail -50 "$tmp/host-build.log"; fail "building the example"; }
+
+step "example: run"
+"$tmp/host-build/host" "$tmp/out" | tee "$tmp/host.txt" || fail "the example failed"
+[[ -s $tmp/out/thermal_map.ply ]] || fail "no thermal_map.ply"
+[[ -s $tmp/out/host.state ]] || fail "no host.state"
+
+step "installed info on its state"
+"$prefix/bin/thermal_slam" info --state="$tmp/out/host.state" | tee "$tmp/info.txt" \
+  || fail "thermal_slam info cannot read the example's state file"
+nodes=$(sed -n 's/.*wrote .*host.state (\([0-9]*\) nodes.*/\1/p' "$tmp/host.txt")
+[[ -n $nodes ]] || fail "the example did not report its state file"
+grep -qw "$nodes" "$tmp/info.txt" || fail "info does not show the $nodes nodes"
+grep -qF "$version" "$tmp/info.txt" || fail "info does not show the software version $version"
+
+step "pkg-config"
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+[[ $(pkg-config --modversion thermal_slam) == "$version" ]] || fail "pkg-config version"
+[[ $(pkg-config --variable=configuration_dir thermal_slam) -ef $shipped ]] \
+  || fail "pkg-config configuration_dir: $(pkg-config --variable=configuration_dir thermal_slam)"
+# shellcheck disable=SC2046  # the flags are words
+g++ -std=c++17 -O0 -o "$tmp/pkg_config_check" "$root/tests/embedding/pkg_config_check.cc" \
+  $(pkg-config --cflags --libs thermal_slam) || fail "building with pkg-config"
+"$tmp/pkg_config_check" "$shipped" sim_robot.lua | tee "$tmp/pkg.txt"
+grep -q "robot sim_robot, laser on /scan" "$tmp/pkg.txt" || fail "pkg_config_check output"
+
+step ""
+awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "embedding_test: OK in %.1f s\n", b - a }'
