@@ -1,0 +1,149 @@
+#ifndef THERMAL_SLAM_IO_SITE_DATABASE_H_
+#define THERMAL_SLAM_IO_SITE_DATABASE_H_
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+
+struct sqlite3;
+
+namespace thermal_slam {
+namespace io {
+
+// The curing monitor's site database: one SQLite file per site holding its
+// walls, the fixed measurement points on them, every registered session and
+// each session's temperature at each point. Plain rows only (io/ knows no
+// SLAM types); thermal_slam/monitor/ converts them to curing::SiteSeries.
+//
+// Schema version (PRAGMA user_version) kSiteDatabaseSchemaVersion; a newer
+// file is refused. Every write runs in one transaction, so a failure or a
+// killed process leaves the database as it was before the write.
+
+inline constexpr int kSiteDatabaseSchemaVersion = 1;
+
+struct SiteWallRow {
+  int64_t id = 0;
+  std::string name;
+  double start_x = 0., start_y = 0., end_x = 0., end_y = 0.;
+  double normal_x = 0., normal_y = 0.;
+  double floor_z = 0., height = 0.;
+  int64_t first_session_id = 0;  // the session that found it
+};
+
+struct SitePointRow {
+  int64_t id = 0;
+  int64_t wall_id = 0;
+  double x = 0., y = 0., z = 0.;  // site frame
+  double u = 0., v = 0.;          // along the wall, above its bottom edge
+};
+
+struct SiteSessionRow {
+  int64_t id = 0;
+  int64_t time_ns = 0;  // since the Unix epoch
+  std::string state_path;
+  std::string state_sha256;  // lower-case hex
+  std::string site_name;     // from the state file's metadata
+  std::optional<double> hours_since_pour;
+  // Registration: the session's map frame in the site frame (x, y, yaw) and
+  // its quality (the first session defines the site: identity, fitness 1).
+  double site_from_session_x = 0., site_from_session_y = 0.;
+  double site_from_session_yaw = 0.;
+  double registration_rms = 0.;
+  double registration_fitness = 0.;
+  double registration_coarse_score = 0.;
+};
+
+struct SiteSampleRow {
+  int64_t point_id = 0;
+  int64_t session_id = 0;
+  float temperature = 0.f;         // degC
+  float standard_deviation = 0.f;  // degC
+  int32_t num_views = 0;
+};
+
+// A wall point of the site's geometry (site frame, seen from above), the
+// reference later sessions are registered against.
+struct SiteReferencePointRow {
+  double x = 0., y = 0.;
+  double normal_x = 0., normal_y = 0.;
+};
+
+// Everything one session adds, written in one transaction. Ids of the new
+// session, walls and points are assigned by AddSession.
+struct NewSessionRecord {
+  SiteSessionRow session;  // id ignored
+  std::vector<SiteWallRow>
+      walls;  // new walls; ids and first_session_id ignored
+  struct Point {
+    SitePointRow row;  // id ignored; wall_id used when new_wall_index < 0
+    int64_t new_wall_index = -1;  // index into 'walls'
+  };
+  std::vector<Point> points;  // new points
+  struct Sample {
+    SiteSampleRow row;             // session_id ignored; point_id used when
+                                   // new_point_index < 0
+    int64_t new_point_index = -1;  // index into 'points'
+  };
+  std::vector<Sample> samples;
+  std::vector<SiteReferencePointRow> reference_points;  // added to the site's
+};
+
+class SiteDatabase {
+ public:
+  // Opens 'path'; creates the file and its schema when it does not exist and
+  // 'create_if_missing'. Errors name the file: not a database, a newer schema
+  // version, missing tables.
+  static absl::StatusOr<std::unique_ptr<SiteDatabase>> Open(
+      const std::string& path, bool create_if_missing);
+  ~SiteDatabase();
+  SiteDatabase(const SiteDatabase&) = delete;
+  SiteDatabase& operator=(const SiteDatabase&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  // Adds a session with its walls, points, samples and reference points in
+  // one transaction; returns the session's id. AlreadyExists (and nothing
+  // written) when a session with the same state_sha256 is in the database;
+  // InvalidArgument for an index out of range or a reference to a wall/point
+  // that does not exist.
+  absl::StatusOr<int64_t> AddSession(const NewSessionRecord& record);
+
+  absl::StatusOr<std::optional<SiteSessionRow>> FindSessionBySha256(
+      const std::string& sha256) const;
+  // In time order (then id).
+  absl::StatusOr<std::vector<SiteSessionRow>> Sessions() const;
+  absl::StatusOr<std::vector<SiteWallRow>> Walls() const;    // id order
+  absl::StatusOr<std::vector<SitePointRow>> Points() const;  // id order
+  // Every sample, by point id then session time.
+  absl::StatusOr<std::vector<SiteSampleRow>> Samples() const;
+  absl::StatusOr<std::vector<SiteSampleRow>> SamplesOfPoint(
+      int64_t point_id) const;
+  absl::StatusOr<std::vector<SiteSampleRow>> SamplesOfSession(
+      int64_t session_id) const;
+  absl::StatusOr<std::vector<SiteReferencePointRow>> ReferencePoints() const;
+  absl::StatusOr<int64_t> CountSamples() const;
+
+  // PRAGMA integrity_check and foreign_key_check: OK or the first problem.
+  absl::Status CheckIntegrity() const;
+
+ private:
+  SiteDatabase(std::string path, sqlite3* db)
+      : path_(std::move(path)), db_(db) {}
+  absl::Status Execute(const std::string& sql) const;
+  absl::Status Error(const std::string& what) const;
+  absl::StatusOr<int64_t> AddSessionInTransaction(
+      const NewSessionRecord& record);
+
+  std::string path_;
+  sqlite3* db_;
+};
+
+}  // namespace io
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_IO_SITE_DATABASE_H_

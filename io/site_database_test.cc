@@ -1,0 +1,245 @@
+#include "io/site_database.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "gtest/gtest.h"
+
+namespace thermal_slam {
+namespace io {
+namespace {
+
+std::string TemporaryPath(const std::string& name) {
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() /
+      ("site_database_test_" + std::to_string(getpid()));
+  std::filesystem::create_directories(directory);
+  const std::filesystem::path path = directory / name;
+  std::filesystem::remove(path);
+  std::filesystem::remove(path.string() + "-journal");
+  return path.string();
+}
+
+// One session with 'num_walls' new walls of 'points_per_wall' points each,
+// every point sampled.
+NewSessionRecord FirstSession(const std::string& sha, int num_walls,
+                              int points_per_wall) {
+  NewSessionRecord record;
+  record.session.time_ns = 1000;
+  record.session.state_path = "/data/" + sha + ".pbstream";
+  record.session.state_sha256 = sha;
+  record.session.site_name = "site_floor";
+  record.session.hours_since_pour = 24.;
+  record.session.registration_fitness = 1.;
+  for (int w = 0; w < num_walls; ++w) {
+    SiteWallRow wall;
+    wall.name = "wall " + std::to_string(w + 1);
+    wall.end_x = 4.;
+    wall.normal_y = 1.;
+    wall.height = 3.;
+    record.walls.push_back(wall);
+    for (int i = 0; i < points_per_wall; ++i) {
+      NewSessionRecord::Point point;
+      point.row.x = 0.1 * i;
+      point.row.z = 0.1 * w;
+      point.row.u = 0.1 * i;
+      point.new_wall_index = w;
+      record.points.push_back(point);
+      NewSessionRecord::Sample sample;
+      sample.row.temperature = 20.f + 0.01f * i;
+      sample.row.standard_deviation = 0.2f;
+      sample.row.num_views = 3;
+      sample.new_point_index = static_cast<int64_t>(record.points.size()) - 1;
+      record.samples.push_back(sample);
+    }
+  }
+  record.reference_points.push_back({1., 2., 0., 1.});
+  return record;
+}
+
+TEST(SiteDatabaseTest, CreatesWritesAndReadsBack) {
+  const std::string path = TemporaryPath("site.db");
+  auto db = SiteDatabase::Open(path, /*create_if_missing=*/true);
+  ASSERT_TRUE(db.ok()) << db.status();
+  auto id = (*db)->AddSession(FirstSession("aa", 2, 5));
+  ASSERT_TRUE(id.ok()) << id.status();
+
+  // A second session samples existing points only.
+  NewSessionRecord second;
+  second.session.time_ns = 500;  // earlier: sessions come back in time order
+  second.session.state_sha256 = "bb";
+  second.session.site_name = "site_floor";
+  second.session.site_from_session_x = 1.5;
+  second.session.site_from_session_yaw = 0.3;
+  second.session.registration_rms = 0.01;
+  second.session.registration_fitness = 0.9;
+  const auto points = (*db)->Points();
+  ASSERT_TRUE(points.ok());
+  ASSERT_EQ(points->size(), 10u);
+  NewSessionRecord::Sample sample;
+  sample.row.point_id = (*points)[3].id;
+  sample.row.temperature = 31.5f;
+  sample.row.num_views = 7;
+  second.samples.push_back(sample);
+  ASSERT_TRUE((*db)->AddSession(second).ok());
+  db->reset();
+
+  db = SiteDatabase::Open(path, /*create_if_missing=*/false);
+  ASSERT_TRUE(db.ok()) << db.status();
+  const auto sessions = (*db)->Sessions();
+  ASSERT_TRUE(sessions.ok());
+  ASSERT_EQ(sessions->size(), 2u);
+  EXPECT_EQ((*sessions)[0].state_sha256, "bb");
+  EXPECT_FALSE((*sessions)[0].hours_since_pour.has_value());
+  EXPECT_DOUBLE_EQ((*sessions)[0].site_from_session_x, 1.5);
+  EXPECT_DOUBLE_EQ((*sessions)[0].site_from_session_yaw, 0.3);
+  EXPECT_EQ((*sessions)[1].state_sha256, "aa");
+  EXPECT_DOUBLE_EQ(*(*sessions)[1].hours_since_pour, 24.);
+  const auto walls = (*db)->Walls();
+  ASSERT_TRUE(walls.ok());
+  ASSERT_EQ(walls->size(), 2u);
+  EXPECT_EQ((*walls)[1].name, "wall 2");
+  EXPECT_EQ((*walls)[1].first_session_id, *id);
+  const auto series = (*db)->SamplesOfPoint((*points)[3].id);
+  ASSERT_TRUE(series.ok());
+  ASSERT_EQ(series->size(), 2u);
+  EXPECT_FLOAT_EQ((*series)[0].temperature, 31.5f);  // session "bb" first
+  EXPECT_FLOAT_EQ((*series)[1].temperature, 20.03f);
+  EXPECT_EQ(*(*db)->CountSamples(), 11);
+  EXPECT_EQ((*db)->ReferencePoints()->size(), 1u);
+  EXPECT_TRUE((*db)->CheckIntegrity().ok());
+}
+
+TEST(SiteDatabaseTest, RefusesTheSameSessionTwiceAndChangesNothing) {
+  const std::string path = TemporaryPath("twice.db");
+  auto db = SiteDatabase::Open(path, true);
+  ASSERT_TRUE(db.ok());
+  ASSERT_TRUE((*db)->AddSession(FirstSession("cafe", 1, 4)).ok());
+  NewSessionRecord again = FirstSession("cafe", 3, 4);
+  again.session.state_path = "/elsewhere/copy.pbstream";
+  const auto id = (*db)->AddSession(again);
+  ASSERT_FALSE(id.ok());
+  EXPECT_EQ(id.status().code(), absl::StatusCode::kAlreadyExists);
+  EXPECT_NE(id.status().message().find("/data/cafe.pbstream"),
+            std::string::npos)
+      << id.status();
+  EXPECT_EQ((*db)->Sessions()->size(), 1u);
+  EXPECT_EQ((*db)->Walls()->size(), 1u);
+  EXPECT_EQ((*db)->Points()->size(), 4u);
+  EXPECT_EQ(*(*db)->CountSamples(), 4);
+}
+
+TEST(SiteDatabaseTest, AFailedWriteLeavesNothingBehind) {
+  const std::string path = TemporaryPath("failed.db");
+  auto db = SiteDatabase::Open(path, true);
+  ASSERT_TRUE(db.ok());
+  NewSessionRecord record = FirstSession("dd", 2, 3);
+  record.samples.back().new_point_index = 99;  // out of range, at the end
+  const auto id = (*db)->AddSession(record);
+  ASSERT_FALSE(id.ok());
+  EXPECT_EQ(id.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ((*db)->Sessions()->size(), 0u);
+  EXPECT_EQ((*db)->Walls()->size(), 0u);
+  EXPECT_EQ(*(*db)->CountSamples(), 0);
+  // A reference to a point that does not exist violates the foreign key.
+  record = FirstSession("ee", 1, 1);
+  record.samples[0].new_point_index = -1;
+  record.samples[0].row.point_id = 12345;
+  EXPECT_FALSE((*db)->AddSession(record).ok());
+  EXPECT_EQ((*db)->Sessions()->size(), 0u);
+}
+
+TEST(SiteDatabaseTest, RefusesFilesThatAreNotSiteDatabases) {
+  const std::string text = TemporaryPath("text.db");
+  { std::ofstream(text) << "this is not a database, just some text\n"; }
+  auto db = SiteDatabase::Open(text, true);
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.status().message().find(text), std::string::npos);
+  EXPECT_FALSE(SiteDatabase::Open(TemporaryPath("missing.db"), false).ok());
+}
+
+TEST(SiteDatabaseTest, RefusesANewerSchemaVersion) {
+  const std::string path = TemporaryPath("newer.db");
+  ASSERT_TRUE(SiteDatabase::Open(path, true).ok());
+  ASSERT_EQ(std::system(("sqlite3 " + path +
+                         " 'PRAGMA user_version = 99' 2>/dev/null || "
+                         "python3 -c \"import sqlite3; "
+                         "sqlite3.connect('" +
+                         path + "').execute('PRAGMA user_version = 99')\"")
+                            .c_str()),
+            0);
+  const auto db = SiteDatabase::Open(path, false);
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.status().message().find("schema version 99"), std::string::npos)
+      << db.status();
+}
+
+// A child process writes a large session and is killed with SIGKILL while
+// the transaction is open; the reopened database holds the first session only
+// and passes the integrity checks.
+TEST(SiteDatabaseTest, KilledWriterLeavesTheDatabaseConsistent) {
+  const std::string path = TemporaryPath("killed.db");
+  {
+    auto db = SiteDatabase::Open(path, true);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE((*db)->AddSession(FirstSession("first", 1, 10)).ok());
+  }
+  const std::string journal = path + "-journal";
+  const uintmax_t initial_size = std::filesystem::file_size(path);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    auto db = SiteDatabase::Open(path, false);
+    if (!db.ok()) _exit(2);
+    // Long enough (millions of rows) that the parent kills it half way.
+    for (int i = 0; i < 100; ++i) {
+      (*db)
+          ->AddSession(FirstSession("big" + std::to_string(i), 200, 2000))
+          .IgnoreError();
+    }
+    _exit(0);
+  }
+  // Wait until the child's open transaction has spilled pages into the file
+  // (a hot journal exists and the file grew).
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  bool journal_seen = false;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::error_code error;
+    if (std::filesystem::exists(journal, error) &&
+        std::filesystem::file_size(path, error) > initial_size + (1u << 20)) {
+      journal_seen = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(journal_seen);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the child finished before the kill";
+
+  auto db = SiteDatabase::Open(path, false);
+  ASSERT_TRUE(db.ok()) << db.status();
+  EXPECT_TRUE((*db)->CheckIntegrity().ok());
+  const auto sessions = (*db)->Sessions();
+  ASSERT_TRUE(sessions.ok());
+  // Whole sessions only: 10 samples of the first plus 400000 per completed one.
+  const int64_t completed = static_cast<int64_t>(sessions->size()) - 1;
+  EXPECT_EQ(*(*db)->CountSamples(), 10 + completed * 200 * 2000);
+  EXPECT_EQ(static_cast<int64_t>((*db)->Points()->size()),
+            10 + completed * 200 * 2000);
+  // And it still takes writes.
+  EXPECT_TRUE((*db)->AddSession(FirstSession("after", 1, 2)).ok());
+}
+
+}  // namespace
+}  // namespace io
+}  // namespace thermal_slam

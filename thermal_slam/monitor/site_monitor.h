@@ -1,0 +1,64 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_MONITOR_SITE_MONITOR_H_
+#define THERMAL_SLAM_THERMAL_SLAM_MONITOR_SITE_MONITOR_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "common/time.h"
+#include "io/site_database.h"
+#include "proto/monitor_options.pb.h"
+#include "proto/state.pb.h"
+#include "thermal_slam/curing/site_series.h"
+#include "thermal_slam/monitor/surface_points.h"
+#include "thermal_slam/registration/session_registration.h"
+
+namespace thermal_slam {
+namespace monitor {
+
+// What the monitor takes from one state file.
+struct SessionInput {
+  std::string state_path;
+  std::string state_sha256;
+  proto::SessionMetadata metadata;
+  std::vector<SurfacePoint> map_points;  // the session's map frame
+  // When the session was measured, if not the metadata's start time.
+  std::optional<common::Time> time;
+};
+
+struct AddSessionReport {
+  int64_t session_id = 0;
+  bool defines_site = false;  // the first session of the site
+  registration::RegistrationResult registration;
+  int new_walls = 0;
+  int new_points = 0;
+  int samples = 0;      // points of the site that got a value
+  int site_points = 0;  // all measurement points after the session
+};
+
+// Every section of the options, with errors naming the key.
+absl::Status ValidateMonitorOptions(const proto::MonitorOptions& options);
+
+// Adds one session to the site database in one transaction: the first session
+// defines the site frame, finds the walls and lays the measurement points;
+// a later one is registered to the site's reference points (refused with
+// FailedPrecondition and the reason, nothing written, when it does not
+// register), extends the site with walls on surface no wall covers, and
+// samples every measurement point. AlreadyExists when the state file (by
+// SHA-256) was added before.
+absl::StatusOr<AddSessionReport> AddSessionToSite(
+    const SessionInput& input, const proto::MonitorOptions& options,
+    io::SiteDatabase* database);
+
+// The whole site for the curing analytics: walls, sessions in time order,
+// points with their samples in time order.
+absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
+    const io::SiteDatabase& database);
+
+}  // namespace monitor
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_MONITOR_SITE_MONITOR_H_
