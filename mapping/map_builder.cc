@@ -1,5 +1,10 @@
 #include "mapping/map_builder.h"
 
+#include <algorithm>
+#include <set>
+
+#include "absl/strings/str_cat.h"
+#include "common/transform_proto.h"
 #include "glog/logging.h"
 
 namespace thermal_slam {
@@ -18,9 +23,12 @@ MapBuilder::~MapBuilder() {
 }
 
 int MapBuilder::AddTrajectoryBuilder(const proto::SensorSetupOptions& sensors,
-                                     LocalSlamResultCallback callback) {
-  const int trajectory_id = static_cast<int>(trajectories_.size());
+                                     LocalSlamResultCallback callback,
+                                     const bool localization_only) {
+  const int trajectory_id =
+      trajectories_.empty() ? 0 : trajectories_.rbegin()->first + 1;
   Trajectory& trajectory = trajectories_[trajectory_id];
+  trajectory.localization_only = localization_only;
   trajectory.sensors = sensors;
   trajectory.builder = std::make_unique<LocalTrajectoryBuilder2D>(
       options_.trajectory_builder(), sensors);
@@ -70,10 +78,14 @@ void MapBuilder::AddLaserScan(const int trajectory_id, Trajectory* trajectory,
       trajectory->builder->AddLaserScan(scan);
   if (result == nullptr) return;
   std::optional<NodeId> node_id;
+  ScanPose& scan_pose = trajectory->scans.emplace_back();
+  scan_pose.time = result->time;
+  scan_pose.local_pose = common::Rigid3d::FromRigid2(result->local_pose);
   if (result->insertion_result != nullptr) {
     node_id = pose_graph_->AddNode(result->insertion_result->constant_data,
                                    trajectory_id,
                                    result->insertion_result->insertion_submaps);
+    scan_pose.node_index = node_id->node_index;
     for (MapBuilderObserver* observer : observers_) {
       observer->OnNode(*node_id, *result->insertion_result->constant_data);
     }
@@ -89,6 +101,139 @@ void MapBuilder::FinishTrajectory(const int trajectory_id) {
 }
 
 void MapBuilder::RunFinalOptimization() { pose_graph_->RunFinalOptimization(); }
+
+std::vector<MapBuilder::ScanPose> MapBuilder::scan_poses(
+    const int trajectory_id) const {
+  const auto it = trajectories_.find(trajectory_id);
+  return it == trajectories_.end() ? std::vector<ScanPose>() : it->second.scans;
+}
+
+absl::Status MapBuilder::LoadState(const PoseGraphState& state,
+                                   const bool freeze) {
+  if (!trajectories_.empty()) {
+    return absl::FailedPreconditionError(
+        "LoadState must come before the first trajectory is added");
+  }
+  // Scan poses first: they are checked before the graph changes.
+  std::map<int, Trajectory> loaded;
+  for (const proto::TrajectoryState& saved : state.trajectories) {
+    const int id = saved.trajectory_id();
+    if (id < 0 || loaded.count(id) != 0) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "trajectory ", id, ": negative or duplicate trajectory id"));
+    }
+    Trajectory& trajectory = loaded[id];
+    trajectory.sensors = saved.sensors();
+    trajectory.finished = true;
+    const proto::ScanPosesState& scans = saved.scans();
+    const int n = scans.time_ns_size();
+    if (scans.local_pose_size() != 7 * n || scans.node_index_size() != n) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "trajectory ", id, " scans: packed arrays of ", n, " stamps, ",
+          scans.local_pose_size(), " pose values and ", scans.node_index_size(),
+          " node indices (expected 7 and 1 per scan)"));
+    }
+    for (int i = 0; i < n; ++i) {
+      const double* p = scans.local_pose().data() + 7 * i;
+      proto::Rigid3d pose;
+      pose.mutable_translation()->set_x(p[0]);
+      pose.mutable_translation()->set_y(p[1]);
+      pose.mutable_translation()->set_z(p[2]);
+      pose.mutable_rotation()->set_x(p[3]);
+      pose.mutable_rotation()->set_y(p[4]);
+      pose.mutable_rotation()->set_z(p[5]);
+      pose.mutable_rotation()->set_w(p[6]);
+      absl::StatusOr<common::Rigid3d> local_pose = Rigid3dFromStateProto(
+          pose, absl::StrCat("trajectory ", id, " scan ", i));
+      if (!local_pose.ok()) return local_pose.status();
+      ScanPose& scan = trajectory.scans.emplace_back();
+      scan.time = common::FromNanoseconds(scans.time_ns(i));
+      scan.local_pose = *local_pose;
+      if (scans.node_index(i) >= 0) scan.node_index = scans.node_index(i);
+    }
+  }
+  absl::Status status = RestorePoseGraphState(state, freeze, pose_graph_.get());
+  if (!status.ok()) return status;
+  trajectories_ = std::move(loaded);
+  for (const proto::NodeState& node : state.nodes) {
+    loaded_node_poses_[FromProto(node.id())] = node.global_pose();
+  }
+  for (const proto::SubmapState& submap : state.submaps) {
+    loaded_submap_poses_[FromProto(submap.id())] = submap.global_pose();
+  }
+  return absl::OkStatus();
+}
+
+PoseGraphState MapBuilder::SaveState() const {
+  std::vector<int> ids;
+  for (const auto& [id, trajectory] : trajectories_) ids.push_back(id);
+  PoseGraphState state = ExtractPoseGraphState(*pose_graph_, ids);
+  // A loaded pose that the pose graph kept (it stores planar poses: compare
+  // after the same conversion) is written back as it was read.
+  const auto unchanged = [](const proto::Rigid3d& loaded,
+                            const proto::Rigid3d& current) {
+    const common::Rigid3d kept = common::Rigid3d::FromRigid2(
+        common::Rigid3d(
+            common::ToEigen(loaded.translation()),
+            Eigen::Quaterniond(loaded.rotation().w(), loaded.rotation().x(),
+                               loaded.rotation().y(), loaded.rotation().z()))
+            .ToRigid2());
+    return common::ToProto(kept).SerializeAsString() ==
+           current.SerializeAsString();
+  };
+  for (proto::NodeState& node : state.nodes) {
+    const auto it = loaded_node_poses_.find(FromProto(node.id()));
+    if (it != loaded_node_poses_.end() &&
+        unchanged(it->second, node.global_pose())) {
+      *node.mutable_global_pose() = it->second;
+    }
+  }
+  for (proto::SubmapState& submap : state.submaps) {
+    const auto it = loaded_submap_poses_.find(FromProto(submap.id()));
+    if (it != loaded_submap_poses_.end() &&
+        unchanged(it->second, submap.global_pose())) {
+      *submap.mutable_global_pose() = it->second;
+    }
+  }
+  // Localisation-only trajectories keep their nodes, not their submaps.
+  std::set<int> without_submaps;
+  for (const auto& [id, trajectory] : trajectories_) {
+    if (trajectory.localization_only) without_submaps.insert(id);
+  }
+  if (!without_submaps.empty()) {
+    const auto dropped = [&without_submaps](const proto::SubmapIdProto& id) {
+      return without_submaps.count(id.trajectory_id()) != 0;
+    };
+    state.submaps.erase(
+        std::remove_if(state.submaps.begin(), state.submaps.end(),
+                       [&](const proto::SubmapState& submap) {
+                         return dropped(submap.id());
+                       }),
+        state.submaps.end());
+    state.constraints.erase(
+        std::remove_if(state.constraints.begin(), state.constraints.end(),
+                       [&](const proto::ConstraintState& constraint) {
+                         return dropped(constraint.submap_id());
+                       }),
+        state.constraints.end());
+  }
+  for (proto::TrajectoryState& saved : state.trajectories) {
+    const auto it = trajectories_.find(saved.trajectory_id());
+    if (it == trajectories_.end()) continue;
+    *saved.mutable_sensors() = it->second.sensors;
+    proto::ScanPosesState& scans = *saved.mutable_scans();
+    for (const ScanPose& scan : it->second.scans) {
+      scans.add_time_ns(common::ToNanoseconds(scan.time));
+      const Eigen::Vector3d& t = scan.local_pose.translation();
+      const Eigen::Quaterniond& q = scan.local_pose.rotation();
+      for (const double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()}) {
+        scans.add_local_pose(v);
+      }
+      scans.add_node_index(scan.node_index.value_or(-1));
+    }
+  }
+  return state;
+}
 
 }  // namespace mapping
 }  // namespace thermal_slam

@@ -7,10 +7,14 @@
 #include <optional>
 #include <vector>
 
+#include "absl/status/status.h"
+#include "common/rigid_transform.h"
 #include "common/thread_pool.h"
+#include "common/time.h"
 #include "mapping/id.h"
 #include "mapping/local_trajectory_builder_2d.h"
 #include "mapping/pose_graph_2d.h"
+#include "mapping/pose_graph_state.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "sensor/sensor_message.h"
 
@@ -47,6 +51,13 @@ class MapBuilder {
       int trajectory_id, const LocalTrajectoryBuilder2D::MatchingResult& result,
       std::optional<NodeId> node_id)>;
 
+  // Every matched scan of a trajectory (what trajectory.tum is made of).
+  struct ScanPose {
+    common::Time time;
+    common::Rigid3d local_pose;
+    std::optional<int> node_index;  // set when the scan became a node
+  };
+
   explicit MapBuilder(const proto::ThermalSlamOptions& options);
   ~MapBuilder();
 
@@ -54,9 +65,30 @@ class MapBuilder {
   MapBuilder& operator=(const MapBuilder&) = delete;
 
   // Starts a trajectory whose sensors are described by 'sensors' (topics map
-  // sensor ids to laser, IMU and odometry). Returns its id.
+  // sensor ids to laser, IMU and odometry). Returns its id (one more than
+  // the largest id so far, loaded trajectories included). A
+  // 'localization_only' trajectory is mapped as any other (local SLAM needs
+  // its submaps) but SaveState leaves out its submaps and the constraints to
+  // them: the saved map stays the old one, with the new trajectory's nodes
+  // and poses localised in it.
   int AddTrajectoryBuilder(const proto::SensorSetupOptions& sensors,
-                           LocalSlamResultCallback callback);
+                           LocalSlamResultCallback callback,
+                           bool localization_only = false);
+
+  // Restores a saved pose graph (before any AddTrajectoryBuilder): its
+  // trajectories become finished trajectories of this map builder (frozen if
+  // 'freeze' or marked frozen) with their sensor setups and scan poses. Errors
+  // name the record that is wrong.
+  absl::Status LoadState(const PoseGraphState& state, bool freeze);
+
+  // The pose graph after RunFinalOptimization, every trajectory with its
+  // sensors and scan poses. Records of loaded submaps and nodes whose poses
+  // did not change are returned exactly as loaded, so loading and saving
+  // gives the same records.
+  PoseGraphState SaveState() const;
+
+  // The matched scans of a trajectory so far (empty for an unknown id).
+  std::vector<ScanPose> scan_poses(int trajectory_id) const;
 
   // Routes one message by its sensor id (the topics in the trajectory's sensor
   // setup); messages of other sensors only reach the observers.
@@ -86,6 +118,8 @@ class MapBuilder {
     std::unique_ptr<LocalTrajectoryBuilder2D> builder;
     LocalSlamResultCallback callback;
     bool finished = false;
+    bool localization_only = false;
+    std::vector<ScanPose> scans;
   };
 
   void AddLaserScan(int trajectory_id, Trajectory* trajectory,
@@ -96,6 +130,9 @@ class MapBuilder {
   std::unique_ptr<PoseGraph2D> pose_graph_;
   std::map<int, Trajectory> trajectories_;
   std::vector<MapBuilderObserver*> observers_;
+  // Poses of loaded nodes and submaps as they were in the file.
+  std::map<NodeId, proto::Rigid3d> loaded_node_poses_;
+  std::map<SubmapId, proto::Rigid3d> loaded_submap_poses_;
 };
 
 }  // namespace mapping

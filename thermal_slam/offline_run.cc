@@ -12,23 +12,16 @@
 #include "absl/strings/str_format.h"
 #include "glog/logging.h"
 #include "io/builtin_sources.h"
-#include "io/image_writer.h"
 #include "io/tum_trajectory.h"
 #include "mapping/map_builder.h"
 #include "sensor/sensor_source.h"
-#include "thermal_slam/map_rendering.h"
-#include "thermal_slam/thermal/thermal_map_builder.h"
+#include "thermal_slam/state/state_builder.h"
+#include "thermal_slam/state/state_file.h"
+#include "thermal_slam/state/state_outputs.h"
 #include "thermal_slam/thermal/thermal_plugin.h"
 
 namespace thermal_slam {
 namespace {
-
-// What the run keeps of every matched scan.
-struct ScanRecord {
-  common::Time time;
-  common::Rigid3d local_pose;
-  std::optional<mapping::NodeId> node_id;
-};
 
 // Prints "42.0 %  RTF 3.1x  ETA 12 s" lines: in place on a terminal, else every
 // tenth of the input.
@@ -67,44 +60,30 @@ class ProgressPrinter {
   int last_tenth_ = -1;
 };
 
-// The map-frame pose of every scan: a node's optimised pose, or for a scan the
-// motion filter dropped, the nearest node's pose moved by the local motion
-// between them.
-std::vector<io::TimedPose> ScanPosesInMap(
-    const std::vector<ScanRecord>& scans,
-    const std::map<mapping::NodeId, mapping::TrajectoryNode>& nodes) {
-  std::vector<std::pair<common::Time, const mapping::TrajectoryNode*>>
-      node_times;
-  for (const auto& [id, node] : nodes)
-    node_times.emplace_back(node.time(), &node);
-  std::sort(node_times.begin(), node_times.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<io::TimedPose> poses;
-  if (node_times.empty()) return poses;
-  poses.reserve(scans.size());
-  for (const ScanRecord& scan : scans) {
-    if (scan.node_id.has_value()) {
-      const auto it = nodes.find(*scan.node_id);
-      if (it != nodes.end()) {
-        poses.push_back(io::TimedPose{scan.time, it->second.global_pose});
-        continue;
-      }
-    }
-    auto it = std::lower_bound(
-        node_times.begin(), node_times.end(), scan.time,
-        [](const auto& entry, common::Time t) { return entry.first < t; });
-    if (it == node_times.end()) {
-      it = std::prev(it);
-    } else if (it != node_times.begin() &&
-               scan.time - std::prev(it)->first < it->first - scan.time) {
-      it = std::prev(it);
-    }
-    const mapping::TrajectoryNode& node = *it->second;
-    poses.push_back(io::TimedPose{
-        scan.time, node.global_pose * node.constant_data->local_pose.inverse() *
-                       scan.local_pose});
+// The session's metadata (see OfflineRunOptions).
+proto::SessionMetadata MakeSession(const proto::ThermalSlamOptions& options,
+                                   const OfflineRunOptions& run_options,
+                                   const std::string& loaded_site_name,
+                                   std::optional<common::Time> first_time,
+                                   common::Time last_time) {
+  proto::SessionMetadata session;
+  std::string site_name = run_options.site_name;
+  if (site_name.empty()) site_name = loaded_site_name;
+  if (site_name.empty() && !run_options.inputs.empty()) {
+    site_name = std::filesystem::path(run_options.inputs.front()).stem();
   }
-  return poses;
+  session.set_site_name(site_name);
+  if (first_time.has_value()) {
+    session.set_start_time_ns(common::ToNanoseconds(*first_time));
+    session.set_end_time_ns(common::ToNanoseconds(last_time));
+  }
+  if (run_options.hours_since_pour.has_value()) {
+    session.set_hours_since_pour(*run_options.hours_since_pour);
+  }
+  session.set_robot_name(options.robot_name());
+  *session.mutable_sensors() = options.sensors();
+  for (const std::string& input : run_options.inputs) session.add_inputs(input);
+  return session;
 }
 
 }  // namespace
@@ -125,8 +104,6 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   if (!source.ok()) return source.status();
 
   OfflineRunResult result;
-  std::vector<ScanRecord> scans;
-  std::map<mapping::NodeId, sensor::RangeData> node_range_data;
   // The thermal plugin (declared first: it outlives the map builder).
   std::unique_ptr<thermal::ThermalPlugin> thermal_plugin;
   if (options.thermal().enabled()) {
@@ -136,21 +113,34 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     thermal_plugin = std::move(*plugin);
   }
   mapping::MapBuilder map_builder(options);
+  state::SavedState loaded;
+  if (!run_options.load_state.empty()) {
+    const auto load_start = std::chrono::steady_clock::now();
+    absl::StatusOr<state::SavedState> read =
+        state::ReadStateFile(run_options.load_state);
+    if (!read.ok()) return read.status();
+    loaded = std::move(*read);
+    absl::Status status =
+        state::LoadIntoMapBuilder(loaded, /*freeze=*/true, &map_builder);
+    if (!status.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          run_options.load_state, ": cannot load: ", status.message()));
+    }
+    result.state_load_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      load_start)
+            .count();
+  } else if (run_options.localize_only) {
+    return absl::InvalidArgumentError(
+        "--localize_only needs a map to localise in (--load_state=FILE)");
+  }
   if (thermal_plugin != nullptr) {
     map_builder.AddObserver(thermal_plugin.get());
     map_builder.pose_graph()->AddResidualProvider(thermal_plugin.get());
   }
   const int trajectory_id = map_builder.AddTrajectoryBuilder(
-      options.sensors(),
-      [&](int,
-          const mapping::LocalTrajectoryBuilder2D::MatchingResult& matching,
-          std::optional<mapping::NodeId> node_id) {
-        scans.push_back(ScanRecord{
-            matching.time, common::Rigid3d::FromRigid2(matching.local_pose),
-            node_id});
-        if (node_id.has_value())
-          node_range_data[*node_id] = matching.range_data_in_local;
-      });
+      options.sensors(), nullptr, run_options.localize_only);
+  result.trajectory_id = trajectory_id;
 
   const auto wall_start = std::chrono::steady_clock::now();
   const auto wall_seconds = [&wall_start]() {
@@ -186,48 +176,71 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   }
   result.report = (*source)->report();
 
-  const std::map<mapping::NodeId, mapping::TrajectoryNode> nodes =
-      map_builder.pose_graph()->GetTrajectoryNodes();
-  result.num_scans = static_cast<int>(scans.size());
-  result.num_nodes = static_cast<int>(nodes.size());
+  const mapping::PoseGraphState pose_graph = map_builder.SaveState();
+  for (const proto::TrajectoryState& trajectory : pose_graph.trajectories) {
+    if (trajectory.trajectory_id() == trajectory_id) {
+      result.num_scans = trajectory.scans().time_ns_size();
+    }
+  }
+  for (const proto::NodeState& node : pose_graph.nodes) {
+    if (node.id().trajectory_id() == trajectory_id) ++result.num_nodes;
+  }
   for (const mapping::Constraint& constraint :
        map_builder.pose_graph()->constraints()) {
     ++result.num_constraints;
     if (constraint.tag == mapping::Constraint::INTER_SUBMAP)
       ++result.num_loop_closures;
   }
-  result.trajectory = ScanPosesInMap(scans, nodes);
 
-  // Outputs.
-  const std::filesystem::path out(run_options.output_dir);
-  absl::Status status = io::WriteTumTrajectory(
-      (out / "trajectory.tum").string(), result.trajectory);
-  if (!status.ok()) return status;
-
-  std::vector<PlacedScan> placed;
-  std::vector<Eigen::Vector2d> path;
-  for (const auto& [id, node] : nodes) {
-    const auto it = node_range_data.find(id);
-    if (it == node_range_data.end()) continue;
-    placed.push_back(PlacedScan{node.constant_data->local_pose,
-                                node.global_pose, it->second});
-  }
-  for (const io::TimedPose& pose : result.trajectory) {
-    path.push_back(pose.pose.translation().head<2>());
-  }
-  const OccupancyImage map =
-      RenderOccupancy(placed, options.trajectory_builder().submaps());
-  status = io::WritePng((out / "map.png").string(), DrawTrajectory(map, path));
-  if (!status.ok()) return status;
-  status = io::WriteRosMap((out / "map").string(), map.pixels, map.resolution,
-                           map.origin);
-  if (!status.ok()) return status;
+  // The thermal map of every cloud, loaded and new.
+  std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>
+      new_clouds;
+  std::vector<thermal::ThermalMapPoint> thermal_map;
   if (thermal_plugin != nullptr) {
-    status = thermal::WriteThermalRunOutputs(
-        *thermal_plugin, nodes, options.sensors().laser_height_above_floor(),
-        run_options.output_dir);
-    if (!status.ok()) return status;
+    new_clouds = thermal_plugin->clouds();
+    absl::StatusOr<
+        std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>>
+        clouds = state::ThermalCloudsOf(loaded);
+    if (!clouds.ok()) return clouds.status();
+    clouds->insert(new_clouds.begin(), new_clouds.end());
+    thermal_map = state::FuseThermalMap(
+        *clouds, pose_graph, options.sensors().laser_height_above_floor(),
+        options.thermal());
+    const thermal::ThermalPlugin::Statistics stats =
+        thermal_plugin->statistics();
+    LOG(INFO) << "thermal plugin: " << stats.num_images << " images ("
+              << stats.num_images_decoded << " decoded, "
+              << stats.num_decode_errors << " bad), " << stats.num_nodes
+              << " nodes (" << stats.num_nodes_without_image
+              << " without a frame), " << stats.num_points << " wall points in "
+              << stats.cloud_seconds
+              << " s; residuals: " << stats.num_residual_pairs << " pairs, "
+              << stats.num_correspondences << " correspondences (last), "
+              << stats.residual_seconds
+              << " s; thermal map: " << thermal_map.size() << " points from "
+              << clouds->size() << " clouds";
   }
+  const state::SavedState saved = state::CollectState(
+      options,
+      MakeSession(options, run_options, loaded.session.site_name(), first_time,
+                  last_time),
+      pose_graph, loaded.thermal_clouds, new_clouds, thermal_map);
+
+  const std::filesystem::path out(run_options.output_dir);
+  const std::string state_path = (out / "state.pbstream").string();
+  const auto save_start = std::chrono::steady_clock::now();
+  absl::Status status = state::WriteStateFile(saved, state_path);
+  if (!status.ok()) return status;
+  result.state_save_seconds = std::chrono::duration<double>(
+                                  std::chrono::steady_clock::now() - save_start)
+                                  .count();
+  result.state_file_bytes = std::filesystem::file_size(state_path, error);
+  absl::StatusOr<std::vector<io::TimedPose>> poses =
+      state::ScanPosesInMap(saved, trajectory_id);
+  if (!poses.ok()) return poses.status();
+  result.trajectory = std::move(*poses);
+  status = state::WriteStateOutputs(saved, run_options.output_dir);
+  if (!status.ok()) return status;
   return result;
 }
 

@@ -1,6 +1,8 @@
 #ifndef THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
 #define THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +17,22 @@ namespace thermal_slam {
 
 struct OfflineRunOptions {
   std::vector<std::string> inputs;
-  // Where trajectory.tum, map.png, map.pgm and map.yaml are written.
+  // Where state.pbstream, trajectory.tum, map.png, map.pgm and map.yaml (and
+  // the thermal outputs) are written.
   std::string output_dir;
   // Print progress (percent of the input, real-time factor, ETA) to stderr.
   bool show_progress = false;
+  // Continue from this state file: its trajectories are loaded frozen, the
+  // inputs become a new trajectory, and the new state holds both.
+  std::string load_state;
+  // With load_state: the new trajectory only localises in the loaded map; its
+  // submaps are not kept in the new state (its nodes, poses and thermal
+  // clouds are).
+  bool localize_only = false;
+  // Session metadata. An empty site name is taken from the loaded state, else
+  // from the first input's file name without its extension.
+  std::string site_name;
+  std::optional<double> hours_since_pour;
 };
 
 struct OfflineRunResult {
@@ -29,17 +43,25 @@ struct OfflineRunResult {
   double data_duration_s = 0.;  // stamp of the last message minus the first
   double wall_time_s = 0.;      // processing time, reading included
   sensor::SourceReport report;
-  // A pose for every matched scan in time order, in the map frame.
+  // A pose for every matched scan of the new trajectory in time order, in the
+  // map frame.
   std::vector<io::TimedPose> trajectory;
+  int trajectory_id = 0;  // of the new trajectory
+  // Saving the state (state.pbstream), and its size.
+  double state_save_seconds = 0.;
+  uint64_t state_file_bytes = 0;
+  // Reading and loading --load_state.
+  double state_load_seconds = 0.;
   // OK, or the error that ended reading (outputs were still written from what
   // was read before it).
   absl::Status input_status;
 };
 
 // Reads the inputs with the source configured in 'options', runs local and
-// global SLAM, the final optimisation, and writes the outputs. Errors that
-// prevent writing outputs (no such source, cannot write the output folder) are
-// returned; a damaged input is reported in the result's input_status.
+// global SLAM, the final optimisation, saves OUT/state.pbstream and writes the
+// outputs from that state (state::WriteStateOutputs, as `export` does). Errors
+// that prevent writing outputs (no such source, cannot write the output folder)
+// are returned; a damaged input is reported in the result's input_status.
 absl::StatusOr<OfflineRunResult> RunOffline(
     const proto::ThermalSlamOptions& options,
     const OfflineRunOptions& run_options);

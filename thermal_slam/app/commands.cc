@@ -6,6 +6,8 @@
 #include "thermal_slam/app/config_command.h"
 #include "thermal_slam/app/evaluate_command.h"
 #include "thermal_slam/app/evaluate_thermal_command.h"
+#include "thermal_slam/app/export_command.h"
+#include "thermal_slam/app/info_command.h"
 #include "thermal_slam/app/run_command.h"
 #include "thermal_slam/app/simulate_command.h"
 
@@ -36,14 +38,28 @@ const std::vector<Command>& AllCommands() {
         "simulation_threads", "configuration_directory"},
        &RunSimulateCommand},
       {"run",
-       "Run SLAM over recorded inputs; writes trajectory.tum and "
-       "map.png/pgm/yaml.",
+       "Run SLAM over recorded inputs; writes state.pbstream, trajectory.tum "
+       "and map.png/pgm/yaml (--load_state continues a saved map).",
        "thermal_slam run [--configuration_directory=DIR] "
        "--configuration_basename=ROBOT.lua --input=FILE [--input=FILE2 ...] "
-       "--output_dir=OUT",
+       "--output_dir=OUT [--load_state=FILE [--localize_only]] "
+       "[--site_name=NAME] [--hours_since_pour=H]",
        {"configuration_directory", "configuration_basename", "input",
-        "output_dir", "progress"},
+        "output_dir", "progress", "load_state", "localize_only", "site_name",
+        "hours_since_pour"},
        &RunRunCommand},
+      {"export",
+       "Write the outputs `run` wrote (trajectory, maps, thermal map) from a "
+       "state file, byte for byte.",
+       "thermal_slam export --state=FILE --output_dir=DIR",
+       {"state", "output_dir"},
+       &RunExportCommand},
+      {"info",
+       "Summarise a state file: versions, session, trajectories, "
+       "constraints, thermal data (exit 1 if it is damaged).",
+       "thermal_slam info --state=FILE",
+       {"state"},
+       &RunInfoCommand},
       {"evaluate",
        "Accuracy of a TUM trajectory: ATE against ground truth, relations "
        "metric.",

@@ -1,5 +1,6 @@
 #include "thermal_slam/app/run_command.h"
 
+#include <cmath>
 #include <iostream>
 
 #include "absl/strings/str_format.h"
@@ -9,8 +10,18 @@
 #include "thermal_slam/offline_run.h"
 
 DECLARE_string(output_dir);
+DECLARE_double(hours_since_pour);
 DEFINE_bool(progress, true,
             "run: print progress (percent, real-time factor, ETA).");
+DEFINE_string(load_state, "",
+              "run: continue from this state file (its trajectories frozen, "
+              "the inputs become a new trajectory).");
+DEFINE_bool(localize_only, false,
+            "run --load_state: only localise in the loaded map; the new "
+            "trajectory's submaps are not kept in the new state.");
+DEFINE_string(site_name, "",
+              "run: site name for the state's session metadata (default: the "
+              "loaded state's, else the first input's file name).");
 
 namespace thermal_slam {
 namespace app {
@@ -39,6 +50,16 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
   run_options.inputs = InputFlagValues();
   run_options.output_dir = FLAGS_output_dir;
   run_options.show_progress = FLAGS_progress;
+  run_options.load_state = FLAGS_load_state;
+  run_options.localize_only = FLAGS_localize_only;
+  run_options.site_name = FLAGS_site_name;
+  if (!gflags::GetCommandLineFlagInfoOrDie("hours_since_pour").is_default) {
+    if (!std::isfinite(FLAGS_hours_since_pour)) {
+      std::cerr << "run: --hours_since_pour must be a finite number\n";
+      return 1;
+    }
+    run_options.hours_since_pour = FLAGS_hours_since_pour;
+  }
   const absl::StatusOr<OfflineRunResult> result =
       RunOffline(*options, run_options);
   if (!result.ok()) {
@@ -54,8 +75,18 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       result->num_loop_closures, result->data_duration_s, result->wall_time_s,
       result->wall_time_s > 0. ? result->data_duration_s / result->wall_time_s
                                : 0.);
+  if (!FLAGS_load_state.empty()) {
+    std::cout << absl::StrFormat(
+        "loaded %s in %.3f s; the new trajectory is %d%s\n", FLAGS_load_state,
+        result->state_load_seconds, result->trajectory_id,
+        FLAGS_localize_only ? " (localisation only)" : "");
+  }
+  std::cout << absl::StrFormat(
+      "state: %s/state.pbstream, %d bytes, saved in "
+      "%.3f s\n",
+      FLAGS_output_dir, result->state_file_bytes, result->state_save_seconds);
   std::cout << "wrote " << FLAGS_output_dir
-            << "/{trajectory.tum,map.png,map.pgm,map.yaml}\n";
+            << "/{state.pbstream,trajectory.tum,map.png,map.pgm,map.yaml}\n";
   if (!result->input_status.ok()) {
     std::cerr
         << "run: input ended with an error (outputs hold what was read before "

@@ -8,7 +8,9 @@ namespace thermal_slam {
 namespace app {
 
 // `thermal_slam run`: SLAM over recorded inputs (any registered source),
-// writing OUT/trajectory.tum, OUT/map.png, OUT/map.pgm and OUT/map.yaml.
+// writing OUT/state.pbstream, OUT/trajectory.tum, OUT/map.png, OUT/map.pgm
+// and OUT/map.yaml; --load_state=FILE continues a saved map (--localize_only:
+// localises in it without keeping new submaps).
 int RunRunCommand(const std::vector<std::string>& arguments);
 
 }  // namespace app

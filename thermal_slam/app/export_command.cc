@@ -1,0 +1,50 @@
+#include "thermal_slam/app/export_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "gflags/gflags.h"
+#include "thermal_slam/state/state_file.h"
+#include "thermal_slam/state/state_outputs.h"
+
+DECLARE_string(output_dir);
+DEFINE_string(state, "", "export, info: the state file (OUT/state.pbstream).");
+
+namespace thermal_slam {
+namespace app {
+
+int RunExportCommand(const std::vector<std::string>& arguments) {
+  if (!arguments.empty()) {
+    std::cerr << "export: unexpected argument '" << arguments.front() << "'\n";
+    return 1;
+  }
+  if (FLAGS_state.empty() || FLAGS_output_dir.empty()) {
+    std::cerr << "export: give --state=FILE and --output_dir=DIR\n";
+    return 1;
+  }
+  const absl::StatusOr<state::SavedState> saved =
+      state::ReadStateFile(FLAGS_state);
+  if (!saved.ok()) {
+    std::cerr << "export: " << saved.status().message() << "\n";
+    return 1;
+  }
+  std::error_code error;
+  std::filesystem::create_directories(FLAGS_output_dir, error);
+  if (error) {
+    std::cerr << "export: cannot create output folder " << FLAGS_output_dir
+              << ": " << error.message() << "\n";
+    return 1;
+  }
+  const absl::Status status =
+      state::WriteStateOutputs(*saved, FLAGS_output_dir);
+  if (!status.ok()) {
+    std::cerr << "export: " << FLAGS_state << ": " << status.message() << "\n";
+    return 1;
+  }
+  std::cout << "wrote the outputs of " << FLAGS_state << " to "
+            << FLAGS_output_dir << "\n";
+  return 0;
+}
+
+}  // namespace app
+}  // namespace thermal_slam

@@ -1,0 +1,58 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_BUILDER_H_
+#define THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_BUILDER_H_
+
+// Between a running session (map builder, thermal clouds) and a SavedState.
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "mapping/id.h"
+#include "mapping/map_builder.h"
+#include "proto/state.pb.h"
+#include "thermal_slam/state/state_file.h"
+#include "thermal_slam/thermal/thermal_cloud.h"
+#include "thermal_slam/thermal/thermal_map.h"
+
+namespace thermal_slam {
+namespace state {
+
+// The pose graph part of a saved state.
+mapping::PoseGraphState PoseGraphPart(const SavedState& state);
+
+// Loads the state's pose graph into 'map_builder' (see MapBuilder::LoadState).
+absl::Status LoadIntoMapBuilder(const SavedState& state, bool freeze,
+                                mapping::MapBuilder* map_builder);
+
+// The state's thermal clouds, keyed by node.
+absl::StatusOr<
+    std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>>
+ThermalCloudsOf(const SavedState& state);
+
+// Fuses 'clouds' placed at the nodes' global poses in 'pose_graph' (heights
+// above the floor: 'laser_height_above_floor' added) into the thermal map
+// `run` writes (voxel fusion and the non-wall filter of 'options').
+std::vector<thermal::ThermalMapPoint> FuseThermalMap(
+    const std::map<mapping::NodeId,
+                   std::shared_ptr<const thermal::ThermalCloud>>& clouds,
+    const mapping::PoseGraphState& pose_graph, double laser_height_above_floor,
+    const proto::ThermalOptions& options);
+
+// Everything the session holds after its final optimisation. 'loaded_clouds'
+// (records as read, kept verbatim) and 'new_clouds' together hold at most one
+// cloud per node; clouds of nodes that the pose graph does not hold are left
+// out.
+SavedState CollectState(
+    const proto::ThermalSlamOptions& options,
+    const proto::SessionMetadata& session,
+    const mapping::PoseGraphState& pose_graph,
+    const std::vector<proto::ThermalCloudState>& loaded_clouds,
+    const std::map<mapping::NodeId,
+                   std::shared_ptr<const thermal::ThermalCloud>>& new_clouds,
+    const std::vector<thermal::ThermalMapPoint>& thermal_map);
+
+}  // namespace state
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_BUILDER_H_

@@ -1,0 +1,42 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_OUTPUTS_H_
+#define THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_OUTPUTS_H_
+
+// The outputs of `thermal_slam run`, made from a saved state only: `run`
+// writes them from the state it saves and `export` from a state it reads, so
+// the two give the same bytes.
+
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "io/tum_trajectory.h"
+#include "thermal_slam/state/state_file.h"
+
+namespace thermal_slam {
+namespace state {
+
+// The map-frame pose of every matched scan of 'trajectory_id', in time order:
+// a node's optimised pose, or for a scan the motion filter dropped, the pose
+// of the node nearest in time moved by the local motion between them.
+absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
+    const SavedState& state, int trajectory_id);
+
+// Writes into 'output_dir' (which must exist):
+//   trajectory.tum            the scan poses of the newest trajectory
+//   trajectory_<ID>.tum       every trajectory's, when there are several
+//   map.png, map.pgm, map.yaml  every node's scan placed with its global pose
+//                             (ROS map_server format), the newest trajectory
+//                             drawn on map.png
+//   thermal_map.ply/.pcd, thermal_top_view.png, thermal_wall_NN.png
+//                             from the state's thermal map, when the options
+//                             have the thermal plugin enabled; with
+//                             thermal.output.ground_truth_trajectory also
+//                             thermal_map_ground_truth_poses.ply
+absl::Status WriteStateOutputs(const SavedState& state,
+                               const std::string& output_dir);
+
+}  // namespace state
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_STATE_STATE_OUTPUTS_H_
