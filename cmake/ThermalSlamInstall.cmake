@@ -95,6 +95,8 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/thermal_slamConfig.cmake
 # by name; the libraries are static, so their dependencies are public. ---
 file(RELATIVE_PATH THERMAL_SLAM_PC_PREFIX_FROM_PC_DIR
      /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+string(REGEX REPLACE "/$" "" THERMAL_SLAM_PC_PREFIX_FROM_PC_DIR
+       "${THERMAL_SLAM_PC_PREFIX_FROM_PC_DIR}")
 string(JOIN " " THERMAL_SLAM_PC_REQUIRES
   protobuf eigen3 lua5.3 opencv4 libglog gflags sqlite3 zlib nanoflann
   absl_status absl_statusor absl_strings absl_str_format absl_synchronization
@@ -112,3 +114,12 @@ install(FILES ${CMAKE_BINARY_DIR}/thermal_slam.pc
 
 # --- The program. ---
 install(TARGETS thermal_slam_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# --- CTest: install into a temporary prefix, build and run the example host
+# against it (about 1-2 minutes once this tree is built). ---
+if(THERMAL_SLAM_BUILD_TESTS)
+  add_test(NAME embedding_test
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/embedding_test.sh
+                   ${CMAKE_BINARY_DIR})
+  set_tests_properties(embedding_test PROPERTIES TIMEOUT 900 LABELS embedding)
+endif()

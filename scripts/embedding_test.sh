@@ -107,10 +107,14 @@ step "example: run"
 step "installed info on its state"
 "$prefix/bin/thermal_slam" info --state="$tmp/out/host.state" | tee "$tmp/info.txt" \
   || fail "thermal_slam info cannot read the example's state file"
+# What the example saved (its own read-back) must be what info reads.
 nodes=$(sed -n 's/.*wrote .*host.state (\([0-9]*\) nodes.*/\1/p' "$tmp/host.txt")
-[[ -n $nodes ]] || fail "the example did not report its state file"
-grep -qw "$nodes" "$tmp/info.txt" || fail "info does not show the $nodes nodes"
-grep -qF "$version" "$tmp/info.txt" || fail "info does not show the software version $version"
+points=$(sed -n 's/.*host.state (.* \([0-9]*\) thermal map points.*/\1/p' "$tmp/host.txt")
+[[ -n $nodes && -n $points ]] || fail "the example did not report its state file"
+for expected in "written by thermal_slam $version" 'site "site_floor", robot "sim_robot"' \
+    "trajectory 0: $nodes nodes" "thermal map: $points points"; do
+  grep -qF "$expected" "$tmp/info.txt" || fail "info does not show '$expected'"
+done
 
 step "pkg-config"
 export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
