@@ -93,6 +93,8 @@ SCENARIO = {
     max_lateral_acceleration = 0.15,
     max_acceleration = 0.3,
     initial_standstill_s = 2.0,
+    -- Start at this waypoint (0-based) and drive the rest of the path.
+    start_waypoint = 0,
   },
   -- A Hokuyo UTM-30LX class scanner at 20 Hz.
   laser = {

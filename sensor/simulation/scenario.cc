@@ -176,6 +176,11 @@ absl::Status ValidateScenario(const proto::SimulationOptions& options) {
   check.Positive(trajectory.max_acceleration(), "trajectory.max_acceleration");
   check.NonNegative(trajectory.initial_standstill_s(),
                     "trajectory.initial_standstill_s");
+  check.Expect(
+      trajectory.start_waypoint() >= 0 &&
+          trajectory.start_waypoint() + 2 <= trajectory.waypoints_size(),
+      "trajectory.start_waypoint", "0 to (number of waypoints - 2)",
+      trajectory.start_waypoint());
 
   const proto::SimLaserOptions& laser = options.laser();
   check.Expect(laser.num_beams() >= 2, "laser.num_beams", ">= 2",

@@ -22,9 +22,16 @@ constexpr double kMaxTurnAngle = common::DegToRad(175.);
 absl::StatusOr<Trajectory> Trajectory::Create(
     const proto::SimTrajectoryOptions& options, const Floor* floor,
     double laser_height_above_floor) {
+  if (options.start_waypoint() < 0 ||
+      options.start_waypoint() > options.waypoints_size() - 2) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "trajectory.start_waypoint: expected 0 to %d (two waypoints must "
+        "remain), got %d",
+        std::max(0, options.waypoints_size() - 2), options.start_waypoint()));
+  }
   std::vector<Eigen::Vector2d> points;
-  for (const auto& waypoint : options.waypoints()) {
-    points.emplace_back(waypoint.x(), waypoint.y());
+  for (int i = options.start_waypoint(); i < options.waypoints_size(); ++i) {
+    points.emplace_back(options.waypoints(i).x(), options.waypoints(i).y());
   }
   const int n = static_cast<int>(points.size());
   if (n < 2) {

@@ -88,6 +88,25 @@ TEST(TrajectoryTest, RejectsReversalsAndDuplicates) {
   EXPECT_NE(status.message().find("coincide"), std::string::npos) << status;
 }
 
+TEST(TrajectoryTest, StartsAtTheGivenWaypoint) {
+  const Floor floor(SlopedFloor());
+  proto::SimTrajectoryOptions options = Square();
+  options.set_start_waypoint(2);
+  const auto trajectory = Trajectory::Create(options, &floor, 0.4);
+  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
+  // From (10, 6) west to (0, 6), then south to (0, 0): one corner.
+  EXPECT_NEAR(trajectory->length(), 16. - (2. - common::kPi / 2.), 1e-9);
+  const Trajectory::PlanarState start = trajectory->PlanarAt(0.);
+  EXPECT_NEAR(start.position.x(), 10., 1e-9);
+  EXPECT_NEAR(start.position.y(), 6., 1e-9);
+  EXPECT_NEAR(std::abs(start.heading), common::kPi, 1e-9);
+  options.set_start_waypoint(4);  // only one waypoint would remain
+  const auto refused = Trajectory::Create(options, &floor, 0.4);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().message().find("trajectory.start_waypoint"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace simulation
 }  // namespace sensor

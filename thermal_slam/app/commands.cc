@@ -8,6 +8,7 @@
 #include "thermal_slam/app/evaluate_thermal_command.h"
 #include "thermal_slam/app/export_command.h"
 #include "thermal_slam/app/info_command.h"
+#include "thermal_slam/app/monitor_command.h"
 #include "thermal_slam/app/run_command.h"
 #include "thermal_slam/app/simulate_command.h"
 
@@ -32,10 +33,10 @@ const std::vector<Command>& AllCommands() {
        "Simulate a construction-site scenario: a ROS bag, its ground truth "
        "trajectory and the true wall temperatures.",
        "thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR "
-       "[--duration_s=S] [--hours_since_pour=H] "
+       "[--duration_s=S] [--hours_since_pour=H] [--start_waypoint=K] "
        "[--configuration_directory=DIR]",
        {"scenario", "seed", "output_dir", "duration_s", "hours_since_pour",
-        "simulation_threads", "configuration_directory"},
+        "start_waypoint", "simulation_threads", "configuration_directory"},
        &RunSimulateCommand},
       {"run",
        "Run SLAM over recorded inputs; writes state.pbstream, trajectory.tum "
@@ -78,6 +79,17 @@ const std::vector<Command>& AllCommands() {
         "ground_truth", "max_interpolation_gap_s", "scenario",
         "configuration_directory"},
        &RunEvaluateThermalCommand},
+      {"monitor",
+       "Curing monitor: add a session's state file to a site database "
+       "(registered to the site), print the site's status, or write the "
+       "curing report.",
+       "thermal_slam monitor add --site=SITE_DB --state=FILE "
+       "[--time=ISO8601] | monitor status --site=SITE_DB | monitor report "
+       "--site=SITE_DB --output_dir=DIR [--configuration_directory=DIR] "
+       "[--configuration_basename=monitor.lua]",
+       {"site", "state", "time", "output_dir", "configuration_directory",
+        "configuration_basename"},
+       &RunMonitorCommand},
   };
   return *commands;
 }

@@ -37,6 +37,11 @@ DEFINE_double(
     "simulate: hours since the concrete was poured (default: the scenario's); "
     "the run starts that much later and sees the site's later thermal state.");
 
+DEFINE_int32(start_waypoint, 0,
+             "simulate: the robot starts at this waypoint of the scenario's "
+             "path (0-based) and drives the rest of it (default: the "
+             "scenario's); sessions that start from different places.");
+
 namespace thermal_slam {
 namespace app {
 namespace {
@@ -185,6 +190,14 @@ int RunSimulateCommand(const std::vector<std::string>& arguments) {
       return 1;
     }
     options->set_hours_since_pour(FLAGS_hours_since_pour);
+  }
+  if (!gflags::GetCommandLineFlagInfoOrDie("start_waypoint").is_default) {
+    options->mutable_trajectory()->set_start_waypoint(FLAGS_start_waypoint);
+    const absl::Status valid = sensor::simulation::ValidateScenario(*options);
+    if (!valid.ok()) {
+      std::cerr << "--start_waypoint: " << valid.message() << "\n";
+      return 1;
+    }
   }
   const absl::StatusOr<SimulationSummary> summary =
       Simulate(*options, FLAGS_seed, FLAGS_output_dir,

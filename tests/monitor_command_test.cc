@@ -1,0 +1,98 @@
+// The curing monitor end to end on short simulated runs: two sessions of
+// site_floor (different seeds and days) register to each other; the same
+// state file twice and a different site (large_site) are refused with the
+// database unchanged.
+
+#include <filesystem>
+#include <fstream>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/testing/run_program.h"
+
+namespace thermal_slam {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Simulates 'scenario' and maps it; returns the state file.
+std::string SimulateAndMap(const std::string& scenario, int seed,
+                           double hours_since_pour) {
+  const std::string name = "monitor_" + scenario + "_" + std::to_string(seed);
+  const std::string data = testing::MakeTemporaryDirectory(name + "_sim");
+  const std::string out = testing::MakeTemporaryDirectory(name + "_out");
+  auto result = testing::RunThermalSlam(
+      "simulate --scenario=" + scenario + " --seed=" + std::to_string(seed) +
+      " --duration_s=15 --hours_since_pour=" +
+      std::to_string(hours_since_pour) + " --output_dir=" + data);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  result = testing::RunThermalSlam(
+      "run --configuration_basename=sim_robot.lua --input=" + data + "/" +
+      scenario + ".bag --output_dir=" + out);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  return out + "/state.pbstream";
+}
+
+TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
+  const std::string first = SimulateAndMap("site_floor", 1, 24.);
+  const std::string second = SimulateAndMap("site_floor", 2, 48.);
+  const std::string other = SimulateAndMap("large_site", 3, 24.);
+  ASSERT_TRUE(std::filesystem::exists(first));
+  ASSERT_TRUE(std::filesystem::exists(second));
+  ASSERT_TRUE(std::filesystem::exists(other));
+  const std::string site =
+      testing::MakeTemporaryDirectory("monitor_site") + "/site.db";
+
+  auto result = testing::RunThermalSlam("monitor add --site=" + site +
+                                        " --state=" + first);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("defines site 'site_floor'"));
+
+  result = testing::RunThermalSlam("monitor add --site=" + site + " --state=" +
+                                   second + " --time=2026-06-03T08:00:00Z");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("registered"));
+
+  const auto status_before =
+      testing::RunThermalSlam("monitor status --site=" + site);
+  ASSERT_EQ(status_before.exit_code, 0) << status_before.output;
+  EXPECT_THAT(status_before.output, HasSubstr("2 sessions"));
+  const std::string bytes_before = testing::ReadFileOrEmpty(site);
+
+  result = testing::RunThermalSlam("monitor add --site=" + site +
+                                   " --state=" + first);
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("already in site database"));
+
+  result = testing::RunThermalSlam("monitor add --site=" + site +
+                                   " --state=" + other);
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("does not register"));
+  EXPECT_THAT(result.output, HasSubstr("nothing was changed"));
+
+  EXPECT_EQ(testing::ReadFileOrEmpty(site), bytes_before);
+  const auto status_after =
+      testing::RunThermalSlam("monitor status --site=" + site);
+  EXPECT_EQ(status_after.output, status_before.output);
+
+  result = testing::RunThermalSlam("monitor add --site=" + site +
+                                   " --state=" + second + " --time=yesterday");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr("--time 'yesterday'"));
+}
+
+TEST(MonitorCommandTest, ExplainsBadUsage) {
+  auto result = testing::RunThermalSlam("monitor frobnicate --site=x.db");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr("add|status|report"));
+  result = testing::RunThermalSlam("monitor status --site=/nonexistent/s.db");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr("/nonexistent/s.db"));
+  result = testing::RunThermalSlam(
+      "monitor add --site=/tmp/x.db --state=/nonexistent/state.pbstream");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr("/nonexistent/state.pbstream"));
+}
+
+}  // namespace
+}  // namespace thermal_slam
