@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs ThermalSLAM into a temporary prefix and checks what a host gets:
+# Installs ThermalSLAM into a fresh temporary prefix (BUILD_DIR/embedding_test/
+# prefix) and checks what a host gets:
 #   1. the install layout (program, libraries, CMake package, pkg-config file,
 #      configuration files, public headers; no internal headers or tests);
 #   2. the installed program finds the installed configuration files without
@@ -17,8 +18,12 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(realpath -m "${1:-$root/build}")
 jobs=${THERMAL_SLAM_JOBS:-$(nproc)}
 
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/thermal_slam_embedding.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+# A fresh work folder inside the build folder: the same paths on every run, so
+# that ccache can serve the example's compilation; removed on success, kept for
+# a look on failure.
+tmp=$build/embedding_test
+rm -rf "$tmp"
+mkdir -p "$tmp"
 prefix=$tmp/prefix
 start=$(date +%s.%N)
 step_start=$start
@@ -33,7 +38,7 @@ step() {  # step NAME: prints the time the previous step took, starts NAME
   step_start=$now
 }
 fail() {
-  echo "embedding_test: FAILED: $*" >&2
+  echo "embedding_test: FAILED: $* (files in $tmp)" >&2
   exit 1
 }
 
@@ -87,9 +92,10 @@ grep -qF "$shipped/no_such_robot.lua" "$tmp/config.err" \
 
 step "example: configure + build"
 launcher=()
+compiler=(g++)
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  export CCACHE_BASEDIR=$tmp  # the temporary paths differ from run to run
+  compiler=(ccache g++)
 fi
 cmake -S "$root/tests/embedding" -B "$tmp/host-build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_PREFIX_PATH="$prefix" "${launcher[@]}" >"$tmp/host-configure.log" \
@@ -122,10 +128,13 @@ export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 [[ $(pkg-config --variable=configuration_dir thermal_slam) -ef $shipped ]] \
   || fail "pkg-config configuration_dir: $(pkg-config --variable=configuration_dir thermal_slam)"
 # shellcheck disable=SC2046  # the flags are words
-g++ -std=c++17 -O0 -o "$tmp/pkg_config_check" "$root/tests/embedding/pkg_config_check.cc" \
-  $(pkg-config --cflags --libs thermal_slam) || fail "building with pkg-config"
+"${compiler[@]}" -std=c++17 -O0 -c -o "$tmp/pkg_config_check.o" \
+  "$root/tests/embedding/pkg_config_check.cc" $(pkg-config --cflags thermal_slam) \
+  && g++ -o "$tmp/pkg_config_check" "$tmp/pkg_config_check.o" $(pkg-config --libs thermal_slam) \
+  || fail "building with pkg-config"
 "$tmp/pkg_config_check" "$shipped" sim_robot.lua | tee "$tmp/pkg.txt"
 grep -q "robot sim_robot, laser on /scan" "$tmp/pkg.txt" || fail "pkg_config_check output"
 
 step ""
+rm -rf "$tmp"
 awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "embedding_test: OK in %.1f s\n", b - a }'
