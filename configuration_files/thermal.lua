@@ -22,6 +22,14 @@ THERMAL = {
     occlusion_relative_depth_tolerance = 0.03,
     normal_estimation_half_window = 3,
     normal_estimation_radius = 0.15,
+    -- Simulated concrete varies by < 0.3 degC per 5 cm (texture, patches);
+    -- rail 14, pallet 15, ceiling 16, floor 17, glass 12 degC differ by more.
+    column_continuity = {
+      enabled = true,
+      max_step = 0.6,
+      max_gradient = 5.,
+      min_resume_points = 3,
+    },
   },
   non_wall_filter = {
     enabled = true,

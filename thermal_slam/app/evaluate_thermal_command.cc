@@ -1,6 +1,9 @@
 #include "thermal_slam/app/evaluate_thermal_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "absl/strings/str_format.h"
@@ -9,7 +12,9 @@
 #include "io/tum_trajectory.h"
 #include "sensor/simulation/scenario.h"
 #include "sensor/simulation/scene.h"
+#include "sensor/simulation/simulator.h"
 #include "thermal_slam/evaluation/trajectory_metrics.h"
+#include "thermal_slam/thermal/camera_projector.h"
 #include "thermal_slam/thermal/thermal_map_evaluation.h"
 
 DEFINE_string(thermal_map, "",
@@ -31,6 +36,113 @@ DECLARE_string(configuration_directory);
 
 namespace thermal_slam {
 namespace app {
+namespace {
+
+namespace sim = sensor::simulation;
+
+// Camera frames between two visibility checks: at 8.7 Hz and <= 0.6 m/s the
+// camera moves <= 0.14 m in 2 frames, far less than any view's footprint.
+constexpr int kVisibilityFrameStep = 2;
+// A ray to a truth sample is blocked if it meets a surface this much (m)
+// before the sample (the sample itself lies on a face).
+constexpr double kVisibilityTolerance = 0.03;
+
+// Per truth sample: whether the simulated thermal camera saw it in any frame
+// (inside the image, in front of the camera, no surface in between; glass is
+// opaque to long-wave infrared), and the shortest viewing range.
+struct Visibility {
+  std::vector<bool> seen;
+  std::vector<float> min_range;
+};
+
+Visibility ComputeVisibility(
+    const std::vector<thermal::TemperatureSample>& truth,
+    const std::vector<io::TimedPose>& world_from_laser, const sim::Scene& scene,
+    const thermal::CameraProjector& camera,
+    const common::Rigid3d& laser_from_camera, const double camera_rate_hz) {
+  Visibility visibility;
+  visibility.seen.assign(truth.size(), false);
+  visibility.min_range.assign(truth.size(),
+                              std::numeric_limits<float>::infinity());
+  const common::Duration frame_interval =
+      common::FromSeconds(kVisibilityFrameStep / camera_rate_hz);
+  common::Time next = common::Time::min();
+  for (const io::TimedPose& pose : world_from_laser) {
+    if (next != common::Time::min() && pose.time < next) continue;
+    next = pose.time + frame_interval;
+    const common::Rigid3d world_from_camera = pose.pose * laser_from_camera;
+    const common::Rigid3d camera_from_world = world_from_camera.inverse();
+    const Eigen::Vector3d origin = world_from_camera.translation();
+    for (size_t i = 0; i < truth.size(); ++i) {
+      const Eigen::Vector3d p = camera_from_world * truth[i].position;
+      if (p.z() <= 0.) continue;
+      const double range = p.norm();
+      if (visibility.seen[i] && range >= visibility.min_range[i]) continue;
+      if (!camera.Project(p, /*border=*/0.).has_value()) continue;
+      const Eigen::Vector3d direction = (truth[i].position - origin) / range;
+      if (scene
+              .CastRay(origin, direction, range - kVisibilityTolerance,
+                       /*through_glass=*/false)
+              .has_value()) {
+        continue;
+      }
+      visibility.seen[i] = true;
+      visibility.min_range[i] =
+          std::min(visibility.min_range[i], static_cast<float>(range));
+    }
+  }
+  return visibility;
+}
+
+// What a point lies next to: the nearest box of the scene (distance of the
+// point to the box's solid) by owner, and whether the point is beside, above
+// or below it.
+std::string NearestBoxLabel(const sim::Scene& scene,
+                            const proto::SimSiteOptions& site,
+                            const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  const sim::Box* nearest = nullptr;
+  for (const sim::Box& box : scene.boxes()) {
+    const Eigen::Vector2d local = box.ToLocal(p.head<2>());
+    const double dx = std::max(0., std::abs(local.x()) - box.half_x);
+    const double dy = std::max(0., std::abs(local.y()) - box.half_y);
+    const double dz = std::max({0., box.z_min - p.z(), p.z() - box.z_max});
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (d < best) {
+      best = d;
+      nearest = &box;
+    }
+  }
+  if (nearest == nullptr || best > 0.5) return "nothing within 0.5 m";
+  std::string owner;
+  switch (nearest->owner) {
+    case sim::Owner::kWall:
+      owner = "wall";
+      break;
+    case sim::Owner::kColumn:
+      owner = "column";
+      break;
+    case sim::Owner::kWindowPane:
+      owner = "window pane";
+      break;
+    case sim::Owner::kObstacle:
+      owner = nearest->owner_index >= 0 &&
+                      nearest->owner_index < site.obstacles_size()
+                  ? site.obstacles(nearest->owner_index).name()
+                  : "obstacle";
+      // "handrail_12_4.5" -> "handrail"
+      owner = owner.substr(0, owner.find('_'));
+      break;
+    default:
+      owner = "other";
+  }
+  const char* where = p.z() > nearest->z_max   ? "above"
+                      : p.z() < nearest->z_min ? "below"
+                                               : "beside";
+  return absl::StrFormat("%s, %s it", owner, where);
+}
+
+}  // namespace
 
 int RunEvaluateThermalCommand(const std::vector<std::string>& arguments) {
   if (!arguments.empty()) {
@@ -42,9 +154,9 @@ int RunEvaluateThermalCommand(const std::vector<std::string>& arguments) {
     std::cerr << "--thermal_map and --wall_truth are required\n";
     return 1;
   }
-  if (FLAGS_trajectory.empty() != FLAGS_ground_truth.empty()) {
-    std::cerr << "--trajectory and --ground_truth go together (they align a "
-                 "SLAM map to the truth frame)\n";
+  if (!FLAGS_trajectory.empty() && FLAGS_ground_truth.empty()) {
+    std::cerr << "--trajectory needs --ground_truth (they align a SLAM map to "
+                 "the truth frame)\n";
     return 1;
   }
   const auto map = thermal::ReadTemperaturePly(FLAGS_thermal_map);
@@ -79,24 +191,67 @@ int RunEvaluateThermalCommand(const std::vector<std::string>& arguments) {
     std::cout << absl::StrFormat("trajectory ATE: rmse %.3f m, mean %.3f m\n",
                                  ate->translation.rmse, ate->translation.mean);
   }
-  std::unique_ptr<sensor::simulation::Scene> scene;
+  std::unique_ptr<sim::Scene> scene;
   std::function<double(const Eigen::Vector3d&)> surface_distance;
+  thermal::ThermalEvaluationDiagnostics diagnostics;
+  proto::SimulationOptions scenario;
+  Visibility visibility;
   if (!FLAGS_scenario.empty()) {
-    const auto options = sensor::simulation::LoadScenario(
+    const auto options = sim::LoadScenario(
         common::MakeConfigurationFileResolver(FLAGS_configuration_directory),
         FLAGS_scenario);
     if (!options.ok()) {
       std::cerr << options.status().message() << "\n";
       return 1;
     }
-    scene = std::make_unique<sensor::simulation::Scene>(options->site());
+    scenario = *options;
+    scene = std::make_unique<sim::Scene>(scenario.site());
     surface_distance = [&scene](const Eigen::Vector3d& p) {
       return scene->DistanceToNearestSurface(p);
     };
+    diagnostics.off_surface_cause = [&scene,
+                                     &scenario](const Eigen::Vector3d& p) {
+      return NearestBoxLabel(*scene, scenario.site(), p);
+    };
   }
-  const auto result =
-      thermal::EvaluateThermalMap(*map, *truth, truth_from_map,
-                                  FLAGS_thermal_max_distance, surface_distance);
+  // What the camera saw: the true laser trajectory, the scenario's camera.
+  if (scene != nullptr && !FLAGS_ground_truth.empty()) {
+    const auto ground_truth = io::ReadTumTrajectory(FLAGS_ground_truth);
+    if (!ground_truth.ok()) {
+      std::cerr << ground_truth.status().message() << "\n";
+      return 1;
+    }
+    const auto simulator = sim::Simulator::Create(scenario, /*seed=*/0);
+    if (!simulator.ok()) {
+      std::cerr << simulator.status().message() << "\n";
+      return 1;
+    }
+    const auto camera = thermal::CameraProjector::Create(
+        (*simulator)->camera().Calibration(common::Time()));
+    if (!camera.ok()) {
+      std::cerr << camera.status().message() << "\n";
+      return 1;
+    }
+    visibility = ComputeVisibility(*truth, *ground_truth, *scene, *camera,
+                                   (*simulator)->camera().laser_from_camera(),
+                                   scenario.thermal_camera().rate_hz());
+    diagnostics.truth_seen = visibility.seen;
+    const double floor_z = scene->floor().nominal_height();
+    diagnostics.uncovered_cause = [&](const size_t i) -> std::string {
+      const double z = (*truth)[i].position.z() - floor_z;
+      const double range = visibility.min_range[i];
+      const char* band = z < 0.3   ? "z < 0.3 m"
+                         : z > 2.7 ? "z > 2.7 m"
+                                   : "z 0.3-2.7 m";
+      const char* distance = range > 10.  ? "nearest view > 10 m"
+                             : range > 5. ? "nearest view 5-10 m"
+                                          : "nearest view < 5 m";
+      return absl::StrFormat("%s, %s", band, distance);
+    };
+  }
+  const auto result = thermal::EvaluateThermalMap(
+      *map, *truth, truth_from_map, FLAGS_thermal_max_distance,
+      surface_distance, diagnostics);
   if (!result.ok()) {
     std::cerr << result.status().message() << "\n";
     return 1;
@@ -117,6 +272,22 @@ int RunEvaluateThermalCommand(const std::vector<std::string>& arguments) {
         "map points farther than %.2f m from any real surface: %d (%.2f %%)\n",
         FLAGS_thermal_max_distance, result->num_off_surface,
         100. * result->off_surface_fraction);
+    for (const auto& [cause, count] : result->off_surface_causes) {
+      std::cout << absl::StrFormat("  off surface, next to %s: %d (%.2f %%)\n",
+                                   cause, count, 100. * count / map->size());
+    }
+  }
+  if (result->num_seen >= 0) {
+    std::cout << absl::StrFormat(
+        "coverage of what the camera saw: %.2f %% (%d of %d truth samples "
+        "seen in some frame)\n",
+        100. * result->seen_coverage, result->num_seen_covered,
+        result->num_seen);
+    for (const auto& [cause, count] : result->uncovered_seen_causes) {
+      std::cout << absl::StrFormat(
+          "  seen but not covered, %s: %d (%.2f %% of seen)\n", cause, count,
+          100. * count / std::max(1, result->num_seen));
+    }
   }
   return 0;
 }

@@ -25,7 +25,84 @@ struct ScanAdaptor {
 using ScanTree = nanoflann::KDTreeSingleIndexAdaptor<
     nanoflann::L2_Simple_Adaptor<float, ScanAdaptor>, ScanAdaptor, 2>;
 
+// Keeps the points [begin, end) of one column (ascending height) that continue
+// the surface the laser saw, walking away from 'anchor' in steps of 'step'
+// (+1 up, -1 down); see ColumnContinuityOptions.
+void WalkColumn(const std::vector<ThermalPoint>& points, const int anchor,
+                const int begin, const int end, const int step,
+                const double spacing,
+                const proto::ColumnContinuityOptions& options,
+                std::vector<bool>* keep) {
+  int reference = anchor;
+  int outliers = 0;
+  bool cut = false;
+  std::vector<int> run;
+  for (int k = anchor + step; k >= begin && k < end; k += step) {
+    const double difference =
+        std::abs(points[k].temperature - points[reference].temperature);
+    if (!cut) {
+      const double dz =
+          std::abs(points[k].position.z() - points[reference].position.z());
+      const double allowed =
+          options.max_step() +
+          options.max_gradient() * std::max(0., dz - spacing);
+      if (difference <= allowed) {
+        (*keep)[k] = true;
+        reference = k;
+        outliers = 0;
+      } else if (++outliers >= options.min_resume_points()) {
+        cut = true;
+        run.clear();
+      }
+      continue;
+    }
+    if (difference > options.max_step()) {
+      run.clear();
+      continue;
+    }
+    run.push_back(k);
+    if (static_cast<int>(run.size()) >= options.min_resume_points()) {
+      for (const int r : run) (*keep)[r] = true;
+      reference = run.back();
+      run.clear();
+      cut = false;
+      outliers = 0;
+    }
+  }
+}
+
 }  // namespace
+
+void CutDiscontinuousColumns(const double vertical_spacing,
+                             const proto::ColumnContinuityOptions& options,
+                             std::vector<ThermalPoint>* points) {
+  if (!options.enabled() || points->empty()) return;
+  std::vector<bool> keep(points->size(), false);
+  const int n = static_cast<int>(points->size());
+  for (int begin = 0; begin < n;) {
+    int end = begin + 1;
+    while (end < n && (*points)[end].column == (*points)[begin].column) ++end;
+    // The laser saw a surface at its own height (z = 0).
+    int anchor = begin;
+    for (int k = begin + 1; k < end; ++k) {
+      if (std::abs((*points)[k].position.z()) <
+          std::abs((*points)[anchor].position.z())) {
+        anchor = k;
+      }
+    }
+    keep[anchor] = true;
+    WalkColumn(*points, anchor, begin, end, +1, vertical_spacing, options,
+               &keep);
+    WalkColumn(*points, anchor, begin, end, -1, vertical_spacing, options,
+               &keep);
+    begin = end;
+  }
+  int kept = 0;
+  for (int k = 0; k < n; ++k) {
+    if (keep[k]) (*points)[kept++] = (*points)[k];
+  }
+  points->resize(kept);
+}
 
 std::vector<WallColumn> ComputeWallColumns(
     const sensor::PointCloud& returns,
@@ -212,6 +289,9 @@ ThermalCloud ComputeThermalCloud(
     point.column = candidate.column;
     cloud.points.push_back(point);
   }
+  const double spacing =
+      heights.size() >= 2 ? std::abs(heights[1] - heights[0]) : 0.;
+  CutDiscontinuousColumns(spacing, options.column_continuity(), &cloud.points);
   return cloud;
 }
 

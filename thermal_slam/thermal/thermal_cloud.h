@@ -67,11 +67,22 @@ std::vector<float> ExtrusionHeights(double laser_height_above_floor,
 // behind the camera, outside the image (border_pixels), beyond the viewing
 // range or the incidence angle, and points hidden behind a nearer projected
 // point of the same view (a depth buffer splatting each point over its
-// footprint); samples the temperature bilinearly (NaN pixels drop the point).
+// footprint); samples the temperature bilinearly (NaN pixels drop the point);
+// then cuts the columns where the image does not continue the surface the
+// laser saw (CutDiscontinuousColumns).
 ThermalCloud ComputeThermalCloud(
     const std::vector<WallColumn>& columns, const std::vector<float>& heights,
     const common::Rigid3d& camera_from_node, const CameraProjector& camera,
     const cv::Mat& celsius, const proto::ThermalProjectionOptions& options);
+
+// Drops the points of each column (consecutive points with the same 'column',
+// ascending height) that do not continue, in temperature, the surface at the
+// laser's height (z = 0): the parts of a column extruded above a handrail or
+// a pallet or through a window opening (see ColumnContinuityOptions).
+// 'vertical_spacing' is the extrusion's. No-op when disabled.
+void CutDiscontinuousColumns(double vertical_spacing,
+                             const proto::ColumnContinuityOptions& options,
+                             std::vector<ThermalPoint>* points);
 
 // Bilinear interpolation of a CV_32FC1 image at 'pixel' (pixel centres at
 // integer coordinates); NaN outside the image or next to a NaN pixel.

@@ -38,7 +38,14 @@ absl::StatusOr<ThermalMapEvaluation> EvaluateThermalMap(
     const std::vector<TemperatureSample>& map,
     const std::vector<TemperatureSample>& truth,
     const common::Rigid3d& truth_from_map, const double max_distance,
-    const std::function<double(const Eigen::Vector3d&)>& surface_distance) {
+    const std::function<double(const Eigen::Vector3d&)>& surface_distance,
+    const ThermalEvaluationDiagnostics& diagnostics) {
+  if (!diagnostics.truth_seen.empty() &&
+      diagnostics.truth_seen.size() != truth.size()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "truth_seen has ", diagnostics.truth_seen.size(),
+        " entries but the wall truth has ", truth.size(), " samples"));
+  }
   if (map.empty())
     return absl::InvalidArgumentError("the thermal map is empty");
   if (truth.empty()) {
@@ -61,10 +68,28 @@ absl::StatusOr<ThermalMapEvaluation> EvaluateThermalMap(
   result.num_map_points = static_cast<int>(map.size());
   result.num_truth_samples = static_cast<int>(truth.size());
   std::vector<double> errors;
+  const bool with_seen = !diagnostics.truth_seen.empty();
+  if (with_seen) {
+    result.num_seen = 0;
+    result.num_seen_covered = 0;
+  }
   for (size_t i = 0; i < truth.size(); ++i) {
     const auto [index, distance_squared] = Nearest(map_tree, truth_points[i]);
-    if (distance_squared > max_squared) continue;
+    const bool covered = distance_squared <= max_squared;
+    if (with_seen && diagnostics.truth_seen[i]) {
+      ++result.num_seen;
+      if (covered) {
+        ++result.num_seen_covered;
+      } else if (diagnostics.uncovered_cause) {
+        ++result.uncovered_seen_causes[diagnostics.uncovered_cause(i)];
+      }
+    }
+    if (!covered) continue;
     errors.push_back(std::abs(map[index].temperature - truth[i].temperature));
+  }
+  if (with_seen && result.num_seen > 0) {
+    result.seen_coverage =
+        static_cast<double>(result.num_seen_covered) / result.num_seen;
   }
   result.num_covered = static_cast<int>(errors.size());
   result.coverage = static_cast<double>(errors.size()) / truth.size();
@@ -87,6 +112,9 @@ absl::StatusOr<ThermalMapEvaluation> EvaluateThermalMap(
       ++result.num_far_from_truth;
     if (surface_distance && surface_distance(p) > max_distance) {
       ++result.num_off_surface;
+      if (diagnostics.off_surface_cause) {
+        ++result.off_surface_causes[diagnostics.off_surface_cause(p)];
+      }
     }
   }
   result.far_from_truth_fraction =
