@@ -64,10 +64,12 @@ const std::vector<Command>& AllCommands() {
       {"evaluate",
        "Accuracy of a TUM trajectory: ATE against ground truth, relations "
        "metric.",
-       "thermal_slam evaluate --trajectory=OUT/trajectory.tum "
-       "[--ground_truth=GT.tum] [--relations=FILE.relations]",
-       {"trajectory", "ground_truth", "relations", "max_time_difference_s",
-        "max_interpolation_gap_s"},
+       "thermal_slam evaluate relations --estimate=OUT/trajectory.tum "
+       "--relations=FILE.relations | thermal_slam evaluate ate "
+       "--estimate=OUT/trajectory.tum --ground_truth=GT.tum (older form: "
+       "--trajectory=FILE with either or both)",
+       {"estimate", "trajectory", "ground_truth", "relations",
+        "max_time_difference_s", "max_interpolation_gap_s"},
        &RunEvaluateCommand},
       {"evaluate_thermal",
        "Accuracy of a thermal map against the true wall temperatures of a "

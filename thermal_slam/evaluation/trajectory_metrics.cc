@@ -26,6 +26,13 @@ size_t NearestIndex(const std::vector<io::TimedPose>& poses, common::Time t) {
                              poses.begin());
 }
 
+std::vector<double> Squares(const std::vector<double>& values) {
+  std::vector<double> squares;
+  squares.reserve(values.size());
+  for (const double value : values) squares.push_back(value * value);
+  return squares;
+}
+
 }  // namespace
 
 ErrorStatistics ComputeStatistics(std::vector<double> errors) {
@@ -114,6 +121,8 @@ absl::StatusOr<AbsoluteTrajectoryError> ComputeAbsoluteTrajectoryError(
         aligned.rotation().angle() - q.rotation().angle())));
   }
   AbsoluteTrajectoryError result;
+  result.squared_translation = ComputeStatistics(Squares(translation_errors));
+  result.squared_rotation = ComputeStatistics(Squares(rotation_errors));
   result.translation = ComputeStatistics(std::move(translation_errors));
   result.rotation = ComputeStatistics(std::move(rotation_errors));
   result.alignment = alignment;

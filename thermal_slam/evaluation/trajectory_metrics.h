@@ -31,9 +31,11 @@ ErrorStatistics ComputeStatistics(std::vector<double> errors);
 // translation, no scale; Umeyama 1991), and the translational errors after
 // alignment are summarised.
 struct AbsoluteTrajectoryError {
-  ErrorStatistics translation;  // metres
-  ErrorStatistics rotation;     // radians
-  common::Rigid2d alignment;    // ground_truth_from_estimate
+  ErrorStatistics translation;          // metres
+  ErrorStatistics rotation;             // radians
+  ErrorStatistics squared_translation;  // m^2
+  ErrorStatistics squared_rotation;     // rad^2
+  common::Rigid2d alignment;            // ground_truth_from_estimate
 };
 absl::StatusOr<AbsoluteTrajectoryError> ComputeAbsoluteTrajectoryError(
     const std::vector<io::TimedPose>& estimate,

@@ -50,6 +50,10 @@ TEST(TrajectoryMetricsTest, AteMeasuresNoise) {
   const auto ate = ComputeAbsoluteTrajectoryError(estimate, truth, 0.5);
   ASSERT_TRUE(ate.ok());
   EXPECT_NEAR(ate->translation.rmse, 0.05, 0.005);
+  // The squared errors' mean is the squared RMSE.
+  EXPECT_NEAR(ate->squared_translation.mean,
+              ate->translation.rmse * ate->translation.rmse, 1e-12);
+  EXPECT_EQ(ate->squared_translation.count, ate->translation.count);
 }
 
 TEST(TrajectoryMetricsTest, RelationsOfAPerfectEstimateAreZero) {
