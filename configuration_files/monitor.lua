@@ -37,6 +37,8 @@ MONITOR = {
     spacing = 0.10,
     coverage_distance = 0.10,
     coverage_margin = 0.20,
+    -- Handrails (0.15 to 0.65 m) and pallets are not walls.
+    min_wall_height = 1.0,
   },
   sampling = {
     radius = 0.08,

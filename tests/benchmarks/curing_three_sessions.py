@@ -155,7 +155,8 @@ def main():
               (sid, '%.0f' % hours if hours is not None else '?', fit_rms,
                fitness, rms, error.mean(), error.max(), yaw_error,
                len(samples), ok.sum(), mae))
-    hours = [s[2] for s in sessions]
+    # Hours between sessions: hours_since_pour, else the session times.
+    hours = [s[2] if s[2] is not None else s[1] / 3.6e12 for s in sessions]
     relative = []
     for p, series in estimated.items():
         if len(series) != len(sessions):

@@ -28,6 +28,7 @@ for spec in "24 0 1" "48 2 2" "72 5 3"; do
     --output_dir="$sim" | tail -n 1
   "$program" run --configuration_basename=sim_robot.lua \
     --input="$sim/site_floor.bag" --output_dir="$out" --progress=false \
+    --hours_since_pour="$hours" \
     | tail -n 2
   "$program" evaluate --trajectory="$out/trajectory.tum" \
     --ground_truth="$sim/ground_truth.tum" | grep -i "ate" | head -n 2 || true

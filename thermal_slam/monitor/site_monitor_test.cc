@@ -45,6 +45,7 @@ proto::MonitorOptions TestOptions() {
   g->set_spacing(0.1);
   g->set_coverage_distance(0.1);
   g->set_coverage_margin(0.2);
+  g->set_min_wall_height(1.0);
   auto* s = options.mutable_sampling();
   s->set_radius(0.08);
   s->set_max_normal_angle_degrees(45.);
@@ -138,6 +139,26 @@ TEST(WallDetectionTest, FindsTheFacesAndLaysTheGrid) {
   EXPECT_EQ(grid.size(),
             static_cast<size_t>(std::floor(walls[0].length() / 0.1)) *
                 static_cast<size_t>(std::floor(walls[0].height / 0.1)));
+}
+
+TEST(WallDetectionTest, LowFacesAreNotWalls) {
+  std::vector<SurfacePoint> points = SiteMap(0, 1);
+  // A handrail band 0.15 to 0.65 m high, 4 m long, in the middle of the L.
+  for (double s = 0.; s <= 4.; s += 0.04) {
+    for (double z = 0.15; z <= 0.65; z += 0.04) {
+      SurfacePoint p;
+      p.position = Eigen::Vector3d(2. + s, 1.5, z);
+      p.normal = Eigen::Vector2d(0., -1.);
+      p.temperature = 14.f;
+      p.standard_deviation = 0.2f;
+      p.num_views = 3;
+      points.push_back(p);
+    }
+  }
+  EXPECT_EQ(DetectWalls(points, TestOptions().measurement_grid()).size(), 10u);
+  proto::MonitorMeasurementGridOptions low = TestOptions().measurement_grid();
+  low.set_min_wall_height(0.);
+  EXPECT_EQ(DetectWalls(points, low).size(), 11u);
 }
 
 TEST(SiteMonitorTest, RegistersLaterSessionsAndFollowsEachPoint) {

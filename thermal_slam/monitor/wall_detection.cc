@@ -85,6 +85,11 @@ absl::Status ValidateMeasurementGridOptions(
                        ": expected a finite number > 0, got ", value));
     }
   }
+  if (!(o.min_wall_height() >= 0.) || !std::isfinite(o.min_wall_height())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "measurement_grid.min_wall_height: expected a finite number >= 0, got ",
+        o.min_wall_height()));
+  }
   if (!(o.coverage_margin() >= 0.)) {
     return absl::InvalidArgumentError(
         absl::StrCat("measurement_grid.coverage_margin: expected >= 0, got ",
@@ -181,7 +186,9 @@ std::vector<WallFace> DetectWalls(
         if (!z.empty()) {
           wall.floor_z = Percentile(z, kBottomPercentile);
           wall.height = Percentile(z, kTopPercentile) - wall.floor_z;
-          if (wall.height > 0.) walls.push_back(wall);
+          if (wall.height >= options.min_wall_height()) {
+            walls.push_back(wall);
+          }
         }
       }
       begin = k;

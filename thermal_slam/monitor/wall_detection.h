@@ -41,7 +41,8 @@ absl::Status ValidateMeasurementGridOptions(
 // most populated (normal angle, offset) bin seeds a line, which is refitted
 // to the compatible points near it (principal axis), split at gaps, and each
 // piece long and dense enough becomes a wall; its height range is the 2nd to
-// 98th percentile of the z of the original points on it. Largest walls first.
+// 98th percentile of the z of the original points on it; faces lower than
+// min_wall_height are dropped. Largest walls first.
 std::vector<WallFace> DetectWalls(
     const std::vector<SurfacePoint>& points,
     const proto::MonitorMeasurementGridOptions& options);
