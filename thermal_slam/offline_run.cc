@@ -192,19 +192,17 @@ absl::StatusOr<OfflineRunResult> RunOffline(
       ++result.num_loop_closures;
   }
 
-  // The thermal map of every cloud, loaded and new.
+  // The thermal map of this session's clouds: temperatures change between
+  // sessions (curing), so fusing them with the loaded ones would mix ages
+  // (and the non-wall filter would drop the disagreeing voxels). The loaded
+  // clouds stay in the state.
   std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>
       new_clouds;
   std::vector<thermal::ThermalMapPoint> thermal_map;
   if (thermal_plugin != nullptr) {
     new_clouds = thermal_plugin->clouds();
-    absl::StatusOr<
-        std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>>
-        clouds = state::ThermalCloudsOf(loaded);
-    if (!clouds.ok()) return clouds.status();
-    clouds->insert(new_clouds.begin(), new_clouds.end());
     thermal_map = state::FuseThermalMap(
-        *clouds, pose_graph, options.sensors().laser_height_above_floor(),
+        new_clouds, pose_graph, options.sensors().laser_height_above_floor(),
         options.thermal());
     const thermal::ThermalPlugin::Statistics stats =
         thermal_plugin->statistics();
@@ -218,7 +216,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
               << stats.num_correspondences << " correspondences (last), "
               << stats.residual_seconds
               << " s; thermal map: " << thermal_map.size() << " points from "
-              << clouds->size() << " clouds";
+              << new_clouds.size() << " clouds";
   }
   const state::SavedState saved = state::CollectState(
       options,

@@ -25,6 +25,8 @@ struct OfflineRunOptions {
   // Continue from this state file: its trajectories are loaded frozen, the
   // inputs become a new trajectory, and the new state holds both.
   std::string load_state;
+  // The state's thermal map is fused from this session's thermal clouds only
+  // (the loaded clouds are kept in the state as they were).
   // With load_state: the new trajectory only localises in the loaded map; its
   // submaps are not kept in the new state (its nodes, poses and thermal
   // clouds are).
