@@ -1,0 +1,246 @@
+// Damaged copies of a small state file: every truncation point and a flip of
+// every byte are rejected by state::ReadStateFile (what `thermal_slam run
+// --load_state`, `export` and `info` load with) with an error naming the file,
+// never a crash and never an accepted map; `thermal_slam info` itself exits
+// with 1 and names the file for a truncation at every record boundary and
+// flips in every part of the framing (each launch of the program costs about
+// 0.2 s of CPU, too much for all ~700 positions); a wrong magic number, a
+// future format version and an empty file say so.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "common/rigid_transform.h"
+#include "common/time.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "io/atomic_file.h"
+#include "io/proto_stream.h"
+#include "mapping/pose_graph_state.h"
+#include "mapping/probability_grid.h"
+#include "mapping/submap_2d.h"
+#include "tests/testing/run_program.h"
+#include "thermal_slam/state/state_file.h"
+
+namespace thermal_slam {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// One trajectory: one small submap, two nodes with their intra-submap
+// constraints, a thermal cloud of one point and a two-point thermal map. Small,
+// so that the program can be run on every truncation of it.
+state::SavedState TinyState() {
+  state::SavedState state;
+  state.header = state::CurrentHeader();
+  state.options.set_robot_name("damage_test_robot");
+  state.session.set_site_name("damage test site");
+  state.session.set_start_time_ns(5000);
+  state.session.set_end_time_ns(7000);
+  proto::TrajectoryState& trajectory = state.trajectories.emplace_back();
+  trajectory.set_trajectory_id(0);
+  for (int i = 0; i < 2; ++i) {
+    trajectory.mutable_scans()->add_time_ns(5000 + 1000 * i);
+    for (const double v : {0.3 * i, 0.1, 0., 0., 0., 0., 1.}) {
+      trajectory.mutable_scans()->add_local_pose(v);
+    }
+    trajectory.mutable_scans()->add_node_index(i);
+  }
+  auto grid = std::make_unique<mapping::ProbabilityGrid>(mapping::MapLimits(
+      0.1, Eigen::Vector2d(0.4, 0.4), mapping::CellLimits{8, 8}));
+  grid->SetProbability(Eigen::Array2i(2, 5), 0.9f);
+  grid->SetProbability(Eigen::Array2i(3, 5), 0.2f);
+  grid->FinishUpdate();
+  const mapping::Submap2D submap(Eigen::Vector2f(0.f, 0.f), std::move(grid));
+  proto::SubmapState& submap_state = state.submaps.emplace_back();
+  submap_state.mutable_id()->set_trajectory_id(0);
+  submap_state.mutable_id()->set_submap_index(0);
+  submap_state.mutable_global_pose()->mutable_rotation()->set_w(1.);
+  *submap_state.mutable_submap() = submap.ToProto();
+  for (int i = 0; i < 2; ++i) {
+    auto data = std::make_shared<mapping::TrajectoryNode::Data>();
+    data->time = common::FromNanoseconds(5000 + 1000 * i);
+    data->gravity_aligned_returns = {{0.3f, 0.2f * i, 0.f}};
+    data->filtered_gravity_aligned_point_cloud = {{0.3f, 0.2f * i, 0.f}};
+    data->local_pose =
+        common::Rigid3d::FromRigid2(common::Rigid2d({0.3 * i, 0.1}, 0.));
+    mapping::TrajectoryNode node;
+    node.constant_data = data;
+    node.global_pose = data->local_pose;
+    state.nodes.push_back(mapping::NodeToProto(mapping::NodeId{0, i}, node));
+    state.constraints.push_back(mapping::ConstraintToProto(
+        mapping::Constraint{mapping::SubmapId{0, 0},
+                            mapping::NodeId{0, i},
+                            {data->local_pose, 10., 20.},
+                            mapping::Constraint::INTRA_SUBMAP}));
+  }
+  proto::ThermalCloudState& cloud = state.thermal_clouds.emplace_back();
+  cloud.mutable_node_id()->set_trajectory_id(0);
+  cloud.mutable_node_id()->set_node_index(1);
+  cloud.set_node_time_ns(6000);
+  cloud.set_image_time_ns(5990);
+  for (const float v : {0.3f, 0.2f, 0.5f}) cloud.add_xyz(v);
+  for (const float v : {-1.f, 0.f}) cloud.add_normal_xy(v);
+  cloud.add_temperature(22.5f);
+  cloud.add_range(0.6f);
+  cloud.add_incidence(0.1f);
+  cloud.add_footprint(0.002f);
+  cloud.add_column(0);
+  proto::ThermalMapState& map = state.thermal_map;
+  for (int i = 0; i < 2; ++i) {
+    for (const float v : {0.3f, 0.2f, 0.5f + 0.1f * i}) map.add_xyz(v);
+    for (const float v : {-1.f, 0.f}) map.add_normal_xy(v);
+    map.add_temperature(22.5f + i);
+    map.add_standard_deviation(0.f);
+    map.add_num_views(1);
+    map.add_first_time_ns(5990);
+    map.add_last_time_ns(5990);
+    map.add_viewpoint_baseline(0.f);
+  }
+  return state;
+}
+
+// Writes a fresh file: no fsync (WriteFileAtomically's two per file made the
+// loops slow) and no truncated rewrite (which ext4 flushes on close).
+void WriteFresh(const std::string& path, const std::string& bytes) {
+  std::filesystem::remove(path);
+  std::ofstream stream(path, std::ios::binary);
+  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_TRUE(stream.good()) << path;
+}
+
+class StateFileDamageTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = testing::MakeTemporaryDirectory("state_file_damage");
+    const std::string path = folder_ + "/state.pbstream";
+    const absl::Status written = state::WriteStateFile(TinyState(), path);
+    ASSERT_TRUE(written.ok()) << written;
+    bytes_ = testing::ReadFileOrEmpty(path);
+    ASSERT_GT(bytes_.size(), 32u);
+    const testing::ProgramResult intact =
+        testing::RunThermalSlam("info --state=" + path);
+    ASSERT_EQ(intact.exit_code, 0) << intact.output;
+    ASSERT_THAT(intact.output, HasSubstr("damage test site"));
+  }
+
+  // Runs `thermal_slam info` on 'bytes' and checks that it fails cleanly.
+  void ExpectRejected(const std::string& bytes, const std::string& what) {
+    const std::string path = folder_ + "/damaged.pbstream";
+    WriteFresh(path, bytes);
+    const testing::ProgramResult result =
+        testing::RunThermalSlam("info --state=" + path);
+    // 1, not a crash (abort, segfault) and not 0 (an accepted corrupt map).
+    EXPECT_EQ(result.exit_code, 1) << what << "\n" << result.output;
+    EXPECT_THAT(result.output, HasSubstr(path)) << what;
+    EXPECT_THAT(result.output, Not(HasSubstr("Check failed"))) << what;
+    EXPECT_THAT(result.output, Not(HasSubstr("damage test site"))) << what;
+  }
+
+  std::string folder_;
+  std::string bytes_;
+};
+
+// In process: every truncation point and every byte flipped (one bit pattern
+// per position, rotating through three).
+TEST_F(StateFileDamageTest, ReadStateFileRejectsEveryTruncationAndFlip) {
+  const std::string path = folder_ + "/damaged.pbstream";
+  const unsigned char masks[] = {0x01, 0x80, 0xff};
+  for (size_t size = 0; size < bytes_.size(); ++size) {
+    WriteFresh(path, bytes_.substr(0, size));
+    const absl::StatusOr<state::SavedState> read = state::ReadStateFile(path);
+    ASSERT_FALSE(read.ok()) << "accepted a file cut at " << size;
+    EXPECT_THAT(read.status().message(), HasSubstr(path)) << size;
+  }
+  for (size_t position = 0; position < bytes_.size(); ++position) {
+    std::string flipped = bytes_;
+    const unsigned char mask = masks[position % 3];
+    flipped[position] = static_cast<char>(flipped[position] ^ mask);
+    WriteFresh(path, flipped);
+    const absl::StatusOr<state::SavedState> read = state::ReadStateFile(path);
+    ASSERT_FALSE(read.ok())
+        << "accepted byte " << position << " flipped by " << int{mask};
+    EXPECT_THAT(read.status().message(), HasSubstr(path)) << position;
+  }
+}
+
+// The program: a cut at every record boundary and inside the header, a
+// length, a CRC, a body and the end marker; flips of the magic, the version,
+// every record's length, CRC and first body byte, and the end marker's count
+// and CRC.
+TEST_F(StateFileDamageTest, InfoRejectsTruncationsAndFlipsInEveryPart) {
+  std::vector<size_t> record_starts;
+  size_t offset = 12;
+  while (offset + 8 <= bytes_.size()) {
+    uint64_t size = 0;
+    for (int i = 7; i >= 0; --i) {
+      size = (size << 8) | static_cast<unsigned char>(bytes_[offset + i]);
+    }
+    record_starts.push_back(offset);
+    if (size == io::kProtoStreamEndMarker) break;
+    offset += 12 + size;
+  }
+  ASSERT_GE(record_starts.size(), 10u);  // header ... thermal map, end marker
+  const size_t end_marker = record_starts.back();
+  ASSERT_EQ(end_marker + 20, bytes_.size());
+  std::set<size_t> cuts = {
+      0, 5, 11, end_marker + 4, end_marker + 12, bytes_.size() - 1};
+  std::set<size_t> flips = {0, 7, 8, 11, end_marker + 8, end_marker + 19};
+  for (size_t i = 0; i + 1 < record_starts.size(); ++i) {
+    const size_t start = record_starts[i];
+    cuts.insert(start);
+    flips.insert(start);       // length
+    flips.insert(start + 9);   // CRC
+    flips.insert(start + 12);  // body
+  }
+  cuts.insert(record_starts[2] + 3);   // inside a length
+  cuts.insert(record_starts[2] + 10);  // inside a CRC
+  cuts.insert(record_starts[2] + 15);  // inside a body
+  for (const size_t size : cuts) {
+    ExpectRejected(bytes_.substr(0, size), absl::StrCat("cut at ", size));
+  }
+  for (const size_t position : flips) {
+    std::string flipped = bytes_;
+    flipped[position] = static_cast<char>(flipped[position] ^ 0x20);
+    ExpectRejected(flipped, absl::StrCat("byte ", position, " flipped"));
+  }
+}
+
+TEST_F(StateFileDamageTest, WrongMagicFutureVersionAndEmptyFileSaySo) {
+  const std::string path = folder_ + "/damaged.pbstream";
+  std::string other = bytes_;
+  other.replace(0, 8, "PK\x03\x04zip!");
+  ASSERT_TRUE(io::WriteFileAtomically(path, other).ok());
+  testing::ProgramResult result =
+      testing::RunThermalSlam("info --state=" + path);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output,
+              HasSubstr(path + " is not a thermal_slam state file"));
+
+  std::string future = bytes_;
+  future[8] = static_cast<char>(io::kProtoStreamFormatVersion + 1);
+  ASSERT_TRUE(io::WriteFileAtomically(path, future).ok());
+  result = testing::RunThermalSlam("info --state=" + path);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output,
+              HasSubstr("newer than this thermal_slam supports"));
+  EXPECT_THAT(result.output, HasSubstr("upgrade thermal_slam"));
+
+  ASSERT_TRUE(io::WriteFileAtomically(path, "").ok());
+  result = testing::RunThermalSlam("info --state=" + path);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr(path + " is empty (0 bytes)"));
+
+  result = testing::RunThermalSlam("info --state=" + folder_ + "/missing");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr(folder_ + "/missing"));
+}
+
+}  // namespace
+}  // namespace thermal_slam
