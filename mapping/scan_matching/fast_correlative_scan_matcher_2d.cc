@@ -172,10 +172,22 @@ bool FastCorrelativeScanMatcher2D::MatchWithSearchParameters(
   }
   const std::vector<sensor::PointCloud> rotated_scans =
       GenerateRotatedScans(rotated, search_parameters);
-  const std::vector<DiscreteScan2D> discrete_scans = DiscretizeScans(
+  DiscreteScans discrete_scans;
+  discrete_scans.scans = DiscretizeScans(
       limits_, rotated_scans,
       Eigen::Translation2f(initial_pose_estimate.translation().cast<float>()));
-  search_parameters.ShrinkToFit(discrete_scans, limits_.cell_limits());
+  search_parameters.ShrinkToFit(discrete_scans.scans, limits_.cell_limits());
+  for (const DiscreteScan2D& scan : discrete_scans.scans) {
+    Eigen::Array2i min_cell = Eigen::Array2i::Zero();
+    Eigen::Array2i max_cell = Eigen::Array2i::Zero();
+    if (!scan.empty()) min_cell = max_cell = scan.front();
+    for (const Eigen::Array2i& cell : scan) {
+      min_cell = min_cell.min(cell);
+      max_cell = max_cell.max(cell);
+    }
+    discrete_scans.min_cells.push_back(min_cell);
+    discrete_scans.max_cells.push_back(max_cell);
+  }
 
   const std::vector<Candidate2D> lowest_resolution_candidates =
       ComputeLowestResolutionCandidates(discrete_scans, search_parameters);
@@ -192,7 +204,7 @@ bool FastCorrelativeScanMatcher2D::MatchWithSearchParameters(
 
 std::vector<Candidate2D>
 FastCorrelativeScanMatcher2D::ComputeLowestResolutionCandidates(
-    const std::vector<DiscreteScan2D>& discrete_scans,
+    const DiscreteScans& discrete_scans,
     const SearchParameters& search_parameters) const {
   const int step = 1 << (precomputation_grids_.size() - 1);
   std::vector<Candidate2D> candidates;
@@ -205,24 +217,20 @@ FastCorrelativeScanMatcher2D::ComputeLowestResolutionCandidates(
       }
     }
   }
-  ScoreCandidates(precomputation_grids_.back(), discrete_scans,
-                  search_parameters, &candidates);
+  ScoreCandidates(precomputation_grids_.back(), discrete_scans, &candidates);
   return candidates;
 }
 
 void FastCorrelativeScanMatcher2D::ScoreCandidates(
     const PrecomputationGrid2D& precomputation_grid,
-    const std::vector<DiscreteScan2D>& discrete_scans,
-    const SearchParameters& /*search_parameters*/,
+    const DiscreteScans& discrete_scans,
     std::vector<Candidate2D>* candidates) const {
   for (Candidate2D& candidate : *candidates) {
-    const DiscreteScan2D& scan = discrete_scans[candidate.scan_index];
-    int sum = 0;
-    const Eigen::Array2i offset(candidate.x_index_offset,
-                                candidate.y_index_offset);
-    for (const Eigen::Array2i& cell : scan) {
-      sum += precomputation_grid.GetValue(cell + offset);
-    }
+    const int index = candidate.scan_index;
+    const DiscreteScan2D& scan = discrete_scans.scans[index];
+    const int sum = precomputation_grid.Sum(
+        scan, discrete_scans.min_cells[index], discrete_scans.max_cells[index],
+        Eigen::Array2i(candidate.x_index_offset, candidate.y_index_offset));
     candidate.score = PrecomputationGrid2D::ToScore(
         static_cast<float>(sum) / static_cast<float>(scan.size()));
   }
@@ -231,7 +239,7 @@ void FastCorrelativeScanMatcher2D::ScoreCandidates(
 }
 
 Candidate2D FastCorrelativeScanMatcher2D::BranchAndBound(
-    const std::vector<DiscreteScan2D>& discrete_scans,
+    const DiscreteScans& discrete_scans,
     const SearchParameters& search_parameters,
     const std::vector<Candidate2D>& candidates, const int candidate_depth,
     const float min_score) const {
@@ -260,7 +268,7 @@ Candidate2D FastCorrelativeScanMatcher2D::BranchAndBound(
       }
     }
     ScoreCandidates(precomputation_grids_[candidate_depth - 1], discrete_scans,
-                    search_parameters, &children);
+                    &children);
     const Candidate2D child_best =
         BranchAndBound(discrete_scans, search_parameters, children,
                        candidate_depth - 1, best.score);

@@ -50,6 +50,28 @@ class PrecomputationGrid2D {
     }
     return cells_[offset_cell.x() + offset_cell.y() * wide_limits_.num_x_cells];
   }
+  // The sum of the values at 'scan' + 'offset'. When the scan's cells lie in
+  // [min_cell, max_cell], a scan placed wholly inside the stored cells is
+  // summed without per-cell bounds checks (the inner loop of the search).
+  int Sum(const DiscreteScan2D& scan, const Eigen::Array2i& min_cell,
+          const Eigen::Array2i& max_cell, const Eigen::Array2i& offset) const {
+    const Eigen::Array2i low = min_cell + offset - offset_;
+    const Eigen::Array2i high = max_cell + offset - offset_;
+    int sum = 0;
+    if (low.x() >= 0 && low.y() >= 0 && high.x() < wide_limits_.num_x_cells &&
+        high.y() < wide_limits_.num_y_cells) {
+      const int stride = wide_limits_.num_x_cells;
+      const int base =
+          (offset.x() - offset_.x()) + (offset.y() - offset_.y()) * stride;
+      const uint8_t* const cells = cells_.data();
+      for (const Eigen::Array2i& cell : scan) {
+        sum += cells[base + cell.x() + cell.y() * stride];
+      }
+      return sum;
+    }
+    for (const Eigen::Array2i& cell : scan) sum += GetValue(cell + offset);
+    return sum;
+  }
   // The probability a (mean) quantized value stands for.
   static float ToScore(float value) {
     return kMinProbability +
@@ -93,19 +115,25 @@ class FastCorrelativeScanMatcher2D {
   const MapLimits& limits() const { return limits_; }
 
  private:
+  // The discretized scans with the bounding box of each one's cells.
+  struct DiscreteScans {
+    std::vector<DiscreteScan2D> scans;
+    std::vector<Eigen::Array2i> min_cells;
+    std::vector<Eigen::Array2i> max_cells;
+  };
+
   bool MatchWithSearchParameters(SearchParameters search_parameters,
                                  const common::Rigid2d& initial_pose_estimate,
                                  const sensor::PointCloud& point_cloud,
                                  float min_score, float* score,
                                  common::Rigid2d* pose_estimate) const;
   std::vector<Candidate2D> ComputeLowestResolutionCandidates(
-      const std::vector<DiscreteScan2D>& discrete_scans,
+      const DiscreteScans& discrete_scans,
       const SearchParameters& search_parameters) const;
   void ScoreCandidates(const PrecomputationGrid2D& precomputation_grid,
-                       const std::vector<DiscreteScan2D>& discrete_scans,
-                       const SearchParameters& search_parameters,
+                       const DiscreteScans& discrete_scans,
                        std::vector<Candidate2D>* candidates) const;
-  Candidate2D BranchAndBound(const std::vector<DiscreteScan2D>& discrete_scans,
+  Candidate2D BranchAndBound(const DiscreteScans& discrete_scans,
                              const SearchParameters& search_parameters,
                              const std::vector<Candidate2D>& candidates,
                              int candidate_depth, float min_score) const;

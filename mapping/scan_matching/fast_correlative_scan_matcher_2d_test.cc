@@ -57,6 +57,44 @@ TEST(PrecomputationGrid2DTest, IsTheMaximumOverTheWindow) {
               0.5f / 255.f * (kMaxProbability - kMinProbability) + 1e-6f);
 }
 
+// Sum() takes the unchecked path when the placed scan lies inside the stored
+// cells and the checked one otherwise: both must equal the per-cell lookups.
+TEST(PrecomputationGrid2DTest, SumEqualsCellByCellLookups) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> probability(kMinProbability,
+                                                    kMaxProbability);
+  ProbabilityGrid grid(
+      MapLimits(0.05, Eigen::Vector2d(1., 1.), CellLimits{17, 11}));
+  for (int y = 0; y < 11; ++y) {
+    for (int x = 0; x < 17; ++x) {
+      if ((x * y) % 4 != 1) grid.SetProbability({x, y}, probability(rng));
+    }
+  }
+  std::vector<PrecomputationGrid2D> levels;
+  levels.emplace_back(grid, grid.limits().cell_limits());
+  for (int i = 1; i < 4; ++i) levels.emplace_back(levels.back(), true);
+  const DiscreteScan2D scan = {{0, 0}, {3, 2}, {5, 9}, {-1, 4}, {8, 1}};
+  Eigen::Array2i min_cell = scan.front();
+  Eigen::Array2i max_cell = scan.front();
+  for (const Eigen::Array2i& cell : scan) {
+    min_cell = min_cell.min(cell);
+    max_cell = max_cell.max(cell);
+  }
+  for (const PrecomputationGrid2D& level : levels) {
+    for (int dy = -15; dy <= 15; ++dy) {
+      for (int dx = -15; dx <= 25; ++dx) {
+        const Eigen::Array2i offset(dx, dy);
+        int expected = 0;
+        for (const Eigen::Array2i& cell : scan) {
+          expected += level.GetValue(cell + offset);
+        }
+        ASSERT_EQ(level.Sum(scan, min_cell, max_cell, offset), expected)
+            << "width " << level.width() << " offset " << dx << ", " << dy;
+      }
+    }
+  }
+}
+
 class FastCorrelativeScanMatcher2DTest : public ::testing::Test {
  protected:
   FastCorrelativeScanMatcher2DTest()
