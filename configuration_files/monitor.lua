@@ -23,6 +23,8 @@ MONITOR = {
     inlier_distance = 0.10,
     min_fitness = 0.5,
     max_rms = 0.06,
+    -- One straight wall (a corridor, a facade) cannot fix the position.
+    min_constraint = 0.05,
   },
   measurement_grid = {
     detection_voxel_size = 0.05,

@@ -1,7 +1,8 @@
 // The curing monitor end to end on short simulated runs: two sessions of
 // site_floor (different seeds and days) register to each other; the same
-// state file twice and a different site (large_site) are refused with the
-// database unchanged.
+// state file twice and a different site (15 s of large_site: one straight
+// facade, which fits anywhere along site_floor's and is refused as ambiguous)
+// are refused with the database unchanged.
 
 #include <filesystem>
 #include <fstream>
@@ -64,8 +65,8 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_THAT(result.output, HasSubstr("already in site database"));
 
-  result = testing::RunThermalSlam("monitor add --site=" + site +
-                                   " --state=" + other);
+  result = testing::RunThermalSlam("monitor add --site=" + site + " --state=" +
+                                   other + " --time=2026-06-04T08:00:00Z");
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_THAT(result.output, HasSubstr("does not register"));
   EXPECT_THAT(result.output, HasSubstr("nothing was changed"));

@@ -94,6 +94,15 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
   const auto reference_rows = database->ReferencePoints();
   if (!reference_rows.ok()) return reference_rows.status();
 
+  for (const io::SiteSessionRow& row : *sessions) {
+    if (row.time_ns == common::ToNanoseconds(time)) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "site database '", database->path(), "' already has session ", row.id,
+          " ('", row.state_path, "') at ", common::ToString(time),
+          "; one session per time (give the session's own time); nothing "
+          "was changed"));
+    }
+  }
   AddSessionReport report;
   report.defines_site = sessions->empty();
   const registration::WallCloud reference = ToWallCloud(*reference_rows);

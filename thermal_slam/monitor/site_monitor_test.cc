@@ -33,6 +33,7 @@ proto::MonitorOptions TestOptions() {
   r->set_inlier_distance(0.1);
   r->set_min_fitness(0.5);
   r->set_max_rms(0.06);
+  r->set_min_constraint(0.05);
   auto* g = options.mutable_measurement_grid();
   g->set_detection_voxel_size(0.05);
   g->set_angle_bin_degrees(3.);
@@ -249,6 +250,13 @@ TEST(SiteMonitorTest, RefusesADifferentSiteAndTheSameSessionTwice) {
       << refused.status();
   EXPECT_EQ((*db)->Sessions()->size(), 1u);
   EXPECT_EQ(*(*db)->CountSamples(), samples_before);
+
+  const auto same_time = AddSessionToSite(MakeInput(SiteMap(0, 3), "s3", 24.),
+                                          TestOptions(), db->get());
+  ASSERT_FALSE(same_time.ok());
+  EXPECT_NE(same_time.status().message().find("one session per time"),
+            std::string::npos)
+      << same_time.status();
 
   const auto twice = AddSessionToSite(MakeInput(SiteMap(0, 1), "s1", 24.),
                                       TestOptions(), db->get());

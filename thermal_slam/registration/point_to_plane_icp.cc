@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "Eigen/Dense"
+#include "Eigen/Eigenvalues"
 #include "common/math.h"
 
 namespace thermal_slam {
@@ -27,6 +28,7 @@ void EvaluateAlignment(const WallCloud& source, const WallCloudIndex& target,
       std::cos(common::DegToRad(options.max_normal_angle_degrees()));
   double sum_squared = 0.;
   int inliers = 0;
+  Eigen::Matrix2d normal_moments = Eigen::Matrix2d::Zero();
   for (size_t i = 0; i < source.size(); ++i) {
     const Eigen::Vector2d p = target_from_source * source.points[i];
     const Eigen::Vector2d n = target_from_source.rotation() * source.normals[i];
@@ -37,6 +39,14 @@ void EvaluateAlignment(const WallCloud& source, const WallCloudIndex& target,
         target.cloud().normals[*match].dot(p - target.cloud().points[*match]);
     sum_squared += r * r;
     ++inliers;
+    const Eigen::Vector2d& target_normal = target.cloud().normals[*match];
+    normal_moments += target_normal * target_normal.transpose();
+  }
+  if (inliers > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(normal_moments /
+                                                                inliers);
+    result->constraint = solver.eigenvalues()(0);
+    result->weakest_direction = solver.eigenvectors().col(0);
   }
   result->num_inliers = inliers;
   result->fitness =

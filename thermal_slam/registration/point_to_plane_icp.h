@@ -18,6 +18,10 @@ struct IcpResult {
   double fitness = 0.;
   double rms = 0.;
   int num_inliers = 0;
+  // Smallest eigenvalue of sum n n^T over the inliers' target normals,
+  // divided by their number: how well the walls fix the weakest direction.
+  double constraint = 0.;
+  Eigen::Vector2d weakest_direction = Eigen::Vector2d::UnitX();
 };
 
 // Robust point-to-plane ICP in the plane (Chen & Medioni 1992; Low 2004 for

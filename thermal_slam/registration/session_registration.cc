@@ -46,7 +46,8 @@ absl::Status ValidateRegistrationOptions(
                        o.max_normal_angle_degrees()),
         ExpectPositive("inlier_distance", o.inlier_distance()),
         ExpectFraction("min_fitness", o.min_fitness()),
-        ExpectPositive("max_rms", o.max_rms())}) {
+        ExpectPositive("max_rms", o.max_rms()),
+        ExpectFraction("min_constraint", o.min_constraint())}) {
     if (!status.ok()) return status;
   }
   if (o.coarse_blur_cells() < 0 || o.coarse_blur_cells() > 10) {
@@ -134,6 +135,17 @@ RegistrationResult RegisterSession(
         "point-to-plane RMS %.3f m after ICP exceeds registration.max_rms "
         "%.3f m",
         icp.rms, options.max_rms());
+    return result;
+  }
+  result.constraint = icp.constraint;
+  if (icp.constraint < options.min_constraint()) {
+    result.reason = absl::StrFormat(
+        "the matched walls do not fix the position along (%.2f, %.2f): only "
+        "%.3f of their normals' weight lies in that direction "
+        "(registration.min_constraint %.3f); the session could slide along "
+        "its walls",
+        icp.weakest_direction.x(), icp.weakest_direction.y(), icp.constraint,
+        options.min_constraint());
     return result;
   }
   result.accepted = true;

@@ -19,6 +19,7 @@ struct RegistrationResult {
   double rms = 0.;      // m, of the inliers' point-to-plane distances
   int num_points = 0;   // session points used (thinned)
   int iterations = 0;
+  double constraint = 0.;  // see IcpResult::constraint
   // False with a human-readable reason when the session does not register.
   bool accepted = false;
   std::string reason;
@@ -32,8 +33,9 @@ absl::Status ValidateRegistrationOptions(
 // Aligns a session's wall points to the site's, geometry only: coarse global
 // search (coarse_alignment.h) then robust point-to-plane ICP
 // (point_to_plane_icp.h). Refused (accepted = false) when the coarse score,
-// the fitness or the RMS misses its threshold; the reason gives the measured
-// value and the threshold.
+// the fitness, the RMS or the constraint (walls in one direction only: the
+// session could slide along them) misses its threshold; the reason gives the
+// measured value and the threshold.
 RegistrationResult RegisterSession(
     const WallCloud& session, const WallCloud& site,
     const proto::MonitorRegistrationOptions& options);

@@ -29,6 +29,7 @@ proto::MonitorRegistrationOptions TestOptions() {
   options.set_inlier_distance(0.1);
   options.set_min_fitness(0.5);
   options.set_max_rms(0.06);
+  options.set_min_constraint(0.05);
   return options;
 }
 
@@ -100,6 +101,7 @@ TEST_P(RegistrationTest, RecoversAKnownTransformFromAnyStartYaw) {
   EXPECT_GT(result.fitness, 0.95);
   EXPECT_LT(result.rms, 0.02);
   EXPECT_GT(result.coarse_score, 0.5);
+  EXPECT_GT(result.constraint, 0.2);
 }
 
 INSTANTIATE_TEST_SUITE_P(StartYaws, RegistrationTest,
@@ -121,6 +123,20 @@ TEST(RegistrationRefusalTest, RefusesADifferentRoom) {
   EXPECT_FALSE(result.accepted);
   EXPECT_FALSE(result.reason.empty());
   EXPECT_LT(result.fitness, 0.5);
+}
+
+TEST(RegistrationRefusalTest, RefusesAStraightWallAsAmbiguous) {
+  std::mt19937 rng(4);
+  WallCloud site;
+  AddWall({0., 0.}, {30., 0.}, &rng, 0.01, &site);
+  WallCloud session;
+  AddWall({5., 0.}, {15., 0.}, &rng, 0.01, &session);
+  const RegistrationResult result =
+      RegisterSession(session, site, TestOptions());
+  EXPECT_FALSE(result.accepted);
+  EXPECT_NE(result.reason.find("slide along"), std::string::npos)
+      << result.reason;
+  EXPECT_LT(result.constraint, 0.01);
 }
 
 TEST(RegistrationRefusalTest, RefusesAnEmptySession) {
