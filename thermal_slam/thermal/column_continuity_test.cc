@@ -30,6 +30,7 @@ std::vector<ThermalPoint> Column(int column, F temperature) {
     const float z = static_cast<float>(-0.35 + i * kSpacing);
     ThermalPoint point{};
     point.position = Eigen::Vector3f(1.f, 0.1f * column, z);
+    point.normal = Eigen::Vector2f(-1.f, 0.f);  // facing the laser
     point.temperature = temperature(z);
     point.column = column;
     points.push_back(point);
