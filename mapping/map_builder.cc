@@ -134,17 +134,8 @@ absl::Status MapBuilder::LoadState(const PoseGraphState& state,
           " node indices (expected 7 and 1 per scan)"));
     }
     for (int i = 0; i < n; ++i) {
-      const double* p = scans.local_pose().data() + 7 * i;
-      proto::Rigid3d pose;
-      pose.mutable_translation()->set_x(p[0]);
-      pose.mutable_translation()->set_y(p[1]);
-      pose.mutable_translation()->set_z(p[2]);
-      pose.mutable_rotation()->set_x(p[3]);
-      pose.mutable_rotation()->set_y(p[4]);
-      pose.mutable_rotation()->set_z(p[5]);
-      pose.mutable_rotation()->set_w(p[6]);
-      absl::StatusOr<common::Rigid3d> local_pose = Rigid3dFromStateProto(
-          pose, absl::StrCat("trajectory ", id, " scan ", i));
+      absl::StatusOr<common::Rigid3d> local_pose = ScanLocalPoseFromStateProto(
+          scans, i, absl::StrCat("trajectory ", id, " scan ", i));
       if (!local_pose.ok()) return local_pose.status();
       ScanPose& scan = trajectory.scans.emplace_back();
       scan.time = common::FromNanoseconds(scans.time_ns(i));

@@ -73,6 +73,20 @@ absl::StatusOr<common::Rigid3d> Rigid3dFromStateProto(
   return common::Rigid3d(translation, rotation);
 }
 
+absl::StatusOr<common::Rigid3d> ScanLocalPoseFromStateProto(
+    const proto::ScanPosesState& scans, int index, const std::string& what) {
+  const double* p = scans.local_pose().data() + 7 * index;
+  proto::Rigid3d pose;
+  pose.mutable_translation()->set_x(p[0]);
+  pose.mutable_translation()->set_y(p[1]);
+  pose.mutable_translation()->set_z(p[2]);
+  pose.mutable_rotation()->set_x(p[3]);
+  pose.mutable_rotation()->set_y(p[4]);
+  pose.mutable_rotation()->set_z(p[5]);
+  pose.mutable_rotation()->set_w(p[6]);
+  return Rigid3dFromStateProto(pose, what);
+}
+
 proto::PointCloudState ToProto(const sensor::PointCloud& cloud) {
   proto::PointCloudState result;
   result.mutable_xyz()->Reserve(static_cast<int>(3 * cloud.size()));

@@ -34,6 +34,12 @@ SubmapId FromProto(const proto::SubmapIdProto& id);
 absl::StatusOr<common::Rigid3d> Rigid3dFromStateProto(
     const proto::Rigid3d& proto, const std::string& what);
 
+// The local pose of scan 'index' of 'scans' (7 packed doubles per scan:
+// translation x, y, z, quaternion x, y, z, w), checked as above. The caller
+// has checked the packed arrays' sizes.
+absl::StatusOr<common::Rigid3d> ScanLocalPoseFromStateProto(
+    const proto::ScanPosesState& scans, int index, const std::string& what);
+
 // Packed x, y, z triples.
 proto::PointCloudState ToProto(const sensor::PointCloud& cloud);
 absl::StatusOr<sensor::PointCloud> PointCloudFromProto(

@@ -103,17 +103,9 @@ absl::Status ValidateScans(const proto::TrajectoryState& trajectory,
       return absl::InvalidArgumentError(
           absl::StrCat(what, ": scan ", i, " is older than scan ", i - 1));
     }
-    proto::Rigid3d pose;
-    const double* p = scans.local_pose().data() + 7 * i;
-    pose.mutable_translation()->set_x(p[0]);
-    pose.mutable_translation()->set_y(p[1]);
-    pose.mutable_translation()->set_z(p[2]);
-    pose.mutable_rotation()->set_x(p[3]);
-    pose.mutable_rotation()->set_y(p[4]);
-    pose.mutable_rotation()->set_z(p[5]);
-    pose.mutable_rotation()->set_w(p[6]);
     const absl::StatusOr<common::Rigid3d> checked =
-        mapping::Rigid3dFromStateProto(pose, absl::StrCat(what, ": scan ", i));
+        mapping::ScanLocalPoseFromStateProto(scans, i,
+                                             absl::StrCat(what, ": scan ", i));
     if (!checked.ok()) return checked.status();
     const int node_index = scans.node_index(i);
     if (node_index != -1 &&
