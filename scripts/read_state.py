@@ -9,6 +9,8 @@ prints a summary of the records (proto/state.proto).
 
   scripts/read_state.py OUT/state.pbstream          # summary for people
   scripts/read_state.py --json OUT/state.pbstream   # the same as JSON
+  scripts/read_state.py --json --cloud=0,12 FILE     # also node (0, 12)'s
+                                                     # thermal cloud, decoded
 
 Exit code 0 for an intact file, 1 (with the reason on stderr) otherwise.
 """
@@ -103,7 +105,64 @@ def read_records(path, state_pb2):
         index += 1
 
 
-def summarize(path, state_pb2):
+# Delta orders of ThermalCloudState's float columns (proto/state.proto).
+CLOUD_DELTA_ORDERS = {"run_x": 0, "run_y": 0, "run_normal_x": 0,
+                      "run_normal_y": 0, "z_values": 0, "temperature": 0,
+                      "range": 2, "incidence": 2, "footprint": 1}
+
+
+def unpack_float_column(data, count, delta_order, what):
+    """A "float column" of proto/state.proto: byte planes of float32 bit
+    patterns, delta-coded delta_order times (mod 2^32)."""
+    if len(data) != 4 * count:
+        raise StateFileError("%s has %d bytes, expected %d" %
+                             (what, len(data), 4 * count))
+    bits = [data[i] | data[count + i] << 8 | data[2 * count + i] << 16 |
+            data[3 * count + i] << 24 for i in range(count)]
+    for _ in range(delta_order):
+        for i in range(1, count):
+            bits[i] = (bits[i] + bits[i - 1]) & 0xFFFFFFFF
+    return list(struct.unpack("<%df" % count, struct.pack("<%dI" % count,
+                                                          *bits)))
+
+
+def decode_thermal_cloud(cloud):
+    """The points of a ThermalCloudState as a dict of per-point lists."""
+    what = "thermal cloud of node (%d, %d)" % (cloud.node_id.trajectory_id,
+                                              cloud.node_id.node_index)
+    n = cloud.num_points
+    runs = len(cloud.run_length)
+    if len(cloud.run_column_delta) != runs or sum(cloud.run_length) != n:
+        raise StateFileError(what + ": runs do not add up to num_points")
+    columns = {}
+    for name, order in CLOUD_DELTA_ORDERS.items():
+        data = getattr(cloud, name)
+        count = runs if name.startswith("run_") else (
+            len(data) // 4 if name == "z_values" else n)
+        columns[name] = unpack_float_column(data, count, order,
+                                            what + ": column " + name)
+    points = {key: [] for key in ("x", "y", "z", "normal_x", "normal_y",
+                                  "column", "temperature", "range",
+                                  "incidence", "footprint")}
+    column = 0
+    for r, length in enumerate(cloud.run_length):
+        column += cloud.run_column_delta[r]
+        for _ in range(length):
+            points["x"].append(columns["run_x"][r])
+            points["y"].append(columns["run_y"][r])
+            points["normal_x"].append(columns["run_normal_x"][r])
+            points["normal_y"].append(columns["run_normal_y"][r])
+            points["column"].append(column)
+    if len(cloud.z_index) != n:
+        raise StateFileError(what + ": z_index has %d entries, expected %d" %
+                             (len(cloud.z_index), n))
+    points["z"] = [columns["z_values"][k] for k in cloud.z_index]
+    for name in ("temperature", "range", "incidence", "footprint"):
+        points[name] = columns[name]
+    return points
+
+
+def summarize(path, state_pb2, cloud_node=None):
     counts = collections.OrderedDict(
         (field.name, 0)
         for field in state_pb2.StateRecord.DESCRIPTOR.oneofs_by_name["record"].fields)
@@ -137,7 +196,11 @@ def summarize(path, state_pb2):
             summary["node_points"] += len(
                 record.node.filtered_gravity_aligned_point_cloud.xyz) // 3
         elif kind == "thermal_cloud":
-            summary["thermal_cloud_points"] += len(record.thermal_cloud.temperature)
+            cloud = record.thermal_cloud
+            summary["thermal_cloud_points"] += cloud.num_points
+            if cloud_node == (cloud.node_id.trajectory_id,
+                              cloud.node_id.node_index):
+                summary["cloud"] = decode_thermal_cloud(cloud)
         elif kind == "thermal_map":
             summary["thermal_map_points"] += len(record.thermal_map.temperature)
             if record.thermal_map.temperature:
@@ -153,13 +216,22 @@ def main():
     parser.add_argument("state_file")
     parser.add_argument("--json", action="store_true",
                         help="print the summary as one JSON object")
+    parser.add_argument("--cloud", metavar="TRAJECTORY,NODE",
+                        help="also decode this node's thermal cloud (JSON "
+                        "key 'cloud', values rounded to 4 decimals)")
     parser.add_argument("--proto_root", default=REPO_ROOT,
                         help="folder holding proto/*.proto (default: the repo)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="read_state_") as work_dir:
         try:
             state_pb2 = load_state_pb2(args.proto_root, work_dir)
-            summary = summarize(args.state_file, state_pb2)
+            cloud_node = (tuple(int(v) for v in args.cloud.split(","))
+                          if args.cloud else None)
+            summary = summarize(args.state_file, state_pb2, cloud_node)
+            if "cloud" in summary:
+                summary["cloud"] = {
+                    key: [round(v, 4) for v in values]
+                    for key, values in summary["cloud"].items()}
         except (StateFileError, OSError, subprocess.CalledProcessError) as e:
             print("read_state.py: error: %s" % e, file=sys.stderr)
             return 1
@@ -179,6 +251,9 @@ def main():
           (summary["trajectories"], summary["frozen_trajectories"]))
     print("node points: %d" % summary["node_points"])
     print("thermal cloud points: %d" % summary["thermal_cloud_points"])
+    if "cloud" in summary:
+        print("cloud %s: %d points" % (args.cloud,
+                                       len(summary["cloud"]["temperature"])))
     print("thermal map points: %d" % summary["thermal_map_points"])
     return 0
 

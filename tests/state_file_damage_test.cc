@@ -26,6 +26,7 @@
 #include "mapping/submap_2d.h"
 #include "tests/testing/run_program.h"
 #include "thermal_slam/state/state_file.h"
+#include "thermal_slam/thermal/thermal_state.h"
 
 namespace thermal_slam {
 namespace {
@@ -80,18 +81,14 @@ state::SavedState TinyState() {
                             {data->local_pose, 10., 20.},
                             mapping::Constraint::INTRA_SUBMAP}));
   }
-  proto::ThermalCloudState& cloud = state.thermal_clouds.emplace_back();
-  cloud.mutable_node_id()->set_trajectory_id(0);
-  cloud.mutable_node_id()->set_node_index(1);
-  cloud.set_node_time_ns(6000);
-  cloud.set_image_time_ns(5990);
-  for (const float v : {0.3f, 0.2f, 0.5f}) cloud.add_xyz(v);
-  for (const float v : {-1.f, 0.f}) cloud.add_normal_xy(v);
-  cloud.add_temperature(22.5f);
-  cloud.add_range(0.6f);
-  cloud.add_incidence(0.1f);
-  cloud.add_footprint(0.002f);
-  cloud.add_column(0);
+  thermal::ThermalCloud cloud;
+  cloud.node_time = common::FromNanoseconds(6000);
+  cloud.image_time = common::FromNanoseconds(5990);
+  cloud.points.push_back(thermal::ThermalPoint{
+      Eigen::Vector3f(0.3f, 0.2f, 0.5f), Eigen::Vector2f(-1.f, 0.f), 22.5f,
+      0.6f, 0.1f, 0.002f, 0});
+  state.thermal_clouds.push_back(
+      thermal::ThermalCloudToProto(mapping::NodeId{0, 1}, cloud));
   proto::ThermalMapState& map = state.thermal_map;
   for (int i = 0; i < 2; ++i) {
     for (const float v : {0.3f, 0.2f, 0.5f + 0.1f * i}) map.add_xyz(v);

@@ -6,11 +6,15 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/proto_stream.h"
 #include "proto/state.pb.h"
 #include "tests/testing/run_program.h"
+#include "thermal_slam/state/state_file.h"
+#include "thermal_slam/thermal/thermal_state.h"
 
 namespace thermal_slam {
 namespace {
@@ -21,6 +25,20 @@ constexpr int kNodesPerTrajectory = 4;
 constexpr int kPointsPerNode = 30;
 constexpr int kThermalCloudPoints = 25;
 constexpr int kThermalMapPoints = 1234;
+
+// kThermalCloudPoints points in columns of 5 (ascending heights), values
+// that differ from cloud to cloud.
+thermal::ThermalCloud TestCloud(const int cloud_index) {
+  thermal::ThermalCloud cloud;
+  for (int i = 0; i < kThermalCloudPoints; ++i) {
+    const int column = 3 * (i / 5) + cloud_index;
+    cloud.points.push_back(thermal::ThermalPoint{
+        Eigen::Vector3f(0.5f * column, -1.25f, -0.4f + 0.1f * (i % 5)),
+        Eigen::Vector2f(0.6f, -0.8f), 20.f + 0.125f * i + cloud_index,
+        2.f + 0.01f * i, 0.5f - 0.001f * i, 0.003f + 0.0001f * i, column});
+  }
+  return cloud;
+}
 
 std::string ReadStateCommand(const std::string& path) {
   return absl::StrCat("/usr/bin/python3 ", THERMAL_SLAM_SOURCE_DIR,
@@ -33,7 +51,7 @@ std::string ReadStateCommand(const std::string& path) {
 void WriteState(const std::string& path) {
   io::ProtoStreamWriter writer(path);
   proto::StateRecord record;
-  record.mutable_header()->set_content_version(1);
+  record.mutable_header()->set_content_version(state::kStateContentVersion);
   record.mutable_header()->set_software_version("9.8.7");
   ASSERT_TRUE(writer.WriteProto(record).ok());
   record.Clear();
@@ -74,9 +92,8 @@ void WriteState(const std::string& path) {
   }
   for (int cloud = 0; cloud < 3; ++cloud) {
     record.Clear();
-    for (int i = 0; i < kThermalCloudPoints; ++i) {
-      record.mutable_thermal_cloud()->add_temperature(20.f + i);
-    }
+    *record.mutable_thermal_cloud() = thermal::ThermalCloudToProto(
+        mapping::NodeId{1, cloud}, TestCloud(cloud));
     ASSERT_TRUE(writer.WriteProto(record).ok());
   }
   record.Clear();
@@ -124,6 +141,48 @@ TEST(StateFilePythonTest, PythonReadsTheCppWritersFile) {
   EXPECT_THAT(out, HasSubstr(absl::StrCat("\"thermal_map_points\": ",
                                           kThermalMapPoints)));
   EXPECT_THAT(out, HasSubstr("\"thermal_map_temperature_min\": 18.5"));
+}
+
+// The Python decoder of the thermal cloud layout (runs, heights, byte-planed
+// and delta-coded float columns) gives back the points the C++ writer packed.
+TEST(StateFilePythonTest, PythonDecodesAThermalCloud) {
+  const std::string path =
+      testing::MakeTemporaryDirectory("state_file_python_cloud") +
+      "/state.pbstream";
+  WriteState(path);
+  const testing::ProgramResult result =
+      testing::RunCommand(ReadStateCommand(path) + " --cloud=1,2");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const thermal::ThermalCloud cloud = TestCloud(2);
+  // Values rounded to 4 decimals, as read_state.py prints them.
+  const auto list = [&](auto value_of) {
+    std::vector<std::string> values;
+    for (const thermal::ThermalPoint& point : cloud.points) {
+      std::string value = absl::StrFormat("%.4f", value_of(point));
+      while (value.back() == '0' && value[value.size() - 2] != '.') {
+        value.pop_back();
+      }
+      values.push_back(value);
+    }
+    return absl::StrCat("[", absl::StrJoin(values, ", "), "]");
+  };
+  const std::string& out = result.output;
+  EXPECT_THAT(out,
+              HasSubstr(absl::StrCat(
+                  "\"column\": [",
+                  absl::StrJoin(std::vector<int>{2, 2, 2, 2, 2, 5, 5}, ", "))));
+  for (const auto& [key, values] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"x", list([](const auto& p) { return p.position.x(); })},
+           {"y", list([](const auto& p) { return p.position.y(); })},
+           {"z", list([](const auto& p) { return p.position.z(); })},
+           {"normal_x", list([](const auto& p) { return p.normal.x(); })},
+           {"temperature", list([](const auto& p) { return p.temperature; })},
+           {"range", list([](const auto& p) { return p.range; })},
+           {"incidence", list([](const auto& p) { return p.incidence; })},
+           {"footprint", list([](const auto& p) { return p.footprint; })}}) {
+    EXPECT_THAT(out, HasSubstr(absl::StrCat("\"", key, "\": ", values))) << key;
+  }
 }
 
 TEST(StateFilePythonTest, PythonRejectsDamagedFiles) {

@@ -103,7 +103,7 @@ std::string FormatStateSummary(const state::SavedState& state,
                         intra + inter, intra, inter, inter_trajectory);
   int64_t cloud_points = 0;
   for (const proto::ThermalCloudState& cloud : state.thermal_clouds) {
-    cloud_points += cloud.temperature_size();
+    cloud_points += cloud.num_points();
   }
   absl::StrAppendFormat(&out, "thermal clouds: %d nodes, %d points\n",
                         state.thermal_clouds.size(), cloud_points);

@@ -139,6 +139,16 @@ absl::Status ValidateSavedState(const SavedState& state) {
         common::kThermalSlamVersion, " reads (up to ", kStateContentVersion,
         "); upgrade thermal_slam to read it"));
   }
+  if (version < kOldestStateContentVersion) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "header: content version ", version, " (written by thermal_slam ",
+        state.header.software_version(),
+        ") is an older layout this thermal_slam ", common::kThermalSlamVersion,
+        " no longer reads (it reads version ", kOldestStateContentVersion,
+        " to ", kStateContentVersion,
+        "); recompute the state with `thermal_slam run` on the session's "
+        "inputs (listed by an older thermal_slam's `info`)"));
+  }
   std::set<int> trajectories;
   for (const proto::TrajectoryState& trajectory : state.trajectories) {
     const int id = trajectory.trajectory_id();
@@ -345,7 +355,7 @@ absl::StatusOr<SavedState> ReadStateFile(const std::string& path) {
         state.header = record.header();
         // Refuse a newer layout before reading anything else.
         if (state.header.content_version() > kStateContentVersion ||
-            state.header.content_version() == 0) {
+            state.header.content_version() < kOldestStateContentVersion) {
           SavedState header_only;
           header_only.header = state.header;
           return absl::InvalidArgumentError(absl::StrCat(

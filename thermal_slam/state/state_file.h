@@ -17,9 +17,13 @@
 namespace thermal_slam {
 namespace state {
 
-// The record layout this software writes and the newest it reads
-// (SerializationHeader.content_version).
-inline constexpr uint32_t kStateContentVersion = 1;
+// The record layout this software writes and the only one it reads
+// (SerializationHeader.content_version). Version 2 stores thermal clouds in
+// runs and byte-planed float columns (proto/state.proto); version 1 files
+// (thermal_slam 0.2.0 before that change) are refused with a message saying
+// to recompute them with `thermal_slam run`.
+inline constexpr uint32_t kStateContentVersion = 2;
+inline constexpr uint32_t kOldestStateContentVersion = 2;
 
 struct SavedState {
   proto::SerializationHeader header;

@@ -176,6 +176,13 @@ TEST(StateFileTest, ContentErrorsNameTheRecord) {
   ExpectReadError(records, "written by thermal_slam 9.0.0) is newer");
 
   records = good;
+  records[0].mutable_header()->set_content_version(1);
+  records[0].mutable_header()->set_software_version("0.2.0");
+  ExpectReadError(records,
+                  "content version 1 (written by thermal_slam 0.2.0) is an "
+                  "older layout");
+
+  records = good;
   std::swap(records[5], records[7]);  // a constraint before a node
   ExpectReadError(records, "record 6: unexpected node record");
 
@@ -196,8 +203,17 @@ TEST(StateFileTest, ContentErrorsNameTheRecord) {
   ExpectReadError(records, "node (0, 1) gravity_aligned_returns");
 
   records = good;
-  records[9].mutable_thermal_cloud()->mutable_range()->Add(2.f);
-  ExpectReadError(records, "column range has 2 values, expected 1");
+  records[9].mutable_thermal_cloud()->mutable_range()->append(4, '\0');
+  ExpectReadError(records,
+                  "column range has 8 bytes, expected 4 (4 per point)");
+
+  records = good;
+  records[9].mutable_thermal_cloud()->set_run_length(0, 2);
+  ExpectReadError(records, "the runs hold 2 points, num_points says 1");
+
+  records = good;
+  records[9].mutable_thermal_cloud()->set_z_index(0, 1);
+  ExpectReadError(records, "point 0: z_index 1 is not below the 1 z_values");
 
   records = good;
   records[3].mutable_trajectory()->mutable_scans()->add_time_ns(5000);

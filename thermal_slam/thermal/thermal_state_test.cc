@@ -25,7 +25,9 @@ TEST(ThermalStateTest, CloudRoundTripIsExact) {
   const ThermalCloud cloud = TestCloud();
   const proto::ThermalCloudState proto =
       ThermalCloudToProto(mapping::NodeId{1, 42}, cloud);
-  EXPECT_EQ(proto.xyz_size(), 15);
+  EXPECT_EQ(proto.num_points(), 5u);
+  // Every point has its own x: five runs of one point.
+  EXPECT_EQ(proto.run_length_size(), 5);
   const absl::StatusOr<ThermalCloudFromState> back =
       ThermalCloudFromProto(proto);
   ASSERT_TRUE(back.ok()) << back.status();
@@ -49,18 +51,58 @@ TEST(ThermalStateTest, CloudRoundTripIsExact) {
             proto.SerializeAsString());
 }
 
+// Points of one extruded column share x, y, normal and column index: stored
+// once per run; the heights are stored once per cloud.
+TEST(ThermalStateTest, ColumnsBecomeRuns) {
+  ThermalCloud cloud;
+  for (int c = 0; c < 3; ++c) {
+    for (int h = 0; h < 4; ++h) {
+      cloud.points.push_back(
+          ThermalPoint{Eigen::Vector3f(1.f + c, -2.f, -0.3f + 0.2f * h),
+                       Eigen::Vector2f(0.f, 1.f), 20.f + h, 2.f + 0.1f * h,
+                       0.1f * h, 0.002f + 0.0001f * h, 7 + 2 * c});
+    }
+  }
+  cloud.points.push_back(cloud.points.front());  // column 7 again, at the end
+  const proto::ThermalCloudState proto =
+      ThermalCloudToProto(mapping::NodeId{0, 3}, cloud);
+  ASSERT_EQ(proto.run_length_size(), 4);
+  EXPECT_EQ(proto.run_length(0), 4u);
+  EXPECT_EQ(proto.run_length(3), 1u);
+  EXPECT_EQ(proto.run_column_delta(0), 7);
+  EXPECT_EQ(proto.run_column_delta(1), 2);
+  EXPECT_EQ(proto.run_column_delta(3), -4);
+  EXPECT_EQ(proto.z_values().size(), 4u * 4);
+  EXPECT_EQ(proto.run_x().size(), 4u * 4);
+  const auto back = ThermalCloudFromProto(proto);
+  ASSERT_TRUE(back.ok()) << back.status();
+  ASSERT_EQ(back->cloud.points.size(), cloud.points.size());
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    EXPECT_EQ(back->cloud.points[i].position, cloud.points[i].position) << i;
+    EXPECT_EQ(back->cloud.points[i].column, cloud.points[i].column) << i;
+    EXPECT_EQ(back->cloud.points[i].range, cloud.points[i].range) << i;
+    EXPECT_EQ(back->cloud.points[i].incidence, cloud.points[i].incidence) << i;
+    EXPECT_EQ(back->cloud.points[i].footprint, cloud.points[i].footprint) << i;
+  }
+}
+
 TEST(ThermalStateTest, CloudWithAShortColumnIsRejected) {
   proto::ThermalCloudState proto =
       ThermalCloudToProto(mapping::NodeId{0, 7}, TestCloud());
-  proto.mutable_incidence()->RemoveLast();
+  proto.mutable_incidence()->resize(16);
   const auto back = ThermalCloudFromProto(proto);
   ASSERT_FALSE(back.ok());
   EXPECT_EQ(back.status().message(),
-            "thermal cloud of node (0, 7): column incidence has 4 values, "
-            "expected 5");
+            "thermal cloud of node (0, 7): column incidence has 16 bytes, "
+            "expected 20 (4 per point)");
+  // A NaN temperature (byte planes of point 2: offsets 2, 7, 12, 17).
   proto = ThermalCloudToProto(mapping::NodeId{0, 7}, TestCloud());
-  proto.set_temperature(2, std::nanf(""));
-  EXPECT_FALSE(ThermalCloudFromProto(proto).ok());
+  (*proto.mutable_temperature())[12] = '\xc0';
+  (*proto.mutable_temperature())[17] = '\x7f';
+  const auto nan = ThermalCloudFromProto(proto);
+  ASSERT_FALSE(nan.ok());
+  EXPECT_EQ(nan.status().message(),
+            "thermal cloud of node (0, 7): point 2 has a non-finite value");
 }
 
 TEST(ThermalStateTest, MapRoundTripIsExactAndChecked) {
