@@ -3,7 +3,8 @@
 // (`run --load_state`), and localised only (`--localize_only`). Checks the
 // structure of the new states and the second trajectory's error in the first
 // map's frame (the first run's alignment to the ground truth applied to the
-// second trajectory). The full-length check is
+// second trajectory); localise-only keeps the old submaps bit for bit and
+// adds none. The full-length check is
 // tests/benchmarks/state_continuation_benchmark.sh.
 
 #include <cmath>
@@ -127,12 +128,41 @@ TEST(StateContinuationTest, SecondSessionContinuesAndLocalisesInTheFirstMap) {
   // Its thermal map is this session's.
   EXPECT_GT(second_state->thermal_map.temperature_size(), 1000);
 
-  // Localisation only: the old map's submaps, the new nodes.
-  EXPECT_EQ(localised_state->submaps.size(), first_state->submaps.size());
-  EXPECT_GT(localised_state->nodes.size(), first_state->nodes.size());
+  // Localisation only: the old map's submaps, unchanged and no new ones; the
+  // old trajectory frozen with its nodes unchanged; the new trajectory's
+  // nodes tied to the old submaps only, by loop closures.
+  EXPECT_THAT(result.output, HasSubstr("(localisation only)"));
+  ASSERT_EQ(localised_state->trajectories.size(), 2u);
+  EXPECT_TRUE(localised_state->trajectories[0].frozen());
+  ASSERT_EQ(localised_state->submaps.size(), first_state->submaps.size());
+  for (size_t i = 0; i < first_state->submaps.size(); ++i) {
+    EXPECT_EQ(first_state->submaps[i].SerializeAsString(),
+              localised_state->submaps[i].SerializeAsString())
+        << i;
+  }
+  int localised_nodes = 0;
+  for (size_t i = 0; i < localised_state->nodes.size(); ++i) {
+    if (i < first_state->nodes.size()) {
+      EXPECT_EQ(first_state->nodes[i].SerializeAsString(),
+                localised_state->nodes[i].SerializeAsString())
+          << i;
+    } else {
+      EXPECT_EQ(localised_state->nodes[i].id().trajectory_id(), 1);
+      ++localised_nodes;
+    }
+  }
+  EXPECT_GT(localised_nodes, 20);
+  int localisation_closures = 0;
   for (const auto& constraint : localised_state->constraints) {
     EXPECT_EQ(constraint.submap_id().trajectory_id(), 0);
+    localisation_closures += constraint.node_id().trajectory_id() == 1;
   }
+  EXPECT_GT(localisation_closures, 0);
+  // trajectory.tum is the localised (newest) trajectory: the second session.
+  const auto localised_poses = ReadTum(localised + "/trajectory.tum");
+  ASSERT_GT(localised_poses.size(), 2u);
+  EXPECT_EQ(testing::ReadFileOrEmpty(localised + "/trajectory.tum"),
+            testing::ReadFileOrEmpty(localised + "/trajectory_1.tum"));
 
   // Accuracy of the second trajectory in the first map's frame.
   const auto first_truth = ReadTum(first_data + "/ground_truth.tum");
@@ -149,9 +179,12 @@ TEST(StateContinuationTest, SecondSessionContinuesAndLocalisesInTheFirstMap) {
             << " m; second trajectory in the first map's frame: continued "
             << continued << " m, localise-only " << localised_rmse << " m\n";
   // Regression bounds for the 20 s excerpt (the 0.05 m target is for the
-  // full site, see the benchmark script).
-  EXPECT_LT(continued, 0.5);
-  EXPECT_LT(localised_rmse, 0.5);
+  // full site, see the benchmark script). Measured with the local SLAM of
+  // 2026-12-12, which drifts on the tilted site_floor: 0.039 m continued,
+  // 0.039 m localise-only (the first run's own ATE 0.032 m); the bounds leave
+  // room for that drift, not for a second trajectory placed off the map.
+  EXPECT_LT(continued, 0.15);
+  EXPECT_LT(localised_rmse, 0.15);
 }
 
 }  // namespace
