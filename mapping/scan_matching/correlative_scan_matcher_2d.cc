@@ -124,6 +124,43 @@ std::vector<DiscreteScan2D> DiscretizeScans(
   return discrete_scans;
 }
 
+std::vector<DiscreteScan2D> GenerateDiscreteRotatedScans(
+    const MapLimits& map_limits, const sensor::PointCloud& point_cloud,
+    const SearchParameters& search_parameters,
+    const Eigen::Translation2f& initial_translation) {
+  // Exactly MapLimits::GetCellIndex's arithmetic (float point, double offset
+  // and division), with floor done inline: the search discretizes every point
+  // once per rotation.
+  const Eigen::Vector2d& min = map_limits.min();
+  const double resolution = map_limits.resolution();
+  const auto floor_to_int = [](const double value) {
+    const int truncated = static_cast<int>(value);
+    return truncated - (value < static_cast<double>(truncated) ? 1 : 0);
+  };
+  const Eigen::Vector2f translation = initial_translation.translation();
+  std::vector<DiscreteScan2D> discrete_scans;
+  discrete_scans.reserve(search_parameters.num_scans);
+  for (int scan_index = 0; scan_index < search_parameters.num_scans;
+       ++scan_index) {
+    const double angle =
+        (scan_index - search_parameters.num_angular_perturbations) *
+        search_parameters.angular_perturbation_step_size;
+    const Eigen::Rotation2Df rotation(static_cast<float>(angle));
+    const Eigen::Matrix2f matrix = rotation.toRotationMatrix();
+    DiscreteScan2D discrete_scan;
+    discrete_scan.reserve(point_cloud.size());
+    for (const Eigen::Vector3f& point : point_cloud) {
+      const Eigen::Vector2f xy = matrix * point.head<2>();
+      const Eigen::Vector2f moved = xy + translation;
+      discrete_scan.emplace_back(
+          floor_to_int((moved.x() - min.x()) / resolution),
+          floor_to_int((moved.y() - min.y()) / resolution));
+    }
+    discrete_scans.push_back(std::move(discrete_scan));
+  }
+  return discrete_scans;
+}
+
 Candidate2D::Candidate2D(const int scan_index, const int x_index_offset,
                          const int y_index_offset,
                          const SearchParameters& search_parameters)

@@ -63,6 +63,14 @@ std::vector<DiscreteScan2D> DiscretizeScans(
     const MapLimits& map_limits, const std::vector<sensor::PointCloud>& scans,
     const Eigen::Translation2f& initial_translation);
 
+// The same as DiscretizeScans(map_limits, GenerateRotatedScans(point_cloud,
+// search_parameters), initial_translation), cell for cell, without the
+// intermediate rotated clouds.
+std::vector<DiscreteScan2D> GenerateDiscreteRotatedScans(
+    const MapLimits& map_limits, const sensor::PointCloud& point_cloud,
+    const SearchParameters& search_parameters,
+    const Eigen::Translation2f& initial_translation);
+
 // One pose of the search: a rotated scan and a cell offset. x, y and
 // orientation are the pose's deviation from the initial estimate (metres,
 // radians).

@@ -1,6 +1,7 @@
 #include "mapping/scan_matching/correlative_scan_matcher_2d.h"
 
 #include <cmath>
+#include <random>
 
 #include "common/math.h"
 #include "gtest/gtest.h"
@@ -59,6 +60,36 @@ TEST(CorrelativeScanMatcher2DTest, RotatesDiscretizesAndShrinks) {
   EXPECT_NEAR(candidate.x, -0.1, 1e-12);
   EXPECT_NEAR(candidate.y, 0.2, 1e-12);
   EXPECT_NEAR(candidate.orientation, common::kPi / 2., 1e-12);
+}
+
+TEST(CorrelativeScanMatcher2DTest, FusedDiscretizationMatchesTwoStepOne) {
+  // Points on both sides of the map's origin (negative cell indices, where
+  // floor differs from truncation) and on exact cell borders.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coordinate(-20.f, 20.f);
+  sensor::PointCloud points;
+  for (int i = 0; i < 500; ++i) {
+    points.emplace_back(coordinate(rng), coordinate(rng), 0.f);
+  }
+  points.emplace_back(0.5f, -0.25f, 0.f);
+  points.emplace_back(-1.f, 2.f, 0.f);
+  const SearchParameters parameters(0.2, common::DegToRad(15.), points, 0.05);
+  const MapLimits limits(0.05, Eigen::Vector2d(3.3, -1.7), CellLimits{80, 90});
+  const Eigen::Translation2f translation(0.731f, -2.04f);
+  const std::vector<DiscreteScan2D> expected = DiscretizeScans(
+      limits, GenerateRotatedScans(points, parameters), translation);
+  const std::vector<DiscreteScan2D> fused =
+      GenerateDiscreteRotatedScans(limits, points, parameters, translation);
+  ASSERT_EQ(fused.size(), expected.size());
+  for (size_t scan = 0; scan < expected.size(); ++scan) {
+    ASSERT_EQ(fused[scan].size(), expected[scan].size());
+    for (size_t i = 0; i < expected[scan].size(); ++i) {
+      ASSERT_TRUE((fused[scan][i] == expected[scan][i]).all())
+          << "scan " << scan << " point " << i << ": "
+          << fused[scan][i].transpose() << " vs "
+          << expected[scan][i].transpose();
+    }
+  }
 }
 
 }  // namespace

@@ -55,24 +55,37 @@ absl::Status ValidateFastCorrelativeScanMatcherOptions(
 }
 
 PrecomputationGrid2D::PrecomputationGrid2D(const ProbabilityGrid& grid,
-                                           const CellLimits& limits)
-    : width_(1), offset_(0, 0), wide_limits_(limits) {
+                                           const CellLimits& limits,
+                                           const int x_padding)
+    : width_(1),
+      grid_limits_(limits),
+      x_padding_(x_padding),
+      offset_(-x_padding, 0),
+      wide_limits_{limits.num_x_cells + x_padding, limits.num_y_cells} {
+  CHECK_GE(x_padding, 0);
   const std::vector<uint16_t>& values = grid.correspondence_cost_cells();
   CHECK_EQ(values.size(),
            static_cast<size_t>(limits.num_x_cells) * limits.num_y_cells);
-  cells_.resize(values.size());
-  for (size_t i = 0; i < values.size(); ++i) {
-    cells_[i] =
-        QuantizedProbability(1.f - ValueToCorrespondenceCost(values[i]));
+  cells_.assign(
+      static_cast<size_t>(wide_limits_.num_x_cells) * wide_limits_.num_y_cells,
+      0);
+  for (int y = 0; y < limits.num_y_cells; ++y) {
+    for (int x = 0; x < limits.num_x_cells; ++x) {
+      cells_[x + x_padding + y * wide_limits_.num_x_cells] =
+          QuantizedProbability(1.f - ValueToCorrespondenceCost(
+                                         values[x + y * limits.num_x_cells]));
+    }
   }
 }
 
 PrecomputationGrid2D::PrecomputationGrid2D(const PrecomputationGrid2D& finer,
                                            bool /*double_width*/)
     : width_(2 * finer.width_),
-      offset_(-width_ + 1, -width_ + 1),
-      wide_limits_{finer.wide_limits_.num_x_cells + finer.width_,
-                   finer.wide_limits_.num_y_cells + finer.width_} {
+      grid_limits_(finer.grid_limits_),
+      x_padding_(finer.x_padding_),
+      offset_(-std::max(width_ - 1, x_padding_), -width_ + 1),
+      wide_limits_{grid_limits_.num_x_cells - offset_.x(),
+                   grid_limits_.num_y_cells - offset_.y()} {
   // Stored cell s stands for grid cell p = s + offset_ and bounds [p, p +
   // width)^2 = the max of the finer level at p and p + finer width, per axis.
   const int half = finer.width_;
@@ -114,10 +127,15 @@ FastCorrelativeScanMatcher2D::FastCorrelativeScanMatcher2D(
       ValidateFastCorrelativeScanMatcherOptions(options);
   CHECK(status.ok()) << status;
   precomputation_grids_.reserve(options.branch_and_bound_depth());
-  precomputation_grids_.emplace_back(grid, limits_.cell_limits());
+  // Padding for the widest level: all levels share one stride.
+  precomputation_grids_.emplace_back(
+      grid, limits_.cell_limits(),
+      (1 << (options.branch_and_bound_depth() - 1)) - 1);
   for (int i = 1; i < options.branch_and_bound_depth(); ++i) {
     precomputation_grids_.emplace_back(precomputation_grids_.back(),
                                        /*double_width=*/true);
+    CHECK_EQ(precomputation_grids_.back().stride(),
+             precomputation_grids_.front().stride());
   }
 }
 
@@ -170,11 +188,9 @@ bool FastCorrelativeScanMatcher2D::MatchWithSearchParameters(
     const Eigen::Vector2f xy = rotation * point.head<2>();
     rotated.emplace_back(xy.x(), xy.y(), 0.f);
   }
-  const std::vector<sensor::PointCloud> rotated_scans =
-      GenerateRotatedScans(rotated, search_parameters);
   DiscreteScans discrete_scans;
-  discrete_scans.scans = DiscretizeScans(
-      limits_, rotated_scans,
+  discrete_scans.scans = GenerateDiscreteRotatedScans(
+      limits_, rotated, search_parameters,
       Eigen::Translation2f(initial_pose_estimate.translation().cast<float>()));
   search_parameters.ShrinkToFit(discrete_scans.scans, limits_.cell_limits());
   for (const DiscreteScan2D& scan : discrete_scans.scans) {
@@ -187,6 +203,12 @@ bool FastCorrelativeScanMatcher2D::MatchWithSearchParameters(
     }
     discrete_scans.min_cells.push_back(min_cell);
     discrete_scans.max_cells.push_back(max_cell);
+    std::vector<int> flat_indices;
+    flat_indices.reserve(scan.size());
+    for (const Eigen::Array2i& cell : scan) {
+      flat_indices.push_back(precomputation_grids_.front().FlatIndex(cell));
+    }
+    discrete_scans.flat_indices.push_back(std::move(flat_indices));
   }
 
   const std::vector<Candidate2D> lowest_resolution_candidates =
@@ -228,8 +250,9 @@ void FastCorrelativeScanMatcher2D::ScoreCandidates(
   for (Candidate2D& candidate : *candidates) {
     const int index = candidate.scan_index;
     const DiscreteScan2D& scan = discrete_scans.scans[index];
-    const int sum = precomputation_grid.Sum(
-        scan, discrete_scans.min_cells[index], discrete_scans.max_cells[index],
+    const int sum = precomputation_grid.SumOfFlatIndices(
+        scan, discrete_scans.flat_indices[index],
+        discrete_scans.min_cells[index], discrete_scans.max_cells[index],
         Eigen::Array2i(candidate.x_index_offset, candidate.y_index_offset));
     candidate.score = PrecomputationGrid2D::ToScore(
         static_cast<float>(sum) / static_cast<float>(scan.size()));

@@ -29,14 +29,25 @@ absl::Status ValidateFastCorrelativeScanMatcherOptions(
 // covers (Hess et al. 2016, Sec. V-C, eq. (14)-(15)).
 class PrecomputationGrid2D {
  public:
-  // Level 0 (width 1): the grid's probabilities, quantized.
-  PrecomputationGrid2D(const ProbabilityGrid& grid, const CellLimits& limits);
+  // Level 0 (width 1): the grid's probabilities, quantized. Every level built
+  // from it stores at least 'x_padding' columns left of the grid (value 0):
+  // levels up to width x_padding + 1 then share one row stride, so a scan's
+  // flat cell indices (FlatIndex) serve all of them.
+  PrecomputationGrid2D(const ProbabilityGrid& grid, const CellLimits& limits,
+                       int x_padding = 0);
   // The next level (width 2 * finer's): [p, p + 2w) = [p, p + w) u [p + w, p +
   // 2w) in each axis, so two lookups per cell and axis.
   explicit PrecomputationGrid2D(const PrecomputationGrid2D& finer,
                                 bool /*double_width*/);
 
   int width() const { return width_; }
+  // Distance between rows of the stored cells.
+  int stride() const { return wide_limits_.num_x_cells; }
+  // The index of 'cell' relative to stored cell (0, 0) minus the stored
+  // origin's, for SumOfFlatIndices: x + stride() * y.
+  int FlatIndex(const Eigen::Array2i& cell) const {
+    return cell.x() + cell.y() * stride();
+  }
 
   // The bound at 'cell' (in the probability grid's cell indices), quantized:
   // 0..255 for probabilities kMinProbability..kMaxProbability; 0 outside.
@@ -72,6 +83,42 @@ class PrecomputationGrid2D {
     for (const Eigen::Array2i& cell : scan) sum += GetValue(cell + offset);
     return sum;
   }
+  // Sum(scan, min_cell, max_cell, offset) with the scan's FlatIndex values
+  // (computed for a level with the same stride()) precomputed: the inner loop
+  // is one load and add per point.
+  int SumOfFlatIndices(const DiscreteScan2D& scan,
+                       const std::vector<int>& flat_indices,
+                       const Eigen::Array2i& min_cell,
+                       const Eigen::Array2i& max_cell,
+                       const Eigen::Array2i& offset) const {
+    const Eigen::Array2i low = min_cell + offset - offset_;
+    const Eigen::Array2i high = max_cell + offset - offset_;
+    if (low.x() >= 0 && low.y() >= 0 && high.x() < wide_limits_.num_x_cells &&
+        high.y() < wide_limits_.num_y_cells) {
+      const uint8_t* const cells =
+          cells_.data() + (offset.x() - offset_.x()) +
+          (offset.y() - offset_.y()) * wide_limits_.num_x_cells;
+      const int* const flat = flat_indices.data();
+      const size_t size = flat_indices.size();
+      // Independent partial sums: the adds do not wait on each other.
+      int sum0 = 0;
+      int sum1 = 0;
+      int sum2 = 0;
+      int sum3 = 0;
+      size_t i = 0;
+      for (; i + 4 <= size; i += 4) {
+        sum0 += cells[flat[i]];
+        sum1 += cells[flat[i + 1]];
+        sum2 += cells[flat[i + 2]];
+        sum3 += cells[flat[i + 3]];
+      }
+      for (; i < size; ++i) sum0 += cells[flat[i]];
+      return (sum0 + sum1) + (sum2 + sum3);
+    }
+    int sum = 0;
+    for (const Eigen::Array2i& cell : scan) sum += GetValue(cell + offset);
+    return sum;
+  }
   // The probability a (mean) quantized value stands for.
   static float ToScore(float value) {
     return kMinProbability +
@@ -80,8 +127,12 @@ class PrecomputationGrid2D {
 
  private:
   int width_;
-  // Origin of the stored cells in the probability grid's indices: (-width + 1,
-  // -width + 1), so candidates partly outside the grid are bounded too.
+  // The probability grid's size.
+  CellLimits grid_limits_;
+  int x_padding_;
+  // Origin of the stored cells in the probability grid's indices:
+  // (-max(width - 1, x_padding), -width + 1), so candidates partly outside the
+  // grid are bounded too.
   Eigen::Array2i offset_;
   CellLimits wide_limits_;
   std::vector<uint8_t> cells_;
@@ -118,6 +169,9 @@ class FastCorrelativeScanMatcher2D {
   // The discretized scans with the bounding box of each one's cells.
   struct DiscreteScans {
     std::vector<DiscreteScan2D> scans;
+    // PrecomputationGrid2D::FlatIndex of each scan's cells (every level has
+    // the same stride).
+    std::vector<std::vector<int>> flat_indices;
     std::vector<Eigen::Array2i> min_cells;
     std::vector<Eigen::Array2i> max_cells;
   };

@@ -95,6 +95,62 @@ TEST(PrecomputationGrid2DTest, SumEqualsCellByCellLookups) {
   }
 }
 
+// Padded levels (as the matcher builds them) hold the same values as
+// unpadded ones, share one stride, and SumOfFlatIndices equals Sum on both
+// the unchecked and the checked path.
+TEST(PrecomputationGrid2DTest, PaddedLevelsShareStrideAndValues) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> probability(kMinProbability,
+                                                    kMaxProbability);
+  ProbabilityGrid grid(
+      MapLimits(0.05, Eigen::Vector2d(1., 1.), CellLimits{19, 12}));
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 19; ++x) {
+      if ((x + 2 * y) % 5 != 0) grid.SetProbability({x, y}, probability(rng));
+    }
+  }
+  constexpr int kDepth = 4;
+  std::vector<PrecomputationGrid2D> plain;
+  std::vector<PrecomputationGrid2D> padded;
+  plain.emplace_back(grid, grid.limits().cell_limits());
+  padded.emplace_back(grid, grid.limits().cell_limits(),
+                      (1 << (kDepth - 1)) - 1);
+  for (int i = 1; i < kDepth; ++i) {
+    plain.emplace_back(plain.back(), true);
+    padded.emplace_back(padded.back(), true);
+  }
+  const DiscreteScan2D scan = {{0, 0}, {3, 2},   {5, 9}, {-1, 4},
+                               {8, 1}, {18, 11}, {12, 0}};
+  Eigen::Array2i min_cell = scan.front();
+  Eigen::Array2i max_cell = scan.front();
+  for (const Eigen::Array2i& cell : scan) {
+    min_cell = min_cell.min(cell);
+    max_cell = max_cell.max(cell);
+  }
+  std::vector<int> flat_indices;
+  for (const Eigen::Array2i& cell : scan) {
+    flat_indices.push_back(padded.front().FlatIndex(cell));
+  }
+  for (int level = 0; level < kDepth; ++level) {
+    EXPECT_EQ(padded[level].stride(), padded.front().stride());
+    for (int y = -20; y < 30; ++y) {
+      for (int x = -20; x < 30; ++x) {
+        ASSERT_EQ(padded[level].GetValue({x, y}), plain[level].GetValue({x, y}))
+            << "level " << level << " at " << x << ", " << y;
+      }
+    }
+    for (int dy = -15; dy <= 15; ++dy) {
+      for (int dx = -25; dx <= 25; ++dx) {
+        const Eigen::Array2i offset(dx, dy);
+        ASSERT_EQ(padded[level].SumOfFlatIndices(scan, flat_indices, min_cell,
+                                                 max_cell, offset),
+                  plain[level].Sum(scan, min_cell, max_cell, offset))
+            << "level " << level << " offset " << dx << ", " << dy;
+      }
+    }
+  }
+}
+
 class FastCorrelativeScanMatcher2DTest : public ::testing::Test {
  protected:
   FastCorrelativeScanMatcher2DTest()

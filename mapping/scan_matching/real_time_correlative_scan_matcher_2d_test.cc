@@ -1,7 +1,10 @@
 #include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
 
+#include <cmath>
+
 #include "common/math.h"
 #include "gtest/gtest.h"
+#include "mapping/probability_values.h"
 #include "mapping/scan_matching/scan_matcher_test_util.h"
 #include "mapping/testing/synthetic_room.h"
 
@@ -44,6 +47,57 @@ TEST(RealTimeCorrelativeScanMatcher2DTest, RecoversKnownOffset) {
     return options;
   }());
   EXPECT_LT(no_search.Match(initial, scan, *grid, &unused), score);
+}
+
+// The per-point scoring gives the same bits as scoring each candidate on its
+// own, inside the grid and for candidates partly outside it.
+TEST(RealTimeCorrelativeScanMatcher2DTest, ScoresEqualCandidateByCandidate) {
+  const auto room = testing::RoomWithLShapedObstacle();
+  const auto grid =
+      testing::MakeRoomGrid(room, testing::DefaultScanPoses(), 0.05);
+  const RealTimeCorrelativeScanMatcher2D matcher(Options());
+  const sensor::PointCloud scan =
+      testing::ScanFrom(room, common::Rigid2d({5., 3.}, 0.3));
+  const SearchParameters parameters(4, 3, 0.01, 0.05);
+  const CellLimits& limits = grid->limits().cell_limits();
+  for (const Eigen::Vector2f& translation :
+       {Eigen::Vector2f(5.f, 3.f), Eigen::Vector2f(0.2f, 0.1f)}) {
+    const std::vector<DiscreteScan2D> discrete_scans =
+        DiscretizeScans(grid->limits(), GenerateRotatedScans(scan, parameters),
+                        Eigen::Translation2f(translation));
+    std::vector<Candidate2D> candidates;
+    for (int scan_index = 0; scan_index < parameters.num_scans; ++scan_index) {
+      for (int x = -4; x <= 4; ++x) {
+        for (int y = -4; y <= 4; ++y) {
+          candidates.emplace_back(scan_index, x, y, parameters);
+        }
+      }
+    }
+    matcher.ScoreCandidates(*grid, discrete_scans, parameters, &candidates);
+    for (const Candidate2D& candidate : candidates) {
+      float sum = 0.f;
+      for (const Eigen::Array2i& cell : discrete_scans[candidate.scan_index]) {
+        const Eigen::Array2i moved =
+            cell +
+            Eigen::Array2i(candidate.x_index_offset, candidate.y_index_offset);
+        if (moved.x() < 0 || moved.y() < 0 || moved.x() >= limits.num_x_cells ||
+            moved.y() >= limits.num_y_cells) {
+          sum += kMinProbability;
+        } else {
+          sum += 1.f - grid->GetCorrespondenceCost(moved);
+        }
+      }
+      const double penalty =
+          0.1 * (common::Pow2(candidate.x) + common::Pow2(candidate.y)) +
+          0.1 * common::Pow2(candidate.orientation);
+      const float expected =
+          static_cast<float>(sum / discrete_scans[candidate.scan_index].size() *
+                             std::exp(-penalty));
+      ASSERT_EQ(candidate.score, expected)
+          << "scan " << candidate.scan_index << " offset "
+          << candidate.x_index_offset << ", " << candidate.y_index_offset;
+    }
+  }
 }
 
 TEST(RealTimeCorrelativeScanMatcher2DTest, ValidatesOptions) {
