@@ -5,8 +5,10 @@
 # and peak RSS from /usr/bin/time, median of REPEATS runs each, ratios against
 # the plugin-off run of this script.
 #
-# Usage: tests/benchmarks/thermal_overhead.sh BUILD_DIR [SCENARIO] [SEED] [REPEATS]
-#   e.g. tests/benchmarks/thermal_overhead.sh build-thermal site_floor 1 3
+# Usage: tests/benchmarks/thermal_overhead.sh BUILD_DIR [SCENARIO] [SEED] [REPEATS] [DURATION_S]
+#   e.g. tests/benchmarks/thermal_overhead.sh build-thermal site_floor 1 3 90
+# DURATION_S cuts the simulation (simulate --duration_s); default: the
+# scenario's own duration.
 set -euo pipefail
 
 if [[ $# -lt 1 ]]; then
@@ -17,15 +19,19 @@ BUILD=$(realpath "$1")
 SCENARIO=${2:-site_floor}
 SEED=${3:-1}
 REPEATS=${4:-3}
+DURATION=${5:-}
 PROGRAM="$BUILD/bin/thermal_slam"
 [[ -x "$PROGRAM" ]] || { echo "$PROGRAM: not built" >&2; exit 2; }
 [[ -x /usr/bin/time ]] || { echo "/usr/bin/time is missing (apt-get install time)" >&2; exit 2; }
 [[ "$REPEATS" =~ ^[1-9][0-9]*$ ]] || { echo "REPEATS must be a positive integer, got '$REPEATS'" >&2; exit 2; }
+[[ -z "$DURATION" || "$DURATION" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "DURATION_S must be a positive number of seconds, got '$DURATION'" >&2; exit 2; }
+command -v bc >/dev/null || { echo "bc is missing (apt-get install bc)" >&2; exit 2; }
 
 WORK=$(mktemp -d /tmp/thermal_overhead.XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 DATA="$WORK/data"
-"$PROGRAM" simulate --scenario="$SCENARIO" --seed="$SEED" --output_dir="$DATA" >/dev/null
+"$PROGRAM" simulate --scenario="$SCENARIO" --seed="$SEED" --output_dir="$DATA" \
+  ${DURATION:+--duration_s="$DURATION"} >/dev/null
 BAG="$DATA/$SCENARIO.bag"
 
 # Robot files that include the shipped one and switch parts of the plugin.
@@ -66,7 +72,8 @@ for variant in off no_residuals on; do
   WALL[$variant]=$(median <"$WORK/$variant.wall")
 done
 
-printf "%s seed %s, median of %d runs\n" "$SCENARIO" "$SEED" "$REPEATS"
+printf "%s seed %s%s, median of %d runs\n" "$SCENARIO" "$SEED" \
+  "${DURATION:+, ${DURATION} s}" "$REPEATS"
 printf "%-14s %10s %10s %12s %10s\n" variant "cpu_s" "wall_s" "peak_rss_MB" "cpu_ratio"
 for variant in off no_residuals on; do
   printf "%-14s %10.2f %10.2f %12.0f %10.3f\n" "$variant" "${CPU[$variant]}" \
