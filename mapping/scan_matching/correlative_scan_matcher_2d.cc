@@ -137,6 +137,19 @@ std::vector<DiscreteScan2D> GenerateDiscreteRotatedScans(
     const int truncated = static_cast<int>(value);
     return truncated - (value < static_cast<double>(truncated) ? 1 : 0);
   };
+  // floor(d / resolution) by a multiplication: the product differs from the
+  // correctly rounded quotient by a few ulps, which only matters within a
+  // hair of a cell border, where the division decides.
+  const double inverse_resolution = 1. / resolution;
+  constexpr double kBorderMargin = 1e-6;
+  const auto cell_index = [&](const double d) {
+    const double scaled = d * inverse_resolution;
+    const int index = floor_to_int(scaled);
+    if (scaled - index < kBorderMargin || index + 1 - scaled < kBorderMargin) {
+      return floor_to_int(d / resolution);
+    }
+    return index;
+  };
   const Eigen::Vector2f translation = initial_translation.translation();
   std::vector<DiscreteScan2D> discrete_scans;
   discrete_scans.reserve(search_parameters.num_scans);
@@ -152,9 +165,8 @@ std::vector<DiscreteScan2D> GenerateDiscreteRotatedScans(
     for (const Eigen::Vector3f& point : point_cloud) {
       const Eigen::Vector2f xy = matrix * point.head<2>();
       const Eigen::Vector2f moved = xy + translation;
-      discrete_scan.emplace_back(
-          floor_to_int((moved.x() - min.x()) / resolution),
-          floor_to_int((moved.y() - min.y()) / resolution));
+      discrete_scan.emplace_back(cell_index(moved.x() - min.x()),
+                                 cell_index(moved.y() - min.y()));
     }
     discrete_scans.push_back(std::move(discrete_scan));
   }

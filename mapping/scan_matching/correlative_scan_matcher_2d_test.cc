@@ -73,6 +73,12 @@ TEST(CorrelativeScanMatcher2DTest, FusedDiscretizationMatchesTwoStepOne) {
   }
   points.emplace_back(0.5f, -0.25f, 0.f);
   points.emplace_back(-1.f, 2.f, 0.f);
+  // Points that the unrotated scan puts on cell borders (up to float
+  // rounding), where multiplying by 1 / resolution may round across.
+  for (int i = -40; i <= 40; ++i) {
+    points.emplace_back(static_cast<float>(-0.7 - 0.731 + 0.05 * i),
+                        static_cast<float>(-6.2 + 2.04 + 0.05 * i), 0.f);
+  }
   const SearchParameters parameters(0.2, common::DegToRad(15.), points, 0.05);
   const MapLimits limits(0.05, Eigen::Vector2d(3.3, -1.7), CellLimits{80, 90});
   const Eigen::Translation2f translation(0.731f, -2.04f);
