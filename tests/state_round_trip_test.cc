@@ -83,8 +83,9 @@ TEST_F(StateRoundTripTest, LoadingAndSavingGivesTheSameFile) {
   EXPECT_EQ(saved->session.site_name(), "site_floor");
   EXPECT_EQ(saved->session.hours_since_pour(), 24.);
 
-  // Through the map builder (not frozen: the file's flags), the thermal map
-  // fused again from the loaded clouds and poses.
+  // Through the map builder (not frozen: the file's flags), the thermal
+  // clouds decoded and encoded again (not the records as read), the thermal
+  // map fused again from the loaded clouds and poses.
   mapping::MapBuilder map_builder(saved->options);
   ASSERT_TRUE(
       state::LoadIntoMapBuilder(*saved, /*freeze=*/false, &map_builder).ok());
@@ -92,7 +93,7 @@ TEST_F(StateRoundTripTest, LoadingAndSavingGivesTheSameFile) {
   const auto clouds = state::ThermalCloudsOf(*saved);
   ASSERT_TRUE(clouds.ok());
   const state::SavedState again = state::CollectState(
-      saved->options, saved->session, pose_graph, saved->thermal_clouds, {},
+      saved->options, saved->session, pose_graph, /*loaded_clouds=*/{}, *clouds,
       state::FuseThermalMap(*clouds, pose_graph,
                             saved->options.sensors().laser_height_above_floor(),
                             saved->options.thermal()));

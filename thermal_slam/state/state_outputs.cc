@@ -132,12 +132,11 @@ absl::Status WriteStateOutputs(const SavedState& state,
     if (!node.ok()) return node.status();
     const mapping::TrajectoryNode::Data& data = *node->node.constant_data;
     global_poses[node->id] = node->node.global_pose;
+    sensor::RangeData returns;  // origin at the node, no misses
+    returns.returns = data.gravity_aligned_returns;
     placed.push_back(PlacedScan{
         data.local_pose, node->node.global_pose,
-        sensor::TransformRangeData(
-            sensor::RangeData{
-                Eigen::Vector3f::Zero(), data.gravity_aligned_returns, {}},
-            data.local_pose.cast<float>())});
+        sensor::TransformRangeData(returns, data.local_pose.cast<float>())});
   }
   std::vector<Eigen::Vector2d> path;
   path.reserve(newest_poses.size());
