@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "common/math.h"
@@ -13,6 +14,10 @@ namespace thermal_slam {
 namespace mapping {
 namespace scan_matching {
 namespace {
+
+// Relative margin between a rotation's score bound and the best score before
+// the rotation is skipped (covers the different rounding of the two).
+constexpr double kBoundMargin = 1e-4;
 
 // 1 - ValueToCorrespondenceCost(v) for every stored value v (marker bit
 // included), computed once.
@@ -54,28 +59,6 @@ RealTimeCorrelativeScanMatcher2D::RealTimeCorrelativeScanMatcher2D(
   const absl::Status status =
       ValidateRealTimeCorrelativeScanMatcherOptions(options);
   CHECK(status.ok()) << status;
-}
-
-std::vector<Candidate2D>
-RealTimeCorrelativeScanMatcher2D::GenerateExhaustiveSearchCandidates(
-    const SearchParameters& search_parameters) const {
-  int num_candidates = 0;
-  for (const LinearBounds& bounds : search_parameters.linear_bounds) {
-    num_candidates += std::max(0, bounds.max_x - bounds.min_x + 1) *
-                      std::max(0, bounds.max_y - bounds.min_y + 1);
-  }
-  std::vector<Candidate2D> candidates;
-  candidates.reserve(num_candidates);
-  for (int scan_index = 0; scan_index < search_parameters.num_scans;
-       ++scan_index) {
-    const LinearBounds& bounds = search_parameters.linear_bounds[scan_index];
-    for (int x = bounds.min_x; x <= bounds.max_x; ++x) {
-      for (int y = bounds.min_y; y <= bounds.max_y; ++y) {
-        candidates.emplace_back(scan_index, x, y, search_parameters);
-      }
-    }
-  }
-  return candidates;
 }
 
 void RealTimeCorrelativeScanMatcher2D::ScoreCandidates(
@@ -175,6 +158,80 @@ void RealTimeCorrelativeScanMatcher2D::ScoreCandidates(
   }
 }
 
+std::vector<float> RealTimeCorrelativeScanMatcher2D::RotationScoreBounds(
+    const ProbabilityGrid& grid,
+    const std::vector<DiscreteScan2D>& discrete_scans,
+    const SearchParameters& search_parameters) const {
+  const std::vector<uint16_t>& cells = grid.correspondence_cost_cells();
+  const std::vector<float>& probability_table = ValueToProbabilityTable();
+  const CellLimits& limits = grid.limits().cell_limits();
+  const int num_x = limits.num_x_cells;
+  const int num_y = limits.num_y_cells;
+  Eigen::Array2i min_cell =
+      Eigen::Array2i::Constant(std::numeric_limits<int>::max());
+  Eigen::Array2i max_cell =
+      Eigen::Array2i::Constant(std::numeric_limits<int>::min());
+  for (const DiscreteScan2D& scan : discrete_scans) {
+    for (const Eigen::Array2i& cell : scan) {
+      min_cell = min_cell.min(cell);
+      max_cell = max_cell.max(cell);
+    }
+  }
+  std::vector<float> bounds(search_parameters.num_scans, 0.f);
+  if ((min_cell > max_cell).any()) return bounds;
+  // The offsets of all rotations (ShrinkToFit is not used here, so they are
+  // the same, but take the union to be safe).
+  LinearBounds window = search_parameters.linear_bounds.front();
+  for (const LinearBounds& linear : search_parameters.linear_bounds) {
+    window.min_x = std::min(window.min_x, linear.min_x);
+    window.max_x = std::max(window.max_x, linear.max_x);
+    window.min_y = std::min(window.min_y, linear.min_y);
+    window.max_y = std::max(window.max_y, linear.max_y);
+  }
+  // Per cell c touched by some rotated scan: the largest value any offset of
+  // the window reads at c + offset (computed on first use; -1 = not yet).
+  const int box_x = max_cell.x() - min_cell.x() + 1;
+  const int box_y = max_cell.y() - min_cell.y() + 1;
+  thread_local std::vector<float> window_max;
+  window_max.assign(static_cast<size_t>(box_x) * box_y, -1.f);
+  const auto value_at = [&](const int x, const int y) {
+    if (static_cast<unsigned>(x) >= static_cast<unsigned>(num_x) ||
+        static_cast<unsigned>(y) >= static_cast<unsigned>(num_y)) {
+      return kMinProbability;
+    }
+    return probability_table[cells[x + y * num_x]];
+  };
+  for (int scan_index = 0; scan_index < search_parameters.num_scans;
+       ++scan_index) {
+    const DiscreteScan2D& scan = discrete_scans[scan_index];
+    if (scan.empty()) continue;
+    // Float sums are monotone in each term, so adding the per-point maxima
+    // in the scan's order bounds every candidate's sum of this rotation.
+    float sum = 0.f;
+    for (const Eigen::Array2i& cell : scan) {
+      float& maximum = window_max[(cell.x() - min_cell.x()) +
+                                  (cell.y() - min_cell.y()) * box_x];
+      if (maximum < 0.f) {
+        for (int dy = window.min_y; dy <= window.max_y; ++dy) {
+          for (int dx = window.min_x; dx <= window.max_x; ++dx) {
+            maximum = std::max(maximum, value_at(cell.x() + dx, cell.y() + dy));
+          }
+        }
+      }
+      sum += maximum;
+    }
+    // The translation penalty is >= 0: leaving it out keeps a bound.
+    const double orientation =
+        (scan_index - search_parameters.num_angular_perturbations) *
+        search_parameters.angular_perturbation_step_size;
+    bounds[scan_index] =
+        static_cast<float>(sum / scan.size() *
+                           std::exp(-options_.rotation_delta_cost_weight() *
+                                    common::Pow2(orientation)));
+  }
+  return bounds;
+}
+
 double RealTimeCorrelativeScanMatcher2D::Match(
     const common::Rigid2d& initial_pose_estimate,
     const sensor::PointCloud& point_cloud, const ProbabilityGrid& grid,
@@ -196,19 +253,52 @@ double RealTimeCorrelativeScanMatcher2D::Match(
           grid.limits(), rotated_point_cloud, search_parameters,
           Eigen::Translation2f(
               initial_pose_estimate.translation().cast<float>()));
-  std::vector<Candidate2D> candidates =
-      GenerateExhaustiveSearchCandidates(search_parameters);
-  ScoreCandidates(grid, discrete_scans, search_parameters, &candidates);
-  if (candidates.empty()) {
+  // Exhaustive search with rotations pruned by an upper bound (Olson 2009's
+  // branch-and-bound idea on one level): a rotation whose bound is below the
+  // best score found cannot hold the maximum, so the result is the one of
+  // scoring every candidate, ties included (first in generation order).
+  const std::vector<float> bounds =
+      RotationScoreBounds(grid, discrete_scans, search_parameters);
+  std::vector<int> order(search_parameters.num_scans);
+  for (int i = 0; i < search_parameters.num_scans; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return bounds[a] > bounds[b]; });
+  std::optional<Candidate2D> best;
+  std::vector<Candidate2D> candidates;
+  for (const int scan_index : order) {
+    // The bound and the scores round differently: a margin keeps the pruning
+    // safe.
+    if (best.has_value() &&
+        static_cast<double>(bounds[scan_index]) * (1. + kBoundMargin) <
+            best->score) {
+      break;
+    }
+    const LinearBounds& linear = search_parameters.linear_bounds[scan_index];
+    candidates.clear();
+    for (int x = linear.min_x; x <= linear.max_x; ++x) {
+      for (int y = linear.min_y; y <= linear.max_y; ++y) {
+        candidates.emplace_back(scan_index, x, y, search_parameters);
+      }
+    }
+    ScoreCandidates(grid, discrete_scans, search_parameters, &candidates);
+    for (const Candidate2D& candidate : candidates) {
+      // Ties go to the first candidate in generation order (scan, x, y), as
+      // std::max_element over all candidates would pick.
+      if (!best.has_value() || candidate.score > best->score ||
+          (candidate.score == best->score &&
+           candidate.scan_index < best->scan_index)) {
+        best = candidate;
+      }
+    }
+  }
+  if (!best.has_value()) {
     *pose_estimate = initial_pose_estimate;
     return 0.;
   }
-  const Candidate2D& best =
-      *std::max_element(candidates.begin(), candidates.end());
   *pose_estimate = common::Rigid2d(
-      initial_pose_estimate.translation() + Eigen::Vector2d(best.x, best.y),
-      initial_pose_estimate.rotation().angle() + best.orientation);
-  return best.score;
+      initial_pose_estimate.translation() + Eigen::Vector2d(best->x, best->y),
+      initial_pose_estimate.rotation().angle() + best->orientation);
+  return best->score;
 }
 
 }  // namespace scan_matching

@@ -42,7 +42,11 @@ class RealTimeCorrelativeScanMatcher2D {
                        std::vector<Candidate2D>* candidates) const;
 
  private:
-  std::vector<Candidate2D> GenerateExhaustiveSearchCandidates(
+  // Per rotated scan: an upper bound of its candidates' scores (each point's
+  // largest value over the offset window).
+  std::vector<float> RotationScoreBounds(
+      const ProbabilityGrid& grid,
+      const std::vector<DiscreteScan2D>& discrete_scans,
       const SearchParameters& search_parameters) const;
 
   const proto::RealTimeCorrelativeScanMatcherOptions2D options_;

@@ -1,5 +1,6 @@
 #include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/math.h"
@@ -97,6 +98,59 @@ TEST(RealTimeCorrelativeScanMatcher2DTest, ScoresEqualCandidateByCandidate) {
           << "scan " << candidate.scan_index << " offset "
           << candidate.x_index_offset << ", " << candidate.y_index_offset;
     }
+  }
+}
+
+// Match prunes rotations by a bound: its pose and score must be those of the
+// best of all candidates (first in generation order on ties).
+TEST(RealTimeCorrelativeScanMatcher2DTest, PrunedSearchEqualsExhaustive) {
+  const auto room = testing::RoomWithLShapedObstacle();
+  const auto grid =
+      testing::MakeRoomGrid(room, testing::DefaultScanPoses(), 0.05);
+  auto options = Options();
+  options.set_angular_search_window(common::DegToRad(20.));
+  const RealTimeCorrelativeScanMatcher2D matcher(options);
+  const sensor::PointCloud scan =
+      testing::ScanFrom(room, common::Rigid2d({5., 3.}, 0.3));
+  for (const common::Rigid2d& initial :
+       {common::Rigid2d({5.1, 2.95}, 0.33), common::Rigid2d({4.7, 3.3}, 0.1),
+        common::Rigid2d({0.3, 0.2}, -1.)}) {
+    common::Rigid2d pose;
+    const double score = matcher.Match(initial, scan, *grid, &pose);
+
+    const Eigen::Matrix2f rotation =
+        initial.rotation().cast<float>().toRotationMatrix();
+    sensor::PointCloud rotated;
+    for (const Eigen::Vector3f& point : scan) {
+      const Eigen::Vector2f xy = rotation * point.head<2>();
+      rotated.emplace_back(xy.x(), xy.y(), 0.f);
+    }
+    const SearchParameters parameters(options.linear_search_window(),
+                                      options.angular_search_window(), rotated,
+                                      grid->limits().resolution());
+    const std::vector<DiscreteScan2D> discrete_scans = DiscretizeScans(
+        grid->limits(), GenerateRotatedScans(rotated, parameters),
+        Eigen::Translation2f(initial.translation().cast<float>()));
+    std::vector<Candidate2D> candidates;
+    for (int scan_index = 0; scan_index < parameters.num_scans; ++scan_index) {
+      const LinearBounds& bounds = parameters.linear_bounds[scan_index];
+      for (int x = bounds.min_x; x <= bounds.max_x; ++x) {
+        for (int y = bounds.min_y; y <= bounds.max_y; ++y) {
+          candidates.emplace_back(scan_index, x, y, parameters);
+        }
+      }
+    }
+    matcher.ScoreCandidates(*grid, discrete_scans, parameters, &candidates);
+    const Candidate2D& best =
+        *std::max_element(candidates.begin(), candidates.end());
+    EXPECT_EQ(score, best.score);
+    EXPECT_EQ(pose.translation().x(), initial.translation().x() + best.x);
+    EXPECT_EQ(pose.translation().y(), initial.translation().y() + best.y);
+    EXPECT_EQ(
+        pose.rotation().angle(),
+        common::Rigid2d({0., 0.}, initial.rotation().angle() + best.orientation)
+            .rotation()
+            .angle());
   }
 }
 
