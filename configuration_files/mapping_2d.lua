@@ -9,6 +9,8 @@ SUBMAPS_2D = {
     hit_probability = 0.55,
     miss_probability = 0.49,
     insert_free_space = true,
+    -- 0: a beam is free space all along (a level laser).
+    free_space_max_height_offset = 0.,
   },
 }
 

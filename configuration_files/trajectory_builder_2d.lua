@@ -28,6 +28,7 @@ TRAJECTORY_BUILDER_2D = {
   -- Light regularisation: the constant-velocity prediction and the cell-quantised
   -- correlative result are weak guesses, let the grid decide (MIT CSAIL: short
   -- relations mean 0.041 -> 0.030 m, local SLAM only).
+  regularize_towards_prediction = false,
   ceres_scan_matcher = {
     occupied_space_weight = CERES_SCAN_MATCHER_2D.occupied_space_weight,
     translation_weight = 0.1,
@@ -38,6 +39,19 @@ TRAJECTORY_BUILDER_2D = {
     max_time_seconds = 5.,
     max_distance_meters = 0.2,
     max_angle_radians = math.rad(1.),
+  },
+  -- Ignore returns that move with the robot (a tilted laser plane meeting the
+  -- floor ahead, or a low rail up to where the plane leaves it): a point
+  -- counts where a node at least min_baseline away hit the same cell.
+  static_return_filter = {
+    enabled = false,
+    use_for_matching = true,
+    use_for_insertion = true,
+    match_radius = 0.10,
+    min_baseline = 0.5,
+    min_confirming_nodes = 1,
+    max_history_travel = 5.,
+    max_history_nodes = 200,
   },
   pose_extrapolator = {
     pose_queue_duration_s = 0.5,

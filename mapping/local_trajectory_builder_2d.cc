@@ -30,7 +30,11 @@ LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
                                ? sensors.floor_to_ceiling_height() -
                                      sensors.laser_height_above_floor() -
                                      options.imu_gravity().ceiling_margin()
-                               : std::numeric_limits<double>::infinity()) {}
+                               : std::numeric_limits<double>::infinity()) {
+  if (options_.static_return_filter().enabled()) {
+    static_return_filter_.emplace(options_.static_return_filter());
+  }
+}
 
 void LocalTrajectoryBuilder2D::AddImuData(const sensor::ImuData& imu_data) {
   if (!options_.imu_gravity().use_imu() &&
@@ -63,7 +67,8 @@ std::optional<common::Rigid2d> LocalTrajectoryBuilder2D::ExtrapolatePose(
 }
 
 sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
-    const sensor::LaserScan& scan, const Eigen::Vector3d& up) const {
+    const sensor::LaserScan& scan, const Eigen::Vector3d& up,
+    std::vector<float>* const heights) const {
   const sensor::HorizontalProjector projector(up, min_vertical_offset_,
                                               max_vertical_offset_);
   const bool compensate =
@@ -74,11 +79,15 @@ sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
   }
   sensor::PointCloud points;
   points.reserve(scan.beams.size());
+  heights->clear();
+  heights->reserve(scan.beams.size());
   for (const sensor::LaserBeam& beam : scan.beams) {
     const Eigen::Vector3f in_laser(beam.range * std::cos(beam.angle),
                                    beam.range * std::sin(beam.angle), 0.f);
-    std::optional<Eigen::Vector3f> level = projector.Project(in_laser);
+    float height = 0.f;
+    std::optional<Eigen::Vector3f> level = projector.Project(in_laser, &height);
     if (!level.has_value()) continue;
+    heights->push_back(height);
     if (compensate && beam.time_offset != 0.f) {
       const common::Rigid2d local_from_beam = extrapolator_.ExtrapolatePose(
           scan.time + common::FromSeconds(beam.time_offset));
@@ -105,7 +114,10 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
   }
   common::Rigid2d matched;
   ceres::Solver::Summary summary;
-  ceres_matcher_.Match(initial.translation(), initial, point_cloud, grid,
+  const Eigen::Vector2d target_translation =
+      options_.regularize_towards_prediction() ? predicted.translation()
+                                               : initial.translation();
+  ceres_matcher_.Match(target_translation, initial, point_cloud, grid,
                        &matched, &summary);
   return matched;
 }
@@ -120,19 +132,43 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
     if (options_.imu_gravity().use_imu()) ++statistics_.num_scans_without_imu;
     up = Eigen::Vector3d::UnitZ();
   }
-  const sensor::PointCloud points = GravityAlignedPoints(scan, *up);
+  std::vector<float> heights;
+  const sensor::PointCloud points = GravityAlignedPoints(scan, *up, &heights);
   if (static_cast<int>(points.size()) < options_.min_num_points()) {
     ++statistics_.num_scans_too_few_points;
     return nullptr;
   }
-  const sensor::PointCloud returns = sensor::VoxelFilter(
-      points, static_cast<float>(options_.voxel_filter_size()));
-  const sensor::PointCloud matching_cloud =
-      sensor::AdaptiveVoxelFilter(points, options_.adaptive_voxel_filter());
-
+  sensor::RangeData returns_in_tracking;
+  for (const int i : sensor::VoxelFilterIndices(
+           points, static_cast<float>(options_.voxel_filter_size()))) {
+    returns_in_tracking.returns.push_back(points[i]);
+    returns_in_tracking.return_heights.push_back(heights[i]);
+  }
+  const sensor::PointCloud& returns = returns_in_tracking.returns;
   const common::Rigid2d predicted =
       extrapolator_.HasPose() ? extrapolator_.ExtrapolatePose(scan.time)
                               : common::Rigid2d::Identity();
+  // Match only what was also seen from elsewhere (at the predicted pose), as
+  // long as enough of it is left.
+  const sensor::PointCloud* points_to_match = &points;
+  sensor::PointCloud confirmed_points;
+  if (static_return_filter_.has_value() &&
+      options_.static_return_filter().use_for_matching()) {
+    for (const int i :
+         static_return_filter_->ConfirmedIndices(predicted, points)) {
+      confirmed_points.push_back(points[i]);
+    }
+    statistics_.num_matching_points += static_cast<int64_t>(points.size());
+    statistics_.num_matching_points_unconfirmed +=
+        static_cast<int64_t>(points.size() - confirmed_points.size());
+    if (static_cast<int>(confirmed_points.size()) >=
+        options_.min_num_points()) {
+      points_to_match = &confirmed_points;
+    }
+  }
+  const sensor::PointCloud matching_cloud = sensor::AdaptiveVoxelFilter(
+      *points_to_match, options_.adaptive_voxel_filter());
+
   const common::Rigid2d local_pose = ScanMatch(predicted, matching_cloud);
   extrapolator_.AddPose(scan.time, local_pose);
 
@@ -141,13 +177,32 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   result->time = scan.time;
   result->local_pose = local_pose;
   result->range_data_in_local = sensor::TransformRangeData(
-      sensor::RangeData{Eigen::Vector3f::Zero(), returns, {}},
-      local_pose_3d.cast<float>());
+      returns_in_tracking, local_pose_3d.cast<float>());
   if (motion_filter_.IsSimilar(scan.time, local_pose_3d)) return result;
 
   auto insertion = std::make_unique<InsertionResult>();
-  insertion->insertion_submaps =
-      active_submaps_.InsertRangeData(result->range_data_in_local);
+  if (static_return_filter_.has_value() &&
+      options_.static_return_filter().use_for_insertion()) {
+    sensor::RangeData confirmed;
+    confirmed.origin = result->range_data_in_local.origin;
+    for (const int i :
+         static_return_filter_->ConfirmedIndices(local_pose, returns)) {
+      confirmed.returns.push_back(result->range_data_in_local.returns[i]);
+      confirmed.return_heights.push_back(
+          result->range_data_in_local.return_heights[i]);
+    }
+    statistics_.num_inserted_returns += static_cast<int64_t>(returns.size());
+    statistics_.num_inserted_returns_unconfirmed +=
+        static_cast<int64_t>(returns.size() - confirmed.returns.size());
+    insertion->insertion_submaps = active_submaps_.InsertRangeData(confirmed);
+  } else {
+    insertion->insertion_submaps =
+        active_submaps_.InsertRangeData(result->range_data_in_local);
+  }
+  if (static_return_filter_.has_value()) {
+    static_return_filter_->Remember(local_pose.translation().cast<float>(),
+                                    result->range_data_in_local.returns);
+  }
   auto data = std::make_shared<TrajectoryNode::Data>();
   data->time = scan.time;
   data->gravity_alignment = sensor::GravityAlignment(*up);

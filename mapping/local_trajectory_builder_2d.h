@@ -1,6 +1,7 @@
 #ifndef THERMAL_SLAM_MAPPING_LOCAL_TRAJECTORY_BUILDER_2D_H_
 #define THERMAL_SLAM_MAPPING_LOCAL_TRAJECTORY_BUILDER_2D_H_
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "mapping/pose_extrapolator_2d.h"
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
 #include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
+#include "mapping/static_return_filter_2d.h"
 #include "mapping/submap_2d.h"
 #include "mapping/trajectory_node.h"
 #include "proto/sensor_options.pb.h"
@@ -48,6 +50,11 @@ class LocalTrajectoryBuilder2D {
     int num_scans_without_imu = 0;     // taken as level
     int num_scans_too_few_points = 0;  // skipped
     int num_nodes = 0;
+    // Static return filter: points offered / not confirmed (dropped).
+    int64_t num_matching_points = 0;
+    int64_t num_matching_points_unconfirmed = 0;
+    int64_t num_inserted_returns = 0;
+    int64_t num_inserted_returns_unconfirmed = 0;
   };
 
   LocalTrajectoryBuilder2D(const proto::TrajectoryBuilderOptions& options,
@@ -68,9 +75,11 @@ class LocalTrajectoryBuilder2D {
  private:
   // The scan's returns in the gravity-aligned frame at the scan's reference
   // time (its stamp), with per-beam motion compensation; 'up' is the gravity
-  // direction.
+  // direction. '*heights' gets each point's height above the laser's level
+  // plane before the projection.
   sensor::PointCloud GravityAlignedPoints(const sensor::LaserScan& scan,
-                                          const Eigen::Vector3d& up) const;
+                                          const Eigen::Vector3d& up,
+                                          std::vector<float>* heights) const;
   common::Rigid2d ScanMatch(const common::Rigid2d& predicted,
                             const sensor::PointCloud& point_cloud) const;
 
@@ -80,6 +89,8 @@ class LocalTrajectoryBuilder2D {
   MotionFilter motion_filter_;
   PoseExtrapolator2D extrapolator_;
   sensor::GravityEstimator gravity_estimator_;
+  // Set if options.static_return_filter().enabled().
+  std::optional<StaticReturnFilter2D> static_return_filter_;
   const scan_matching::RealTimeCorrelativeScanMatcher2D real_time_matcher_;
   const scan_matching::CeresScanMatcher2D ceres_matcher_;
   // Scan points below / above these heights relative to the laser (along

@@ -75,9 +75,26 @@ void ProbabilityGridRangeDataInserter2D::Insert(
       grid->ApplyLookupTable(cell, miss_table_);
     };
     const Eigen::Vector2f origin = range_data.origin.head<2>();
-    for (const Eigen::Vector3f& hit : range_data.returns) {
+    const bool limit_free_space =
+        options_.free_space_max_height_offset() > 0. &&
+        range_data.return_heights.size() == range_data.returns.size();
+    const float max_height_offset =
+        static_cast<float>(options_.free_space_max_height_offset());
+    for (size_t i = 0; i < range_data.returns.size(); ++i) {
+      const Eigen::Vector3f& hit = range_data.returns[i];
       if (!IsFinite(hit)) continue;
-      CastRay(limits, origin, hit.head<2>(), /*include_end=*/false, apply_miss);
+      const float height =
+          limit_free_space ? std::abs(range_data.return_heights[i]) : 0.f;
+      if (height <= max_height_offset || !std::isfinite(height)) {
+        CastRay(limits, origin, hit.head<2>(), /*include_end=*/false,
+                apply_miss);
+      } else {
+        // The beam's height grows linearly along it: free up to where it
+        // leaves the band.
+        const Eigen::Vector2f end =
+            origin + (max_height_offset / height) * (hit.head<2>() - origin);
+        CastRay(limits, origin, end, /*include_end=*/true, apply_miss);
+      }
     }
     for (const Eigen::Vector3f& miss : range_data.misses) {
       if (!IsFinite(miss)) continue;

@@ -83,6 +83,35 @@ TEST(RangeDataInserter2DTest, HitIsProbableAndBeamIsFree) {
   EXPECT_LT(limits.min().x(), -0.95);
 }
 
+TEST(RangeDataInserter2DTest, FreeSpaceOnlyWhereTheBeamRunsNearTheLaserHeight) {
+  proto::RangeDataInserterOptions2D options = Options();
+  options.set_free_space_max_height_offset(0.1);
+  const ProbabilityGridRangeDataInserter2D inserter(options);
+  ProbabilityGrid grid = MakeGrid();
+  sensor::RangeData range_data;
+  range_data.origin = Eigen::Vector3f(0.05f, 0.05f, 0.f);
+  // Along +x a beam ending 0.4 m below the laser plane: free for the first
+  // quarter (0.1 / 0.4) of its 1.6 m. Along +y one within the band: free.
+  range_data.returns = {Eigen::Vector3f(1.65f, 0.05f, 0.f),
+                        Eigen::Vector3f(0.05f, 0.95f, 0.f)};
+  range_data.return_heights = {-0.4f, 0.05f};
+  inserter.Insert(range_data, &grid);
+  const MapLimits& limits = grid.limits();
+  const auto cell = [&](float x, float y) {
+    return limits.GetCellIndex(Eigen::Vector2f(x, y));
+  };
+  EXPECT_NEAR(grid.GetProbability(cell(1.65f, 0.05f)), 0.7f, 1e-3f);
+  for (float x = 0.05f; x < 0.4f; x += 0.1f) {
+    EXPECT_NEAR(grid.GetProbability(cell(x, 0.05f)), 0.4f, 1e-3f) << x;
+  }
+  for (float x = 0.55f; x < 1.6f; x += 0.1f) {
+    EXPECT_FALSE(grid.IsKnown(cell(x, 0.05f))) << x;
+  }
+  for (float y = 0.15f; y < 0.9f; y += 0.1f) {
+    EXPECT_NEAR(grid.GetProbability(cell(0.05f, y)), 0.4f, 1e-3f) << y;
+  }
+}
+
 TEST(RangeDataInserter2DTest, HitWinsOverFreeSpaceOfTheSameScan) {
   const ProbabilityGridRangeDataInserter2D inserter(Options());
   ProbabilityGrid grid = MakeGrid();

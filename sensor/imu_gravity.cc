@@ -81,8 +81,9 @@ HorizontalProjector::HorizontalProjector(const Eigen::Vector3d& up,
       max_vertical_offset_(static_cast<float>(max_vertical_offset)) {}
 
 std::optional<Eigen::Vector3f> HorizontalProjector::Project(
-    const Eigen::Vector3f& point) const {
+    const Eigen::Vector3f& point, float* const vertical_offset) const {
   const float vertical = point.dot(up_);
+  if (vertical_offset != nullptr) *vertical_offset = vertical;
   if (vertical < min_vertical_offset_ || vertical > max_vertical_offset_) {
     return std::nullopt;
   }

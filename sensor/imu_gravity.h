@@ -55,7 +55,9 @@ class HorizontalProjector {
  public:
   HorizontalProjector(const Eigen::Vector3d& up, double min_vertical_offset,
                       double max_vertical_offset);
-  std::optional<Eigen::Vector3f> Project(const Eigen::Vector3f& point) const;
+  // Sets '*vertical_offset' (if given) to the point's height above the plane.
+  std::optional<Eigen::Vector3f> Project(
+      const Eigen::Vector3f& point, float* vertical_offset = nullptr) const;
 
  private:
   Eigen::Vector3f up_;

@@ -7,7 +7,8 @@ PointCloud TransformPointCloud(const PointCloud& point_cloud,
                                const common::Rigid3f& transform) {
   PointCloud result;
   result.reserve(point_cloud.size());
-  for (const Eigen::Vector3f& point : point_cloud) result.push_back(transform * point);
+  for (const Eigen::Vector3f& point : point_cloud)
+    result.push_back(transform * point);
   return result;
 }
 
@@ -15,7 +16,8 @@ RangeData TransformRangeData(const RangeData& range_data,
                              const common::Rigid3f& transform) {
   return RangeData{transform * range_data.origin,
                    TransformPointCloud(range_data.returns, transform),
-                   TransformPointCloud(range_data.misses, transform)};
+                   TransformPointCloud(range_data.misses, transform),
+                   range_data.return_heights};
 }
 
 }  // namespace sensor

@@ -13,17 +13,24 @@ namespace sensor {
 // gravity compensation the points of a 2D scan lie in the plane z = 0.
 using PointCloud = std::vector<Eigen::Vector3f>;
 
-// One scan prepared for insertion into grids: the sensor origin, the returns (hit
-// cells) and the misses (beams without a return, shortened to a fixed length: only
-// free space along them).
+// One scan prepared for insertion into grids: the sensor origin, the returns
+// (hit cells) and the misses (beams without a return, shortened to a fixed
+// length: only free space along them).
 struct RangeData {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   PointCloud returns;
   PointCloud misses;
+  // Height of each return above the laser's level plane (m, along gravity)
+  // before it was projected onto it, one per return; empty if unknown (a level
+  // laser). A beam that ends far above or below the plane has passed over or
+  // under whatever stands at the laser's height there.
+  std::vector<float> return_heights;
 };
 
 PointCloud TransformPointCloud(const PointCloud& point_cloud,
                                const common::Rigid3f& transform);
+// 'transform' must keep the vertical (a 2D pose lifted to 3D): the return
+// heights are copied unchanged.
 RangeData TransformRangeData(const RangeData& range_data,
                              const common::Rigid3f& transform);
 

@@ -35,6 +35,18 @@ PointCloud VoxelFilter(const PointCloud& point_cloud, const float resolution) {
   return result;
 }
 
+std::vector<int> VoxelFilterIndices(const PointCloud& point_cloud,
+                                    const float resolution) {
+  absl::flat_hash_set<uint64_t> occupied;
+  occupied.reserve(point_cloud.size());
+  std::vector<int> indices;
+  for (size_t i = 0; i < point_cloud.size(); ++i) {
+    if (occupied.insert(VoxelKey(point_cloud[i], resolution)).second)
+      indices.push_back(static_cast<int>(i));
+  }
+  return indices;
+}
+
 PointCloud AdaptiveVoxelFilter(
     const PointCloud& point_cloud,
     const proto::AdaptiveVoxelFilterOptions& options) {

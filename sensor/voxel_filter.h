@@ -1,6 +1,8 @@
 #ifndef THERMAL_SLAM_SENSOR_VOXEL_FILTER_H_
 #define THERMAL_SLAM_SENSOR_VOXEL_FILTER_H_
 
+#include <vector>
+
 #include "proto/filters_options.pb.h"
 #include "sensor/range_data.h"
 
@@ -10,6 +12,11 @@ namespace sensor {
 // Keeps one point per cubic voxel of edge 'resolution' (the first one met, so
 // the result is deterministic and keeps the input order).
 PointCloud VoxelFilter(const PointCloud& point_cloud, float resolution);
+
+// The indices (ascending) of the points VoxelFilter() keeps, for callers that
+// carry other per-point values alongside the cloud.
+std::vector<int> VoxelFilterIndices(const PointCloud& point_cloud,
+                                    float resolution);
 
 // Drops points beyond options.max_range(), then voxel-filters with the largest
 // voxel size (at most options.max_length()) that still leaves at least

@@ -16,6 +16,7 @@ TEST(VoxelFilterTest, KeepsOnePointPerVoxelInOrder) {
   EXPECT_EQ(filtered[0], cloud[0]);
   EXPECT_EQ(filtered[1], cloud[2]);
   EXPECT_EQ(filtered[2], cloud[3]);  // negative side is its own voxel
+  EXPECT_EQ(VoxelFilterIndices(cloud, 0.1f), (std::vector<int>{0, 2, 3}));
 }
 
 TEST(AdaptiveVoxelFilterTest, KeepsAtLeastMinNumPoints) {

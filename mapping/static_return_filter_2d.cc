@@ -1,0 +1,119 @@
+#include "mapping/static_return_filter_2d.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "glog/logging.h"
+
+namespace thermal_slam {
+namespace mapping {
+
+StaticReturnFilter2D::StaticReturnFilter2D(
+    const proto::StaticReturnFilterOptions& options)
+    : options_(options) {
+  CHECK_GT(options_.match_radius(), 0.);
+  CHECK_GE(options_.min_baseline(), 0.);
+  CHECK_GE(options_.min_confirming_nodes(), 1);
+  CHECK_GT(options_.max_history_travel(), 0.);
+  CHECK_GE(options_.max_history_nodes(), 1);
+}
+
+int64_t StaticReturnFilter2D::CellOf(const Eigen::Vector2f& point, const int dx,
+                                     const int dy) const {
+  const double inverse_cell = 1. / options_.match_radius();
+  const int ix = static_cast<int>(std::floor(point.x() * inverse_cell)) + dx;
+  const int iy = static_cast<int>(std::floor(point.y() * inverse_cell)) + dy;
+  return (static_cast<int64_t>(ix) << 32) ^
+         static_cast<int64_t>(static_cast<uint32_t>(iy));
+}
+
+bool StaticReturnFilter2D::IsConfirmed(const Eigen::Vector2f& point,
+                                       const std::vector<char>& far_enough,
+                                       std::vector<int64_t>* confirming) const {
+  const int64_t first_sequence = nodes_.front().sequence;
+  confirming->clear();
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const auto it = nodes_by_cell_.find(CellOf(point, dx, dy));
+      if (it == nodes_by_cell_.end()) continue;
+      for (const int64_t sequence : it->second) {
+        if (!far_enough[sequence - first_sequence]) continue;
+        if (std::find(confirming->begin(), confirming->end(), sequence) !=
+            confirming->end()) {
+          continue;
+        }
+        confirming->push_back(sequence);
+        if (static_cast<int>(confirming->size()) >=
+            options_.min_confirming_nodes()) {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+std::vector<int> StaticReturnFilter2D::ConfirmedIndices(
+    const common::Rigid2d& local_from_points,
+    const sensor::PointCloud& points) const {
+  const Eigen::Vector2f origin = local_from_points.translation().cast<float>();
+  // Which remembered nodes saw the scene from far enough away.
+  std::vector<char> far_enough(nodes_.size(), 0);
+  bool any_far_enough = false;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    far_enough[i] =
+        (nodes_[i].origin - origin).norm() >= options_.min_baseline();
+    any_far_enough = any_far_enough || far_enough[i];
+  }
+  std::vector<int> confirmed;
+  confirmed.reserve(points.size());
+  const common::Rigid2f transform = local_from_points.cast<float>();
+  std::vector<int64_t> confirming;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;
+    if (!any_far_enough ||
+        IsConfirmed(transform * points[i].head<2>(), far_enough, &confirming)) {
+      confirmed.push_back(static_cast<int>(i));
+    }
+  }
+  return confirmed;
+}
+
+void StaticReturnFilter2D::Remember(const Eigen::Vector2f& origin,
+                                    const sensor::PointCloud& returns) {
+  RememberedNode node;
+  node.sequence = next_sequence_++;
+  node.origin = origin;
+  node.travel = nodes_.empty() ? 0.
+                               : nodes_.back().travel +
+                                     (origin - nodes_.back().origin).norm();
+  for (const Eigen::Vector3f& point : returns) {
+    if (point.allFinite()) node.cells.push_back(CellOf(point.head<2>(), 0, 0));
+  }
+  std::sort(node.cells.begin(), node.cells.end());
+  node.cells.erase(std::unique(node.cells.begin(), node.cells.end()),
+                   node.cells.end());
+  for (const int64_t cell : node.cells) {
+    nodes_by_cell_[cell].push_back(node.sequence);
+  }
+  nodes_.push_back(std::move(node));
+  Forget();
+}
+
+void StaticReturnFilter2D::Forget() {
+  while (static_cast<int>(nodes_.size()) > options_.max_history_nodes() ||
+         nodes_.back().travel - nodes_.front().travel >
+             options_.max_history_travel()) {
+    const RememberedNode& oldest = nodes_.front();
+    for (const int64_t cell : oldest.cells) {
+      auto it = nodes_by_cell_.find(cell);
+      // The oldest node has the smallest sequence number: first in the list.
+      it->second.erase(it->second.begin());
+      if (it->second.empty()) nodes_by_cell_.erase(it);
+    }
+    nodes_.pop_front();
+  }
+}
+
+}  // namespace mapping
+}  // namespace thermal_slam
