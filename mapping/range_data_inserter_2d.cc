@@ -30,6 +30,13 @@ absl::Status ValidateRangeDataInserterOptions(
         "got ",
         options.miss_probability()));
   }
+  if (!(options.free_space_max_height_offset() >= 0.) ||
+      !std::isfinite(options.free_space_max_height_offset())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "range_data_inserter.free_space_max_height_offset: expected >= 0 m "
+        "(0: no limit), got ",
+        options.free_space_max_height_offset()));
+  }
   return absl::OkStatus();
 }
 

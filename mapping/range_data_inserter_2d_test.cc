@@ -152,6 +152,11 @@ TEST(RangeDataInserter2DTest, ValidatesOptions) {
   EXPECT_NE(ValidateRangeDataInserterOptions(options).message().find(
                 "miss_probability"),
             std::string::npos);
+  options = Options();
+  options.set_free_space_max_height_offset(-0.1);
+  EXPECT_NE(ValidateRangeDataInserterOptions(options).message().find(
+                "free_space_max_height_offset"),
+            std::string::npos);
 }
 
 }  // namespace
