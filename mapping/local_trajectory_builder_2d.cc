@@ -117,8 +117,8 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
   const Eigen::Vector2d target_translation =
       options_.regularize_towards_prediction() ? predicted.translation()
                                                : initial.translation();
-  ceres_matcher_.Match(target_translation, initial, point_cloud, grid,
-                       &matched, &summary);
+  ceres_matcher_.Match(target_translation, initial, point_cloud, grid, &matched,
+                       &summary);
   return matched;
 }
 

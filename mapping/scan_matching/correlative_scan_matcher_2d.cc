@@ -17,6 +17,16 @@ namespace {
 // farthest point moves strictly less than a cell per step.
 constexpr double kAngularStepSafetyFactor = 1. - 1e-3;
 
+// The rotation of candidate scan 'scan_index': scan 0 is turned by
+// -num_angular_perturbations steps, the middle one not at all.
+Eigen::Matrix2f ScanRotation(const SearchParameters& search_parameters,
+                             const int scan_index) {
+  const double angle =
+      (scan_index - search_parameters.num_angular_perturbations) *
+      search_parameters.angular_perturbation_step_size;
+  return Eigen::Rotation2Df(static_cast<float>(angle)).toRotationMatrix();
+}
+
 }  // namespace
 
 SearchParameters::SearchParameters(const double linear_search_window,
@@ -91,11 +101,7 @@ std::vector<sensor::PointCloud> GenerateRotatedScans(
   rotated_scans.reserve(search_parameters.num_scans);
   for (int scan_index = 0; scan_index < search_parameters.num_scans;
        ++scan_index) {
-    const double angle =
-        (scan_index - search_parameters.num_angular_perturbations) *
-        search_parameters.angular_perturbation_step_size;
-    const Eigen::Rotation2Df rotation(static_cast<float>(angle));
-    const Eigen::Matrix2f matrix = rotation.toRotationMatrix();
+    const Eigen::Matrix2f matrix = ScanRotation(search_parameters, scan_index);
     sensor::PointCloud rotated;
     rotated.reserve(point_cloud.size());
     for (const Eigen::Vector3f& point : point_cloud) {
@@ -155,11 +161,7 @@ std::vector<DiscreteScan2D> GenerateDiscreteRotatedScans(
   discrete_scans.reserve(search_parameters.num_scans);
   for (int scan_index = 0; scan_index < search_parameters.num_scans;
        ++scan_index) {
-    const double angle =
-        (scan_index - search_parameters.num_angular_perturbations) *
-        search_parameters.angular_perturbation_step_size;
-    const Eigen::Rotation2Df rotation(static_cast<float>(angle));
-    const Eigen::Matrix2f matrix = rotation.toRotationMatrix();
+    const Eigen::Matrix2f matrix = ScanRotation(search_parameters, scan_index);
     DiscreteScan2D discrete_scan;
     discrete_scan.reserve(point_cloud.size());
     for (const Eigen::Vector3f& point : point_cloud) {
