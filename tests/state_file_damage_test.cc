@@ -9,99 +9,24 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "common/rigid_transform.h"
-#include "common/time.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/atomic_file.h"
 #include "io/proto_stream.h"
-#include "mapping/pose_graph_state.h"
-#include "mapping/probability_grid.h"
-#include "mapping/submap_2d.h"
 #include "tests/testing/run_program.h"
+#include "thermal_slam/state/small_state_for_testing.h"
 #include "thermal_slam/state/state_file.h"
-#include "thermal_slam/thermal/thermal_state.h"
 
 namespace thermal_slam {
 namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-// One trajectory: one small submap, two nodes with their intra-submap
-// constraints, a thermal cloud of one point and a two-point thermal map. Small,
-// so that the program can be run on every truncation of it.
-state::SavedState TinyState() {
-  state::SavedState state;
-  state.header = state::CurrentHeader();
-  state.options.set_robot_name("damage_test_robot");
-  state.session.set_site_name("damage test site");
-  state.session.set_start_time_ns(5000);
-  state.session.set_end_time_ns(7000);
-  proto::TrajectoryState& trajectory = state.trajectories.emplace_back();
-  trajectory.set_trajectory_id(0);
-  for (int i = 0; i < 2; ++i) {
-    trajectory.mutable_scans()->add_time_ns(5000 + 1000 * i);
-    for (const double v : {0.3 * i, 0.1, 0., 0., 0., 0., 1.}) {
-      trajectory.mutable_scans()->add_local_pose(v);
-    }
-    trajectory.mutable_scans()->add_node_index(i);
-  }
-  auto grid = std::make_unique<mapping::ProbabilityGrid>(mapping::MapLimits(
-      0.1, Eigen::Vector2d(0.4, 0.4), mapping::CellLimits{8, 8}));
-  grid->SetProbability(Eigen::Array2i(2, 5), 0.9f);
-  grid->SetProbability(Eigen::Array2i(3, 5), 0.2f);
-  grid->FinishUpdate();
-  const mapping::Submap2D submap(Eigen::Vector2f(0.f, 0.f), std::move(grid));
-  proto::SubmapState& submap_state = state.submaps.emplace_back();
-  submap_state.mutable_id()->set_trajectory_id(0);
-  submap_state.mutable_id()->set_submap_index(0);
-  submap_state.mutable_global_pose()->mutable_rotation()->set_w(1.);
-  *submap_state.mutable_submap() = submap.ToProto();
-  for (int i = 0; i < 2; ++i) {
-    auto data = std::make_shared<mapping::TrajectoryNode::Data>();
-    data->time = common::FromNanoseconds(5000 + 1000 * i);
-    data->gravity_aligned_returns = {{0.3f, 0.2f * i, 0.f}};
-    data->filtered_gravity_aligned_point_cloud = {{0.3f, 0.2f * i, 0.f}};
-    data->local_pose =
-        common::Rigid3d::FromRigid2(common::Rigid2d({0.3 * i, 0.1}, 0.));
-    mapping::TrajectoryNode node;
-    node.constant_data = data;
-    node.global_pose = data->local_pose;
-    state.nodes.push_back(mapping::NodeToProto(mapping::NodeId{0, i}, node));
-    state.constraints.push_back(mapping::ConstraintToProto(
-        mapping::Constraint{mapping::SubmapId{0, 0},
-                            mapping::NodeId{0, i},
-                            {data->local_pose, 10., 20.},
-                            mapping::Constraint::INTRA_SUBMAP}));
-  }
-  thermal::ThermalCloud cloud;
-  cloud.node_time = common::FromNanoseconds(6000);
-  cloud.image_time = common::FromNanoseconds(5990);
-  cloud.points.push_back(thermal::ThermalPoint{
-      Eigen::Vector3f(0.3f, 0.2f, 0.5f), Eigen::Vector2f(-1.f, 0.f), 22.5f,
-      0.6f, 0.1f, 0.002f, 0});
-  state.thermal_clouds.push_back(
-      thermal::ThermalCloudToProto(mapping::NodeId{0, 1}, cloud));
-  proto::ThermalMapState& map = state.thermal_map;
-  for (int i = 0; i < 2; ++i) {
-    for (const float v : {0.3f, 0.2f, 0.5f + 0.1f * i}) map.add_xyz(v);
-    for (const float v : {-1.f, 0.f}) map.add_normal_xy(v);
-    map.add_temperature(22.5f + i);
-    map.add_standard_deviation(0.f);
-    map.add_num_views(1);
-    map.add_first_time_ns(5990);
-    map.add_last_time_ns(5990);
-    map.add_viewpoint_baseline(0.f);
-  }
-  return state;
-}
 
 // Writes a fresh file: no fsync (WriteFileAtomically's two per file made the
 // loops slow) and no truncated rewrite (which ext4 flushes on close).
@@ -117,7 +42,8 @@ class StateFileDamageTest : public ::testing::Test {
   void SetUp() override {
     folder_ = testing::MakeTemporaryDirectory("state_file_damage");
     const std::string path = folder_ + "/state.pbstream";
-    const absl::Status written = state::WriteStateFile(TinyState(), path);
+    const absl::Status written = state::WriteStateFile(
+        state::SmallStateForTesting("damage test site"), path);
     ASSERT_TRUE(written.ok()) << written;
     bytes_ = testing::ReadFileOrEmpty(path);
     ASSERT_GT(bytes_.size(), 32u);
