@@ -6,9 +6,17 @@
 #include "absl/strings/str_cat.h"
 #include "common/transform_proto.h"
 #include "glog/logging.h"
+#include "mapping/options_validation.h"
 
 namespace thermal_slam {
 namespace mapping {
+
+absl::StatusOr<std::unique_ptr<MapBuilder>> MapBuilder::Create(
+    const proto::ThermalSlamOptions& options) {
+  const absl::Status status = ValidateMapBuilderOptions(options);
+  if (!status.ok()) return status;
+  return std::make_unique<MapBuilder>(options);
+}
 
 MapBuilder::MapBuilder(const proto::ThermalSlamOptions& options)
     : options_(options),

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "common/rigid_transform.h"
 #include "common/thread_pool.h"
 #include "common/time.h"
@@ -58,6 +59,14 @@ class MapBuilder {
     std::optional<int> node_index;  // set when the scan became a node
   };
 
+  // Validates 'options' (ValidateMapBuilderOptions in
+  // mapping/options_validation.h: an InvalidArgument error naming the Lua key
+  // path, the value and what is allowed) before constructing anything.
+  // Integrators should create map builders this way.
+  static absl::StatusOr<std::unique_ptr<MapBuilder>> Create(
+      const proto::ThermalSlamOptions& options);
+
+  // 'options' must be valid (see Create): invalid ones may CHECK-fail.
   explicit MapBuilder(const proto::ThermalSlamOptions& options);
   ~MapBuilder();
 

@@ -1,9 +1,29 @@
 #include "mapping/motion_filter.h"
 
 #include <cmath>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
 
 namespace thermal_slam {
 namespace mapping {
+
+absl::Status ValidateMotionFilterOptions(
+    const proto::MotionFilterOptions& options) {
+  const std::pair<const char*, double> fields[] = {
+      {"max_time_seconds", options.max_time_seconds()},
+      {"max_distance_meters", options.max_distance_meters()},
+      {"max_angle_radians", options.max_angle_radians()}};
+  for (const auto& [name, value] : fields) {
+    // NaN fails the comparison: it would make every scan a node.
+    if (!(value >= 0.)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "motion_filter.", name,
+          ": expected a number >= 0 (math.huge: no limit), got ", value));
+    }
+  }
+  return absl::OkStatus();
+}
 
 MotionFilter::MotionFilter(const proto::MotionFilterOptions& options)
     : options_(options) {}

@@ -3,12 +3,19 @@
 
 #include <optional>
 
+#include "absl/status/status.h"
 #include "common/rigid_transform.h"
 #include "common/time.h"
 #include "proto/motion_filter_options.pb.h"
 
 namespace thermal_slam {
 namespace mapping {
+
+// OK if max_time_seconds, max_distance_meters and max_angle_radians are >= 0
+// (math.huge: no limit by that criterion); a negative value or NaN (every scan
+// would become a node) is InvalidArgument naming "motion_filter.<key>".
+absl::Status ValidateMotionFilterOptions(
+    const proto::MotionFilterOptions& options);
 
 // Decides whether a scan-matched pose differs enough from the last accepted one
 // (in time, distance or angle) to insert a new node.

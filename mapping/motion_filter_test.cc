@@ -1,5 +1,9 @@
 #include "mapping/motion_filter.h"
 
+#include <cmath>
+#include <limits>
+#include <string>
+
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -27,6 +31,25 @@ TEST(MotionFilterTest, AcceptsOnlyDifferentPoses) {
       common::Rigid3d::FromRollPitchYaw({0.3, 0., 0.}, 0., 0., 0.2)));
   EXPECT_EQ(filter.num_total(), 5);
   EXPECT_EQ(filter.num_different(), 4);
+}
+
+TEST(MotionFilterTest, ValidatesOptions) {
+  proto::MotionFilterOptions options;
+  options.set_max_time_seconds(5.);
+  options.set_max_distance_meters(0.2);
+  options.set_max_angle_radians(0.1);
+  EXPECT_TRUE(ValidateMotionFilterOptions(options).ok());
+  options.set_max_time_seconds(std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(ValidateMotionFilterOptions(options).ok());  // no time limit
+  options.set_max_distance_meters(-0.2);
+  EXPECT_EQ(ValidateMotionFilterOptions(options).message(),
+            "motion_filter.max_distance_meters: expected a number >= 0 "
+            "(math.huge: no limit), got -0.2");
+  options.set_max_distance_meters(0.2);
+  options.set_max_angle_radians(std::nan(""));
+  EXPECT_NE(ValidateMotionFilterOptions(options).message().find(
+                "motion_filter.max_angle_radians"),
+            std::string::npos);
 }
 
 }  // namespace

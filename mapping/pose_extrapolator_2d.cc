@@ -1,9 +1,31 @@
 #include "mapping/pose_extrapolator_2d.h"
 
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
 #include "glog/logging.h"
 
 namespace thermal_slam {
 namespace mapping {
+
+absl::Status ValidatePoseExtrapolatorOptions(
+    const proto::PoseExtrapolatorOptions& options) {
+  if (!(options.pose_queue_duration_s() >= 0.) ||
+      !std::isfinite(options.pose_queue_duration_s())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "pose_extrapolator.pose_queue_duration_s: expected a finite number of "
+        "seconds >= 0, got ",
+        options.pose_queue_duration_s()));
+  }
+  if (!(options.max_odometry_gap_s() > 0.) ||
+      !std::isfinite(options.max_odometry_gap_s())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "pose_extrapolator.max_odometry_gap_s: expected a finite number of "
+        "seconds > 0, got ",
+        options.max_odometry_gap_s()));
+  }
+  return absl::OkStatus();
+}
 
 PoseExtrapolator2D::PoseExtrapolator2D(
     const proto::PoseExtrapolatorOptions& options)

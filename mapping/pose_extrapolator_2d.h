@@ -4,12 +4,18 @@
 #include <deque>
 #include <optional>
 
+#include "absl/status/status.h"
 #include "common/rigid_transform.h"
 #include "common/time.h"
 #include "proto/pose_extrapolator_options.pb.h"
 
 namespace thermal_slam {
 namespace mapping {
+
+// OK if pose_queue_duration_s is finite and >= 0 and max_odometry_gap_s is
+// finite and > 0; otherwise InvalidArgument naming "pose_extrapolator.<key>".
+absl::Status ValidatePoseExtrapolatorOptions(
+    const proto::PoseExtrapolatorOptions& options);
 
 // Predicts the planar pose of the gravity-aligned laser frame at a given time
 // from the recent scan-matched poses (constant velocity), the IMU's yaw rate

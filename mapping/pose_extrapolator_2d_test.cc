@@ -1,5 +1,7 @@
 #include "mapping/pose_extrapolator_2d.h"
 
+#include <string>
+
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -68,6 +70,22 @@ TEST(PoseExtrapolator2DTest, FreshOdometryGivesVelocity) {
   extrapolator.AddOdometry(T(0.), common::Rigid2d({1.05, 1.}, 0.));
   const common::Rigid2d predicted = extrapolator.ExtrapolatePose(T(0.2));
   EXPECT_NEAR(predicted.translation().x(), 0.1, 1e-9);
+}
+
+TEST(PoseExtrapolator2DTest, ValidatesOptions) {
+  proto::PoseExtrapolatorOptions options;
+  options.set_pose_queue_duration_s(0.5);
+  options.set_max_odometry_gap_s(0.5);
+  EXPECT_TRUE(ValidatePoseExtrapolatorOptions(options).ok());
+  options.set_pose_queue_duration_s(-1.);
+  EXPECT_NE(ValidatePoseExtrapolatorOptions(options).message().find(
+                "pose_extrapolator.pose_queue_duration_s"),
+            std::string::npos);
+  options.set_pose_queue_duration_s(0.5);
+  options.set_max_odometry_gap_s(0.);
+  EXPECT_NE(ValidatePoseExtrapolatorOptions(options).message().find(
+                "pose_extrapolator.max_odometry_gap_s"),
+            std::string::npos);
 }
 
 }  // namespace

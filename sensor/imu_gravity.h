@@ -6,6 +6,7 @@
 
 #include "Eigen/Core"
 #include "Eigen/Geometry"
+#include "absl/status/status.h"
 #include "common/time.h"
 #include "proto/imu_gravity_options.pb.h"
 #include "sensor/imu_data.h"
@@ -13,6 +14,12 @@
 
 namespace thermal_slam {
 namespace sensor {
+
+// OK if max_imu_time_offset_s, orientation_filter_time_constant_s,
+// floor_margin and ceiling_margin are finite and >= 0 and buffer_duration_s is
+// finite and > 0; otherwise InvalidArgument naming "imu_gravity.<key>", the
+// value and what is allowed.
+absl::Status ValidateImuGravityOptions(const proto::ImuGravityOptions& options);
 
 // Follows the direction of gravity in the laser frame from the IMU stream. Only
 // the gravity direction is used (a consumer IMU's yaw is not trusted).

@@ -1,5 +1,8 @@
 #include "sensor/imu_gravity.h"
 
+#include <cmath>
+#include <string>
+
 #include "common/math.h"
 #include "gtest/gtest.h"
 
@@ -84,6 +87,22 @@ TEST(ProjectOntoHorizontalPlaneTest, TiltedScanLandsOnTheLevelPlane) {
   EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, -kInfinity, 0.3).size(), 1u);
   EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, -0.3, kInfinity).size(), 2u);
   EXPECT_EQ(ProjectOntoHorizontalPlane(points, up, 0.36, kInfinity).size(), 0u);
+}
+
+TEST(GravityEstimatorTest, ValidatesOptions) {
+  proto::ImuGravityOptions options;
+  options.set_max_imu_time_offset_s(0.05);
+  options.set_buffer_duration_s(1.);
+  EXPECT_TRUE(ValidateImuGravityOptions(options).ok());
+  options.set_floor_margin(-0.1);
+  EXPECT_EQ(ValidateImuGravityOptions(options).message(),
+            "imu_gravity.floor_margin: expected a finite number >= 0, got "
+            "-0.1");
+  options.set_floor_margin(0.);
+  options.set_buffer_duration_s(std::nan(""));
+  EXPECT_NE(ValidateImuGravityOptions(options).message().find(
+                "imu_gravity.buffer_duration_s"),
+            std::string::npos);
 }
 
 }  // namespace

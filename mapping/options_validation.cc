@@ -1,0 +1,186 @@
+#include "mapping/options_validation.h"
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
+#include "mapping/motion_filter.h"
+#include "mapping/pose_extrapolator_2d.h"
+#include "mapping/scan_matching/ceres_scan_matcher_2d.h"
+#include "mapping/scan_matching/fast_correlative_scan_matcher_2d.h"
+#include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
+#include "mapping/submap_2d.h"
+#include "sensor/imu_gravity.h"
+#include "sensor/sensor_options_validation.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace {
+
+using Field = std::pair<const char*, double>;
+
+// The child's message under the parent's key ("trajectory_builder." +
+// "submaps.num_range_data: ...").
+absl::Status Prefixed(absl::string_view prefix, const absl::Status& status) {
+  if (status.ok()) return status;
+  return absl::Status(status.code(), absl::StrCat(prefix, status.message()));
+}
+
+// The first field that is not finite and >= 0 (or > 0 if 'positive').
+absl::Status CheckFinite(absl::string_view group,
+                         std::initializer_list<Field> fields,
+                         const bool positive) {
+  for (const auto& [name, value] : fields) {
+    if ((positive ? value > 0. : value >= 0.) && std::isfinite(value)) {
+      continue;
+    }
+    return absl::InvalidArgumentError(
+        absl::StrCat(group, name, ": expected a finite number ",
+                     positive ? "> 0" : ">= 0", ", got ", value));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckAtLeast(absl::string_view key, const int64_t value,
+                          const int64_t minimum) {
+  if (value >= minimum) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat(key, ": expected an integer >= ", minimum, ", got ", value));
+}
+
+absl::Status CheckRatio(absl::string_view key, const double value) {
+  if (value >= 0. && value <= 1.) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat(key, ": expected a number in [0, 1], got ", value));
+}
+
+// The first error of 'statuses', in order.
+absl::Status FirstError(std::initializer_list<absl::Status> statuses) {
+  for (const absl::Status& status : statuses) {
+    if (!status.ok()) return status;
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status ValidateAdaptiveVoxelFilterOptions(
+    const proto::AdaptiveVoxelFilterOptions& options) {
+  return FirstError({CheckFinite("adaptive_voxel_filter.",
+                                 {{"max_length", options.max_length()},
+                                  {"max_range", options.max_range()}},
+                                 /*positive=*/true),
+                     CheckAtLeast("adaptive_voxel_filter.min_num_points",
+                                  options.min_num_points(), 1)});
+}
+
+absl::Status ValidateStaticReturnFilterOptions(
+    const proto::StaticReturnFilterOptions& options) {
+  return FirstError(
+      {CheckFinite("static_return_filter.",
+                   {{"match_radius", options.match_radius()},
+                    {"max_history_travel", options.max_history_travel()}},
+                   /*positive=*/true),
+       CheckFinite("static_return_filter.",
+                   {{"min_baseline", options.min_baseline()}},
+                   /*positive=*/false),
+       CheckAtLeast("static_return_filter.min_confirming_nodes",
+                    options.min_confirming_nodes(), 1),
+       CheckAtLeast("static_return_filter.max_history_nodes",
+                    options.max_history_nodes(), 1)});
+}
+
+absl::Status ValidateTrajectoryBuilderOptions(
+    const proto::TrajectoryBuilderOptions& options) {
+  return Prefixed(
+      "trajectory_builder.",
+      FirstError(
+          {ValidateSubmapsOptions(options.submaps()),
+           sensor::ValidateImuGravityOptions(options.imu_gravity()),
+           CheckFinite("", {{"voxel_filter_size", options.voxel_filter_size()}},
+                       /*positive=*/true),
+           ValidateAdaptiveVoxelFilterOptions(options.adaptive_voxel_filter()),
+           CheckAtLeast("min_num_points", options.min_num_points(), 1),
+           scan_matching::ValidateRealTimeCorrelativeScanMatcherOptions(
+               options.real_time_correlative_scan_matcher()),
+           scan_matching::ValidateCeresScanMatcherOptions(
+               options.ceres_scan_matcher()),
+           ValidateMotionFilterOptions(options.motion_filter()),
+           ValidatePoseExtrapolatorOptions(options.pose_extrapolator()),
+           ValidateStaticReturnFilterOptions(options.static_return_filter())}));
+}
+
+absl::Status ValidateConstraintBuilderOptions(
+    const proto::ConstraintBuilderOptions& options) {
+  return Prefixed(
+      "constraint_builder.",
+      FirstError({CheckRatio("sampling_ratio", options.sampling_ratio()),
+                  CheckFinite("",
+                              {{"max_constraint_distance",
+                                options.max_constraint_distance()},
+                               {"loop_closure_translation_weight",
+                                options.loop_closure_translation_weight()},
+                               {"loop_closure_rotation_weight",
+                                options.loop_closure_rotation_weight()}},
+                              /*positive=*/false),
+                  CheckRatio("min_score", options.min_score()),
+                  CheckRatio("global_localization_min_score",
+                             options.global_localization_min_score()),
+                  scan_matching::ValidateFastCorrelativeScanMatcherOptions(
+                      options.fast_correlative_scan_matcher()),
+                  scan_matching::ValidateCeresScanMatcherOptions(
+                      options.ceres_scan_matcher())}));
+}
+
+absl::Status ValidateOptimizationOptions(
+    const proto::OptimizationOptions& options) {
+  return Prefixed(
+      "optimization.",
+      FirstError(
+          {CheckFinite(
+               "",
+               {{"translation_weight", options.translation_weight()},
+                {"rotation_weight", options.rotation_weight()},
+                {"huber_scale", options.huber_scale()},
+                {"rotation_huber_scale", options.rotation_huber_scale()},
+                {"local_slam_pose_translation_weight",
+                 options.local_slam_pose_translation_weight()},
+                {"local_slam_pose_rotation_weight",
+                 options.local_slam_pose_rotation_weight()},
+                {"function_tolerance", options.function_tolerance()}},
+               /*positive=*/false),
+           CheckAtLeast("max_num_iterations", options.max_num_iterations(), 0),
+           CheckAtLeast("num_threads", options.num_threads(), 1)}));
+}
+
+absl::Status ValidatePoseGraphOptions(const proto::PoseGraphOptions& options) {
+  return Prefixed(
+      "pose_graph.",
+      FirstError(
+          {CheckAtLeast("optimize_every_n_nodes",
+                        options.optimize_every_n_nodes(), 0),
+           ValidateOptimizationOptions(options.optimization()),
+           ValidateConstraintBuilderOptions(options.constraint_builder()),
+           CheckAtLeast("max_num_final_iterations",
+                        options.max_num_final_iterations(), 0),
+           CheckRatio("global_sampling_ratio", options.global_sampling_ratio()),
+           CheckFinite("",
+                       {{"global_constraint_search_after_n_seconds",
+                         options.global_constraint_search_after_n_seconds()}},
+                       /*positive=*/false),
+           CheckAtLeast("num_background_threads",
+                        options.num_background_threads(), 0)}));
+}
+
+absl::Status ValidateMapBuilderOptions(
+    const proto::ThermalSlamOptions& options) {
+  return FirstError(
+      {sensor::ValidateSensorSetupOptions(options.sensors()),
+       ValidateTrajectoryBuilderOptions(options.trajectory_builder()),
+       ValidatePoseGraphOptions(options.pose_graph())});
+}
+
+}  // namespace mapping
+}  // namespace thermal_slam
