@@ -15,6 +15,7 @@
 #include "io/tum_trajectory.h"
 #include "mapping/map_builder.h"
 #include "sensor/sensor_source.h"
+#include "thermal_slam/app/options_validation.h"
 #include "thermal_slam/state/state_builder.h"
 #include "thermal_slam/state/state_file.h"
 #include "thermal_slam/state/state_outputs.h"
@@ -91,6 +92,11 @@ proto::SessionMetadata MakeSession(const proto::ThermalSlamOptions& options,
 absl::StatusOr<OfflineRunResult> RunOffline(
     const proto::ThermalSlamOptions& options,
     const OfflineRunOptions& run_options) {
+  // Before anything is built: a bad value is an error naming its key.
+  if (absl::Status status = app::ValidateThermalSlamOptions(options);
+      !status.ok()) {
+    return status;
+  }
   std::error_code error;
   std::filesystem::create_directories(run_options.output_dir, error);
   if (error) {
@@ -175,6 +181,10 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     result.data_duration_s = common::ToSeconds(last_time - *first_time);
   }
   result.report = (*source)->report();
+  if (const mapping::LocalTrajectoryBuilder2D* builder =
+          map_builder.local_trajectory_builder(trajectory_id)) {
+    result.local_slam = builder->statistics();
+  }
 
   const mapping::PoseGraphState pose_graph = map_builder.SaveState();
   for (const proto::TrajectoryState& trajectory : pose_graph.trajectories) {

@@ -10,6 +10,7 @@
 #include "common/rigid_transform.h"
 #include "common/time.h"
 #include "io/tum_trajectory.h"
+#include "mapping/local_trajectory_builder_2d.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "sensor/source_report.h"
 
@@ -45,6 +46,8 @@ struct OfflineRunResult {
   double data_duration_s = 0.;  // stamp of the last message minus the first
   double wall_time_s = 0.;      // processing time, reading included
   sensor::SourceReport report;
+  // Local SLAM's counters of the new trajectory.
+  mapping::LocalTrajectoryBuilder2D::Statistics local_slam;
   // A pose for every matched scan of the new trajectory in time order, in the
   // map frame.
   std::vector<io::TimedPose> trajectory;

@@ -1,6 +1,8 @@
 #include "thermal_slam/app/configuration_flags.h"
 
+#include "absl/strings/str_cat.h"
 #include "common/lua_configuration.h"
+#include "thermal_slam/app/options_validation.h"
 
 DEFINE_string(
     configuration_directory, "",
@@ -24,6 +26,17 @@ absl::StatusOr<proto::ThermalSlamOptions> LoadOptionsFromFlags() {
   const absl::Status status = common::LoadLuaConfiguration(
       resolver, FLAGS_configuration_basename, &options);
   if (!status.ok()) return status;
+  // Values out of range are found here, before anything is built, and named
+  // by file and key path (the loader checked keys and types only).
+  const absl::Status valid = ValidateThermalSlamOptions(options);
+  if (!valid.ok()) {
+    const absl::StatusOr<std::string> path =
+        resolver.Resolve(FLAGS_configuration_basename);
+    return absl::Status(
+        valid.code(),
+        absl::StrCat(path.ok() ? *path : FLAGS_configuration_basename,
+                     ": invalid value: ", valid.message()));
+  }
   return options;
 }
 

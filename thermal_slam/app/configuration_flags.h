@@ -13,7 +13,8 @@ namespace app {
 
 // Loads the robot's options from --configuration_directory and
 // --configuration_basename (the shipped configuration_files/ are searched
-// second).
+// second) and validates them (ValidateThermalSlamOptions): an error names the
+// file, the key path, the value and what is allowed.
 absl::StatusOr<proto::ThermalSlamOptions> LoadOptionsFromFlags();
 
 }  // namespace app

@@ -7,6 +7,7 @@
 #include "gflags/gflags.h"
 #include "thermal_slam/app/configuration_flags.h"
 #include "thermal_slam/app/repeated_flags.h"
+#include "thermal_slam/app/run_summary.h"
 #include "thermal_slam/offline_run.h"
 
 DECLARE_string(output_dir);
@@ -67,6 +68,7 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
     return 1;
   }
   std::cout << sensor::ToString(result->report);
+  std::cout << LocalSlamSummary(result->local_slam);
   std::cout << absl::StrFormat(
       "%d scans, %d nodes, %d constraints (%d loop closures); %.1f s of data "
       "in "

@@ -9,6 +9,7 @@
 #include "glog/logging.h"
 #include "sensor/camera_model.h"
 #include "sensor/thermal_decoding.h"
+#include "thermal_slam/thermal/thermal_options_validation.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -35,6 +36,9 @@ common::Rigid2d ToRigid2(const double* pose) {
 absl::StatusOr<std::unique_ptr<ThermalPlugin>> ThermalPlugin::Create(
     const proto::ThermalSlamOptions& options) {
   const proto::ThermalOptions& thermal = options.thermal();
+  if (absl::Status valid = ValidateThermalOptions(thermal); !valid.ok()) {
+    return valid;
+  }
   const proto::ThermalCameraOptions& camera =
       options.sensors().thermal_camera();
   if (camera.image_topic().empty()) {

@@ -1,0 +1,51 @@
+#include "thermal_slam/app/run_summary.h"
+
+#include <cstdint>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+
+namespace thermal_slam {
+namespace app {
+namespace {
+
+// "N (P%)" of 'total'.
+std::string CountAndPercent(const int64_t count, const int64_t total) {
+  return absl::StrFormat(
+      "%d (%.1f%%)", count,
+      total > 0 ? 100. * static_cast<double>(count) / static_cast<double>(total)
+                : 0.);
+}
+
+}  // namespace
+
+std::string LocalSlamSummary(
+    const mapping::LocalTrajectoryBuilder2D::Statistics& statistics) {
+  std::string out = absl::StrCat("local SLAM: ", statistics.num_scans,
+                                 " scans, ", statistics.num_nodes, " nodes\n");
+  absl::StrAppend(
+      &out, "  scans without an IMU reading (taken as level): ",
+      CountAndPercent(statistics.num_scans_without_imu, statistics.num_scans),
+      "\n");
+  absl::StrAppend(&out, "  scans skipped, too few points: ",
+                  CountAndPercent(statistics.num_scans_too_few_points,
+                                  statistics.num_scans),
+                  "\n");
+  if (statistics.num_matching_points == 0 &&
+      statistics.num_inserted_returns == 0) {
+    absl::StrAppend(&out, "  static return filter: off\n");
+  } else {
+    absl::StrAppend(
+        &out, "  static return filter, unconfirmed (dropped): matching points ",
+        CountAndPercent(statistics.num_matching_points_unconfirmed,
+                        statistics.num_matching_points),
+        " of ", statistics.num_matching_points, ", inserted returns ",
+        CountAndPercent(statistics.num_inserted_returns_unconfirmed,
+                        statistics.num_inserted_returns),
+        " of ", statistics.num_inserted_returns, "\n");
+  }
+  return out;
+}
+
+}  // namespace app
+}  // namespace thermal_slam

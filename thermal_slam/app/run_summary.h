@@ -1,0 +1,24 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_APP_RUN_SUMMARY_H_
+#define THERMAL_SLAM_THERMAL_SLAM_APP_RUN_SUMMARY_H_
+
+#include <string>
+
+#include "mapping/local_trajectory_builder_2d.h"
+
+namespace thermal_slam {
+namespace app {
+
+// The local SLAM block of `thermal_slam run`'s final summary, e.g.
+//   local SLAM: 3000 scans, 412 nodes
+//     scans without an IMU reading (taken as level): 2 (0.1%)
+//     scans skipped, too few points: 0 (0.0%)
+//     static return filter: off
+// With the static return filter used, its line gives the matching points
+// and inserted returns it did not confirm (dropped) out of those it saw.
+std::string LocalSlamSummary(
+    const mapping::LocalTrajectoryBuilder2D::Statistics& statistics);
+
+}  // namespace app
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_APP_RUN_SUMMARY_H_

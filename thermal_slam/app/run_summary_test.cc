@@ -1,0 +1,48 @@
+#include "thermal_slam/app/run_summary.h"
+
+#include "gtest/gtest.h"
+
+namespace thermal_slam {
+namespace app {
+namespace {
+
+TEST(RunSummaryTest, LocalSlamWithoutStaticReturnFilter) {
+  mapping::LocalTrajectoryBuilder2D::Statistics statistics;
+  statistics.num_scans = 200;
+  statistics.num_scans_without_imu = 3;
+  statistics.num_scans_too_few_points = 1;
+  statistics.num_nodes = 50;
+  EXPECT_EQ(LocalSlamSummary(statistics),
+            "local SLAM: 200 scans, 50 nodes\n"
+            "  scans without an IMU reading (taken as level): 3 (1.5%)\n"
+            "  scans skipped, too few points: 1 (0.5%)\n"
+            "  static return filter: off\n");
+}
+
+TEST(RunSummaryTest, LocalSlamWithStaticReturnFilter) {
+  mapping::LocalTrajectoryBuilder2D::Statistics statistics;
+  statistics.num_scans = 10;
+  statistics.num_nodes = 4;
+  statistics.num_matching_points = 1000;
+  statistics.num_matching_points_unconfirmed = 250;
+  statistics.num_inserted_returns = 400;
+  statistics.num_inserted_returns_unconfirmed = 40;
+  EXPECT_EQ(LocalSlamSummary(statistics),
+            "local SLAM: 10 scans, 4 nodes\n"
+            "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
+            "  scans skipped, too few points: 0 (0.0%)\n"
+            "  static return filter, unconfirmed (dropped): matching points "
+            "250 (25.0%) of 1000, inserted returns 40 (10.0%) of 400\n");
+}
+
+TEST(RunSummaryTest, NoScans) {
+  EXPECT_EQ(LocalSlamSummary({}),
+            "local SLAM: 0 scans, 0 nodes\n"
+            "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
+            "  scans skipped, too few points: 0 (0.0%)\n"
+            "  static return filter: off\n");
+}
+
+}  // namespace
+}  // namespace app
+}  // namespace thermal_slam

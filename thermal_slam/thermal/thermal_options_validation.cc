@@ -1,0 +1,184 @@
+#include "thermal_slam/thermal/thermal_options_validation.h"
+
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
+
+namespace thermal_slam {
+namespace thermal {
+namespace {
+
+using Field = std::pair<const char*, double>;
+
+// The first field that is not finite and > 0 (or >= 0).
+absl::Status CheckFinite(absl::string_view group,
+                         std::initializer_list<Field> fields,
+                         const bool positive) {
+  for (const auto& [name, value] : fields) {
+    if ((positive ? value > 0. : value >= 0.) && std::isfinite(value)) {
+      continue;
+    }
+    return absl::InvalidArgumentError(
+        absl::StrCat("thermal.", group, name, ": expected a finite number ",
+                     positive ? "> 0" : ">= 0", ", got ", value));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckAtLeast(absl::string_view key, const int64_t value,
+                          const int64_t minimum) {
+  if (value >= minimum) return absl::OkStatus();
+  return absl::InvalidArgumentError(absl::StrCat(
+      "thermal.", key, ": expected an integer >= ", minimum, ", got ", value));
+}
+
+absl::Status FirstError(std::initializer_list<absl::Status> statuses) {
+  for (const absl::Status& status : statuses) {
+    if (!status.ok()) return status;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateExtrusion(const proto::WallExtrusionOptions& o) {
+  if (absl::Status status = FirstError(
+          {CheckFinite("extrusion.",
+                       {{"vertical_spacing", o.vertical_spacing()}},
+                       /*positive=*/true),
+           CheckFinite("extrusion.",
+                       {{"floor_ceiling_margin", o.floor_ceiling_margin()},
+                        {"min_range", o.min_range()}},
+                       /*positive=*/false)});
+      !status.ok()) {
+    return status;
+  }
+  if (!(o.max_range() > o.min_range()) || !std::isfinite(o.max_range())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "thermal.extrusion.max_range: expected a finite number of metres > "
+        "thermal.extrusion.min_range (",
+        o.min_range(), "), got ", o.max_range()));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status ValidateProjection(const proto::ThermalProjectionOptions& o) {
+  if (!(o.max_incidence_angle() > 0. && o.max_incidence_angle() <= M_PI / 2.)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "thermal.projection.max_incidence_angle: expected radians in (0, "
+        "pi/2], got ",
+        o.max_incidence_angle()));
+  }
+  const proto::ColumnContinuityOptions& c = o.column_continuity();
+  return FirstError(
+      {CheckFinite("projection.",
+                   {{"max_viewing_range", o.max_viewing_range()},
+                    {"normal_estimation_radius", o.normal_estimation_radius()}},
+                   /*positive=*/true),
+       CheckFinite(
+           "projection.",
+           {{"max_image_time_offset_s", o.max_image_time_offset_s()},
+            {"border_pixels", o.border_pixels()},
+            {"occlusion_splat_size", o.occlusion_splat_size()},
+            {"occlusion_depth_tolerance", o.occlusion_depth_tolerance()},
+            {"occlusion_relative_depth_tolerance",
+             o.occlusion_relative_depth_tolerance()}},
+           /*positive=*/false),
+       CheckAtLeast("projection.normal_estimation_half_window",
+                    o.normal_estimation_half_window(), 1),
+       CheckFinite(
+           "projection.column_continuity.",
+           {{"max_step", c.max_step()}, {"max_gradient", c.max_gradient()}},
+           /*positive=*/false),
+       CheckAtLeast("projection.column_continuity.min_resume_points",
+                    c.min_resume_points(), 1)});
+}
+
+absl::Status ValidateNonWallFilter(const proto::NonWallFilterOptions& o) {
+  if (!(o.max_inconsistent_fraction() >= 0. &&
+        o.max_inconsistent_fraction() <= 1.)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "thermal.non_wall_filter.max_inconsistent_fraction: expected a number "
+        "in [0, 1], got ",
+        o.max_inconsistent_fraction()));
+  }
+  return FirstError(
+      {CheckFinite("non_wall_filter.",
+                   {{"max_temperature_stddev", o.max_temperature_stddev()},
+                    {"min_viewpoint_baseline", o.min_viewpoint_baseline()},
+                    {"min_segment_length", o.min_segment_length()}},
+                   /*positive=*/false),
+       CheckFinite(
+           "non_wall_filter.",
+           {{"segment_connection_distance", o.segment_connection_distance()}},
+           /*positive=*/true)});
+}
+
+absl::Status ValidateResiduals(const proto::ThermalResidualOptions& o) {
+  return FirstError(
+      {CheckFinite("residuals.",
+                   {{"max_node_distance", o.max_node_distance()},
+                    {"temperature_scale", o.temperature_scale()},
+                    {"normal_weight", o.normal_weight()},
+                    {"tangential_weight", o.tangential_weight()},
+                    {"temperature_weight", o.temperature_weight()}},
+                   /*positive=*/false),
+       CheckFinite(
+           "residuals.",
+           {{"max_correspondence_distance", o.max_correspondence_distance()},
+            {"huber_scale", o.huber_scale()}},
+           /*positive=*/true),
+       CheckAtLeast("residuals.min_node_index_separation",
+                    o.min_node_index_separation(), 1),
+       CheckAtLeast("residuals.max_pairs_per_node", o.max_pairs_per_node(), 0),
+       CheckAtLeast("residuals.max_correspondences_per_pair",
+                    o.max_correspondences_per_pair(), 1),
+       CheckAtLeast("residuals.min_correspondences", o.min_correspondences(),
+                    1),
+       CheckAtLeast("residuals.gradient_neighbours", o.gradient_neighbours(),
+                    0)});
+}
+
+absl::Status ValidateOutput(const proto::ThermalOutputOptions& o) {
+  if (absl::Status status = FirstError(
+          {CheckFinite("output.",
+                       {{"elevation_resolution", o.elevation_resolution()},
+                        {"top_view_resolution", o.top_view_resolution()},
+                        {"wall_line_tolerance", o.wall_line_tolerance()}},
+                       /*positive=*/true),
+           CheckFinite("output.", {{"min_wall_length", o.min_wall_length()}},
+                       /*positive=*/false)});
+      !status.ok()) {
+    return status;
+  }
+  if (!std::isfinite(o.colour_scale_min()) ||
+      !std::isfinite(o.colour_scale_max()) ||
+      !(o.colour_scale_max() > o.colour_scale_min())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "thermal.output.colour_scale_max: expected finite degC with "
+        "colour_scale_max > colour_scale_min, got min ",
+        o.colour_scale_min(), ", max ", o.colour_scale_max()));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status ValidateThermalOptions(const proto::ThermalOptions& options) {
+  return FirstError(
+      {ValidateExtrusion(options.extrusion()),
+       ValidateProjection(options.projection()),
+       ValidateNonWallFilter(options.non_wall_filter()),
+       CheckFinite("map.",
+                   {{"voxel_size", options.map().voxel_size()},
+                    {"reference_range", options.map().reference_range()}},
+                   /*positive=*/true),
+       CheckAtLeast("map.min_views", options.map().min_views(), 1),
+       ValidateResiduals(options.residuals()),
+       ValidateOutput(options.output())});
+}
+
+}  // namespace thermal
+}  // namespace thermal_slam
