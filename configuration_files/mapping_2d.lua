@@ -11,6 +11,8 @@ SUBMAPS_2D = {
     insert_free_space = true,
     -- 0: a beam is free space all along (a level laser).
     free_space_max_height_offset = 0.,
+    -- 0: each return marks its own cell only (Cartographer).
+    max_surface_gap = 0.,
   },
 }
 

@@ -37,6 +37,12 @@ absl::Status ValidateRangeDataInserterOptions(
         "(0: no limit), got ",
         options.free_space_max_height_offset()));
   }
+  if (!(options.max_surface_gap() >= 0.) ||
+      !std::isfinite(options.max_surface_gap())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "range_data_inserter.max_surface_gap: expected >= 0 m (0: off), got ",
+        options.max_surface_gap()));
+  }
   return absl::OkStatus();
 }
 
@@ -76,6 +82,23 @@ void ProbabilityGridRangeDataInserter2D::Insert(
   for (const Eigen::Vector3f& hit : range_data.returns) {
     if (!IsFinite(hit)) continue;
     grid->ApplyLookupTable(limits.GetCellIndex(hit.head<2>()), hit_table_);
+  }
+  if (options_.max_surface_gap() > 0.) {
+    const float max_gap_squared = static_cast<float>(
+        options_.max_surface_gap() * options_.max_surface_gap());
+    const auto apply_hit = [&](const Eigen::Array2i& cell) {
+      grid->ApplyLookupTable(cell, hit_table_);
+    };
+    for (size_t i = 1; i < range_data.returns.size(); ++i) {
+      const Eigen::Vector2f a = range_data.returns[i - 1].head<2>();
+      const Eigen::Vector2f b = range_data.returns[i].head<2>();
+      if (!IsFinite(range_data.returns[i - 1]) ||
+          !IsFinite(range_data.returns[i]) ||
+          (b - a).squaredNorm() > max_gap_squared) {
+        continue;
+      }
+      CastRay(limits, a, b, /*include_end=*/false, apply_hit);
+    }
   }
   if (options_.insert_free_space()) {
     const auto apply_miss = [&](const Eigen::Array2i& cell) {

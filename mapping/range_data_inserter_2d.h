@@ -17,8 +17,9 @@ namespace mapping {
 // cells crossed by each beam before it (and by each miss) are misses. Every
 // cell changes at most once per scan, hits taking precedence (Hess et al. 2016,
 // Sec. III-B).
-// OK if 0.5 < hit_probability < 1 and 0 < miss_probability < 0.5; otherwise an
-// error naming the field and the value.
+// OK if 0.5 < hit_probability < 1, 0 < miss_probability < 0.5 and the
+// distances are finite and >= 0; otherwise an error naming the field and the
+// value.
 absl::Status ValidateRangeDataInserterOptions(
     const proto::RangeDataInserterOptions2D& options);
 
@@ -35,8 +36,9 @@ class ProbabilityGridRangeDataInserter2D {
       const proto::RangeDataInserterOptions2D& options);
 
   // Dies on invalid options (see ValidateRangeDataInserterOptions).
-  // 'range_data' in the grid's frame (x, y used). Grows 'grid' as needed;
-  // non-finite points are skipped.
+  // 'range_data' in the grid's frame (x, y used), its returns in scan order
+  // when options.max_surface_gap() > 0. Grows 'grid' as needed; non-finite
+  // points are skipped.
   void Insert(const sensor::RangeData& range_data, ProbabilityGrid* grid) const;
 
  private:

@@ -1,5 +1,6 @@
 #include "mapping/range_data_inserter_2d.h"
 
+#include <cmath>
 #include <set>
 #include <tuple>
 
@@ -157,6 +158,46 @@ TEST(RangeDataInserter2DTest, ValidatesOptions) {
   EXPECT_NE(ValidateRangeDataInserterOptions(options).message().find(
                 "free_space_max_height_offset"),
             std::string::npos);
+  options = Options();
+  options.set_max_surface_gap(std::nan(""));
+  EXPECT_NE(ValidateRangeDataInserterOptions(options).message().find(
+                "max_surface_gap"),
+            std::string::npos);
+}
+
+// A wall along y = 1.55 seen at a grazing angle: returns 0.3 m apart, with
+// unknown cells between them unless the gap option joins them.
+TEST(RangeDataInserter2DTest, SurfaceGapJoinsConsecutiveReturnsOnly) {
+  sensor::RangeData range_data;
+  range_data.origin = Eigen::Vector3f(0.05f, 0.05f, 0.f);
+  for (const float x : {0.35f, 0.65f, 0.95f, 1.85f}) {
+    range_data.returns.emplace_back(x, 1.55f, 0.f);
+  }
+  for (const double gap : {0., 0.35}) {
+    proto::RangeDataInserterOptions2D options = Options();
+    options.set_insert_free_space(false);
+    options.set_max_surface_gap(gap);
+    ProbabilityGrid grid = MakeGrid();
+    ProbabilityGridRangeDataInserter2D(options).Insert(range_data, &grid);
+    const auto cell = [&](float x) {
+      return grid.limits().GetCellIndex(Eigen::Vector2f(x, 1.55f));
+    };
+    for (const float x : {0.35f, 0.65f, 0.95f, 1.85f}) {
+      EXPECT_NEAR(grid.GetProbability(cell(x)), 0.7f, 1e-3f) << x;
+    }
+    // Between the first three returns: hits (once each) only with the gap.
+    for (const float x : {0.45f, 0.55f, 0.75f, 0.85f}) {
+      if (gap > 0.) {
+        EXPECT_NEAR(grid.GetProbability(cell(x)), 0.7f, 1e-3f) << x;
+      } else {
+        EXPECT_FALSE(grid.IsKnown(cell(x))) << x;
+      }
+    }
+    // 0.9 m from the third to the fourth return: a different surface.
+    for (const float x : {1.05f, 1.45f, 1.75f}) {
+      EXPECT_FALSE(grid.IsKnown(cell(x))) << gap << " " << x;
+    }
+  }
 }
 
 }  // namespace
