@@ -35,6 +35,14 @@ TRAJECTORY_BUILDER_2D = {
     rotation_weight = 0.1,
     ceres_solver_options = CERES_SCAN_MATCHER_2D.ceres_solver_options,
   },
+  -- Keep the prediction along directions the scan does not constrain (off:
+  -- see README "Local SLAM on uneven floors").
+  prediction_fusion = {
+    enabled = false,
+    prediction_information = 1.,
+    hessian_step = 0.025,
+    degenerate_curvature = 0.,
+  },
   motion_filter = {
     max_time_seconds = 5.,
     max_distance_meters = 0.2,

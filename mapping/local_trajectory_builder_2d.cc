@@ -1,9 +1,12 @@
 #include "mapping/local_trajectory_builder_2d.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "Eigen/Eigenvalues"
 #include "common/transform_proto.h"
+#include "glog/logging.h"
 #include "sensor/voxel_filter.h"
 
 namespace thermal_slam {
@@ -101,6 +104,32 @@ sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
   return points;
 }
 
+common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
+                                   const common::Rigid2d& matched,
+                                   const Eigen::Matrix2d& cost_hessian,
+                                   const double prediction_information,
+                                   const double degenerate_curvature) {
+  // Per eigen-direction of the curvature: a weighted mean of the matched and
+  // predicted translations. Negative curvature (not at a minimum) carries no
+  // information.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(cost_hessian);
+  const Eigen::Vector2d& t_matched = matched.translation();
+  const Eigen::Vector2d& t_predicted = predicted.translation();
+  Eigen::Vector2d fused = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d direction = solver.eigenvectors().col(i);
+    double information = std::max(0., solver.eigenvalues()(i));
+    if (information < degenerate_curvature) information = 0.;
+    fused += direction *
+             (information * direction.dot(t_matched) +
+              prediction_information * direction.dot(t_predicted)) /
+             (information + prediction_information);
+  }
+  VLOG(1) << "curvature " << solver.eigenvalues().transpose() << " shift "
+          << (fused - t_matched).transpose();
+  return common::Rigid2d(fused, matched.rotation().angle());
+}
+
 common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
     const common::Rigid2d& predicted,
     const sensor::PointCloud& point_cloud) const {
@@ -119,7 +148,17 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
                                                : initial.translation();
   ceres_matcher_.Match(target_translation, initial, point_cloud, grid, &matched,
                        &summary);
-  return matched;
+  VLOG(2) << "match predicted " << predicted.translation().transpose()
+          << " correlative " << initial.translation().transpose() << " ceres "
+          << matched.translation().transpose();
+  if (!options_.prediction_fusion().enabled()) return matched;
+  return FuseWithPrediction(
+      predicted, matched,
+      ceres_matcher_.TranslationCostHessian(
+          matched, point_cloud, grid,
+          options_.prediction_fusion().hessian_step()),
+      options_.prediction_fusion().prediction_information(),
+      options_.prediction_fusion().degenerate_curvature());
 }
 
 std::unique_ptr<LocalTrajectoryBuilder2D::MatchingResult>

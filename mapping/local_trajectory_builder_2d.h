@@ -25,6 +25,18 @@
 namespace thermal_slam {
 namespace mapping {
 
+// The translation of 'matched' moved towards 'predicted' along the directions
+// where the matcher's cost has little curvature (options proto
+// PredictionFusionOptions): per eigenvector v of 'cost_hessian' with
+// eigenvalue h (negative ones count as 0), v.t = (h v.t_matched + p
+// v.t_predicted) / (h + p) with p = 'prediction_information' > 0. The rotation
+// is the matched one.
+common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
+                                   const common::Rigid2d& matched,
+                                   const Eigen::Matrix2d& cost_hessian,
+                                   double prediction_information,
+                                   double degenerate_curvature);
+
 // Local SLAM for one trajectory (Hess et al. 2016, Sec. IV): each scan is
 // gravity-compensated with the nearest IMU reading (projected on the level
 // plane), motion-compensated per beam, filtered, matched against the active

@@ -92,6 +92,19 @@ absl::Status ValidateStaticReturnFilterOptions(
                     options.max_history_nodes(), 1)});
 }
 
+absl::Status ValidatePredictionFusionOptions(
+    const proto::PredictionFusionOptions& options) {
+  return FirstError(
+      {CheckFinite(
+           "prediction_fusion.",
+           {{"prediction_information", options.prediction_information()},
+            {"hessian_step", options.hessian_step()}},
+           /*positive=*/true),
+       CheckFinite("prediction_fusion.",
+                   {{"degenerate_curvature", options.degenerate_curvature()}},
+                   /*positive=*/false)});
+}
+
 absl::Status ValidateTrajectoryBuilderOptions(
     const proto::TrajectoryBuilderOptions& options) {
   return Prefixed(
@@ -109,7 +122,8 @@ absl::Status ValidateTrajectoryBuilderOptions(
                options.ceres_scan_matcher()),
            ValidateMotionFilterOptions(options.motion_filter()),
            ValidatePoseExtrapolatorOptions(options.pose_extrapolator()),
-           ValidateStaticReturnFilterOptions(options.static_return_filter())}));
+           ValidateStaticReturnFilterOptions(options.static_return_filter()),
+           ValidatePredictionFusionOptions(options.prediction_fusion())}));
 }
 
 absl::Status ValidateConstraintBuilderOptions(

@@ -30,6 +30,10 @@ absl::Status ValidateAdaptiveVoxelFilterOptions(
 // and > 0, min_baseline finite and >= 0, min_confirming_nodes and
 // max_history_nodes >= 1 (checked when disabled too: the values are in the
 // file and would be wrong the day it is enabled).
+// prediction_fusion.*: prediction_information and hessian_step > 0,
+// degenerate_curvature >= 0, all finite.
+absl::Status ValidatePredictionFusionOptions(
+    const proto::PredictionFusionOptions& options);
 absl::Status ValidateStaticReturnFilterOptions(
     const proto::StaticReturnFilterOptions& options);
 

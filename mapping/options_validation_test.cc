@@ -214,6 +214,36 @@ TEST(OptionsValidationTest, MotionFilterAndPoseExtrapolator) {
   });
 }
 
+TEST(OptionsValidationTest, PredictionFusionAndSurfaceGap) {
+  ExpectAllRejected({
+      {"trajectory_builder.prediction_fusion.prediction_information",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_prediction_fusion()
+             ->set_prediction_information(0.);
+       }},
+      {"trajectory_builder.prediction_fusion.hessian_step",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_prediction_fusion()
+             ->set_hessian_step(kNaN);
+       }},
+      {"trajectory_builder.prediction_fusion.degenerate_curvature",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_prediction_fusion()
+             ->set_degenerate_curvature(-1.);
+       }},
+      {"trajectory_builder.submaps.range_data_inserter.max_surface_gap",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_submaps()
+             ->mutable_range_data_inserter()
+             ->set_max_surface_gap(-0.3);
+       }},
+  });
+}
+
 TEST(OptionsValidationTest, StaticReturnFilter) {
   ExpectAllRejected({
       {"trajectory_builder.static_return_filter.match_radius",

@@ -1,7 +1,9 @@
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
 
 #include <cmath>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "ceres/cubic_interpolation.h"
@@ -205,6 +207,42 @@ void CeresScanMatcher2D::Match(const Eigen::Vector2d& target_translation,
   ceres::Solve(ceres_solver_options_, &problem,
                summary != nullptr ? summary : &local_summary);
   *pose_estimate = common::Rigid2d(Eigen::Vector2d(pose[0], pose[1]), pose[2]);
+}
+
+Eigen::Matrix2d CeresScanMatcher2D::TranslationCostHessian(
+    const common::Rigid2d& pose, const sensor::PointCloud& point_cloud,
+    const ProbabilityGrid& grid, const double step) const {
+  CHECK_GT(step, 0.);
+  if (point_cloud.empty()) return Eigen::Matrix2d::Zero();
+  const OccupiedSpaceCostFunction cost_function(
+      options_.occupied_space_weight() /
+          std::sqrt(static_cast<double>(point_cloud.size())),
+      point_cloud, grid);
+  std::vector<double> residuals(point_cloud.size());
+  const auto cost = [&](const double dx, const double dy) {
+    const double shifted[3] = {pose.translation().x() + dx,
+                               pose.translation().y() + dy,
+                               pose.rotation().angle()};
+    cost_function(shifted, residuals.data());
+    double sum = 0.;
+    for (const double r : residuals) sum += r * r;
+    return sum;
+  };
+  if (VLOG_IS_ON(3)) {
+    std::string line = "landscape";
+    for (int k = -15; k <= 15; ++k)
+      line += " " + std::to_string(cost(0.02 * k, 0.) - cost(0., 0.));
+    VLOG(3) << line;
+  }
+  const double h2 = step * step;
+  const double center = cost(0., 0.);
+  Eigen::Matrix2d hessian;
+  hessian(0, 0) = (cost(step, 0.) - 2. * center + cost(-step, 0.)) / h2;
+  hessian(1, 1) = (cost(0., step) - 2. * center + cost(0., -step)) / h2;
+  hessian(0, 1) = hessian(1, 0) = (cost(step, step) - cost(step, -step) -
+                                   cost(-step, step) + cost(-step, -step)) /
+                                  (4. * h2);
+  return hessian;
 }
 
 }  // namespace scan_matching

@@ -35,6 +35,17 @@ class CeresScanMatcher2D {
              common::Rigid2d* pose_estimate,
              ceres::Solver::Summary* summary) const;
 
+  // Curvature of the occupied-space cost F(x, y) = sum_k r_k^2 (the residuals
+  // of Match, same scaling) in translation at 'pose', by central second
+  // differences with step 'step' (m). Unlike J^T J this stays meaningful where
+  // points sit on the peaks of the smoothed grid (zero gradient, large
+  // curvature); a direction along which sliding the scan does not change the
+  // cost (two parallel walls) has a near-zero eigenvalue.
+  Eigen::Matrix2d TranslationCostHessian(const common::Rigid2d& pose,
+                                         const sensor::PointCloud& point_cloud,
+                                         const ProbabilityGrid& grid,
+                                         double step) const;
+
  private:
   const proto::CeresScanMatcherOptions2D options_;
   ceres::Solver::Options ceres_solver_options_;

@@ -1,5 +1,6 @@
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
 
+#include "Eigen/Eigenvalues"
 #include "common/math.h"
 #include "gtest/gtest.h"
 #include "mapping/scan_matching/scan_matcher_test_util.h"
@@ -66,6 +67,36 @@ TEST_F(CeresScanMatcher2DTest, ValidatesOptions) {
   EXPECT_NE(ValidateCeresScanMatcherOptions(options).message().find(
                 "max_num_iterations"),
             std::string::npos);
+}
+
+// Two long parallel walls (a corridor along x): sliding the scan along the
+// walls changes nothing, across them a lot; in a room both directions are
+// constrained.
+TEST(CeresScanMatcher2DCurvatureTest, FlatAlongACorridorCurvedInARoom) {
+  const CeresScanMatcher2D matcher(Options());
+  const std::vector<testing::Segment> corridor = {{{-20., 1.}, {40., 1.}},
+                                                  {{-20., 4.}, {40., 4.}}};
+  std::vector<common::Rigid2d> poses;
+  for (double x = 0.; x <= 8.; x += 0.5)
+    poses.emplace_back(Eigen::Vector2d(x, 2.5), 0.);
+  const auto corridor_grid = testing::MakeRoomGrid(corridor, poses, 0.05);
+  const common::Rigid2d pose({4., 2.5}, 0.);
+  const Eigen::Matrix2d corridor_hessian = matcher.TranslationCostHessian(
+      pose, testing::ScanFrom(corridor, pose, 360, 8.), *corridor_grid, 0.025);
+  EXPECT_GT(corridor_hessian(1, 1), 20.);
+  EXPECT_LT(std::abs(corridor_hessian(0, 0)), 0.01 * corridor_hessian(1, 1));
+
+  const std::vector<testing::Segment> room = testing::RoomWithLShapedObstacle();
+  const auto room_grid =
+      testing::MakeRoomGrid(room, testing::DefaultScanPoses(), 0.05);
+  const common::Rigid2d room_pose({5., 3.}, 0.3);
+  const Eigen::Matrix2d room_hessian = matcher.TranslationCostHessian(
+      room_pose, testing::ScanFrom(room, room_pose), *room_grid, 0.025);
+  const Eigen::Vector2d eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(room_hessian)
+          .eigenvalues();
+  EXPECT_GT(eigenvalues.minCoeff(), 0.2 * eigenvalues.maxCoeff());
+  EXPECT_GT(eigenvalues.minCoeff(), 20.);
 }
 
 }  // namespace
