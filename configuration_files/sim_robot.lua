@@ -45,4 +45,22 @@ options.trajectory_builder.adaptive_voxel_filter.min_num_points = 600
 -- deg; the start-up stall of local SLAM, 1.2 m lost in the first 5 s, is gone).
 options.trajectory_builder.imu_gravity.orientation_filter_time_constant_s = 2.
 
+-- The undulating floor tilts the laser plane by up to ~3 degrees: it meets the
+-- floor 10-15 m ahead and leaves the handrail's band 7 m ahead, returns that
+-- move with the robot; past the handrail (x 14-17 m) two parallel lines are
+-- all that is left, so nothing fixes the pose along them for ~5 s. Three
+-- options together (README "Local SLAM on uneven floors"; site_floor local
+-- SLAM only, RMSE seed 1 90 s 3.25 -> 0.022 m, seed 2 90 s 2.68 -> 0.019 m,
+-- seed 3 25 s 0.97 -> 0.021 m):
+-- match only returns also seen from 0.5 m away (insert all of them),
+options.trajectory_builder.static_return_filter.enabled = true
+options.trajectory_builder.static_return_filter.use_for_insertion = false
+-- keep the constant-velocity prediction along directions the scan does not
+-- constrain,
+options.trajectory_builder.prediction_fusion.enabled = true
+options.trajectory_builder.prediction_fusion.degenerate_curvature = 8.
+-- and join consecutive returns on one surface in the grid, so that a young
+-- submap's dotted far walls do not hold the robot at the start.
+options.trajectory_builder.submaps.range_data_inserter.max_surface_gap = 0.3
+
 return options

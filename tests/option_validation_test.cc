@@ -111,7 +111,11 @@ TEST(OptionValidationTest, RunSummaryShowsLocalSlamCounters) {
   EXPECT_THAT(result.output,
               HasSubstr("scans without an IMU reading (taken as level): "));
   EXPECT_THAT(result.output, HasSubstr("scans skipped, too few points: 0 "));
-  EXPECT_THAT(result.output, HasSubstr("static return filter: off"));
+  // sim_robot.lua matches only confirmed returns and inserts all of them.
+  EXPECT_THAT(result.output,
+              HasSubstr("static return filter, unconfirmed (dropped): "
+                        "matching points "));
+  EXPECT_THAT(result.output, Not(HasSubstr("inserted returns")));
 }
 
 }  // namespace

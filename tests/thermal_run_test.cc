@@ -8,7 +8,9 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/ply_writer.h"
+#include "io/tum_trajectory.h"
 #include "tests/testing/run_program.h"
+#include "thermal_slam/evaluation/trajectory_metrics.h"
 #include "thermal_slam/thermal/thermal_map_evaluation.h"
 
 namespace thermal_slam {
@@ -52,6 +54,19 @@ TEST(ThermalRunTest, ShortSiteFloorRunGivesAnAccurateThermalMap) {
     EXPECT_NE(vertices->UcharProperty(name), nullptr) << name;
   }
   EXPECT_GT(vertices->num_vertices(), 5000u);
+
+  // Local and global SLAM on the undulating floor (issue 4's error bound on
+  // a short run): the start-up drive past the south facade, where a young
+  // submap and the floor ahead used to hold the robot back by 1-2 m. Measured
+  // 0.021 m RMSE (local SLAM only).
+  const auto estimate = io::ReadTumTrajectory(out + "/trajectory.tum");
+  const auto ground_truth = io::ReadTumTrajectory(data + "/ground_truth.tum");
+  ASSERT_TRUE(estimate.ok() && ground_truth.ok());
+  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
+      *estimate, *ground_truth, /*max_interpolation_gap_s=*/0.1);
+  ASSERT_TRUE(ate.ok()) << ate.status();
+  EXPECT_LT(ate->translation.rmse, 0.05);
+  EXPECT_LT(ate->translation.max, 0.15);
 
   // With the true poses, the map is accurate where it exists.
   const auto map =

@@ -34,16 +34,24 @@ std::string LocalSlamSummary(
   if (statistics.num_matching_points == 0 &&
       statistics.num_inserted_returns == 0) {
     absl::StrAppend(&out, "  static return filter: off\n");
-  } else {
-    absl::StrAppend(
-        &out, "  static return filter, unconfirmed (dropped): matching points ",
-        CountAndPercent(statistics.num_matching_points_unconfirmed,
-                        statistics.num_matching_points),
-        " of ", statistics.num_matching_points, ", inserted returns ",
-        CountAndPercent(statistics.num_inserted_returns_unconfirmed,
-                        statistics.num_inserted_returns),
-        " of ", statistics.num_inserted_returns, "\n");
+    return out;
   }
+  // Only the uses the robot file enabled (matching and/or insertion).
+  absl::StrAppend(&out, "  static return filter, unconfirmed (dropped):");
+  if (statistics.num_matching_points > 0) {
+    absl::StrAppend(&out, " matching points ",
+                    CountAndPercent(statistics.num_matching_points_unconfirmed,
+                                    statistics.num_matching_points),
+                    " of ", statistics.num_matching_points);
+  }
+  if (statistics.num_inserted_returns > 0) {
+    absl::StrAppend(&out, statistics.num_matching_points > 0 ? "," : "",
+                    " inserted returns ",
+                    CountAndPercent(statistics.num_inserted_returns_unconfirmed,
+                                    statistics.num_inserted_returns),
+                    " of ", statistics.num_inserted_returns);
+  }
+  absl::StrAppend(&out, "\n");
   return out;
 }
 

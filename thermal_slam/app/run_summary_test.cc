@@ -35,6 +35,20 @@ TEST(RunSummaryTest, LocalSlamWithStaticReturnFilter) {
             "250 (25.0%) of 1000, inserted returns 40 (10.0%) of 400\n");
 }
 
+TEST(RunSummaryTest, StaticReturnFilterForMatchingOnly) {
+  mapping::LocalTrajectoryBuilder2D::Statistics statistics;
+  statistics.num_scans = 10;
+  statistics.num_nodes = 4;
+  statistics.num_matching_points = 1000;
+  statistics.num_matching_points_unconfirmed = 5;
+  EXPECT_EQ(LocalSlamSummary(statistics),
+            "local SLAM: 10 scans, 4 nodes\n"
+            "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
+            "  scans skipped, too few points: 0 (0.0%)\n"
+            "  static return filter, unconfirmed (dropped): matching points "
+            "5 (0.5%) of 1000\n");
+}
+
 TEST(RunSummaryTest, NoScans) {
   EXPECT_EQ(LocalSlamSummary({}),
             "local SLAM: 0 scans, 0 nodes\n"
