@@ -1,12 +1,16 @@
 #include "thermal_slam/offline_run.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
+#include <tuple>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -14,12 +18,15 @@
 #include "io/builtin_sources.h"
 #include "io/tum_trajectory.h"
 #include "mapping/map_builder.h"
+#include "mapping/pose_graph_state.h"
 #include "sensor/sensor_source.h"
 #include "thermal_slam/app/options_validation.h"
 #include "thermal_slam/state/state_builder.h"
 #include "thermal_slam/state/state_file.h"
 #include "thermal_slam/state/state_outputs.h"
+#include "thermal_slam/thermal/thermal_map_builder.h"
 #include "thermal_slam/thermal/thermal_plugin.h"
+#include "thermal_slam/thermal/thermal_state.h"
 
 namespace thermal_slam {
 namespace {
@@ -118,7 +125,8 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     if (!plugin.ok()) return plugin.status();
     thermal_plugin = std::move(*plugin);
   }
-  mapping::MapBuilder map_builder(options);
+  // Freed once its state is saved (before the state file is assembled).
+  auto map_builder = std::make_unique<mapping::MapBuilder>(options);
   state::SavedState loaded;
   if (!run_options.load_state.empty()) {
     const auto load_start = std::chrono::steady_clock::now();
@@ -127,7 +135,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     if (!read.ok()) return read.status();
     loaded = std::move(*read);
     absl::Status status =
-        state::LoadIntoMapBuilder(loaded, /*freeze=*/true, &map_builder);
+        state::LoadIntoMapBuilder(loaded, /*freeze=*/true, map_builder.get());
     if (!status.ok()) {
       return absl::InvalidArgumentError(absl::StrCat(
           run_options.load_state, ": cannot load: ", status.message()));
@@ -141,10 +149,10 @@ absl::StatusOr<OfflineRunResult> RunOffline(
         "--localize_only needs a map to localise in (--load_state=FILE)");
   }
   if (thermal_plugin != nullptr) {
-    map_builder.AddObserver(thermal_plugin.get());
-    map_builder.pose_graph()->AddResidualProvider(thermal_plugin.get());
+    map_builder->AddObserver(thermal_plugin.get());
+    map_builder->pose_graph()->AddResidualProvider(thermal_plugin.get());
   }
-  const int trajectory_id = map_builder.AddTrajectoryBuilder(
+  const int trajectory_id = map_builder->AddTrajectoryBuilder(
       options.sensors(), nullptr, run_options.localize_only);
   result.trajectory_id = trajectory_id;
 
@@ -168,13 +176,13 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     const common::Time time = sensor::GetTime(**message);
     if (!first_time.has_value()) first_time = time;
     last_time = std::max(last_time, time);
-    map_builder.AddSensorData(trajectory_id, **message);
+    map_builder->AddSensorData(trajectory_id, **message);
     progress.Update((*source)->Progress(),
                     common::ToSeconds(last_time - *first_time), wall_seconds());
   }
-  map_builder.FinishTrajectory(trajectory_id);
+  map_builder->FinishTrajectory(trajectory_id);
   if (thermal_plugin != nullptr) thermal_plugin->Flush();
-  map_builder.RunFinalOptimization();
+  map_builder->RunFinalOptimization();
   progress.Finish();
   result.wall_time_s = wall_seconds();
   if (first_time.has_value()) {
@@ -182,11 +190,11 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   }
   result.report = (*source)->report();
   if (const mapping::LocalTrajectoryBuilder2D* builder =
-          map_builder.local_trajectory_builder(trajectory_id)) {
+          map_builder->local_trajectory_builder(trajectory_id)) {
     result.local_slam = builder->statistics();
   }
 
-  const mapping::PoseGraphState pose_graph = map_builder.SaveState();
+  mapping::PoseGraphState pose_graph = map_builder->SaveState();
   for (const proto::TrajectoryState& trajectory : pose_graph.trajectories) {
     if (trajectory.trajectory_id() == trajectory_id) {
       result.num_scans = trajectory.scans().time_ns_size();
@@ -196,31 +204,45 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     if (node.id().trajectory_id() == trajectory_id) ++result.num_nodes;
   }
   for (const mapping::Constraint& constraint :
-       map_builder.pose_graph()->constraints()) {
+       map_builder->pose_graph()->constraints()) {
     ++result.num_constraints;
     if (constraint.tag == mapping::Constraint::INTER_SUBMAP)
       ++result.num_loop_closures;
   }
 
+  // Peak memory: from here on the map builder's data lives on in 'pose_graph'
+  // (and then in the state), the thermal clouds in their compact form.
+  map_builder.reset();
+
   // The thermal map of this session's clouds: temperatures change between
   // sessions (curing), so fusing them with the loaded ones would mix ages
   // (and the non-wall filter would drop the disagreeing voxels). The loaded
   // clouds stay in the state.
-  std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>
+  std::map<mapping::NodeId, std::shared_ptr<const thermal::CompactThermalCloud>>
       new_clouds;
   std::vector<thermal::ThermalMapPoint> thermal_map;
   if (thermal_plugin != nullptr) {
-    new_clouds = thermal_plugin->clouds();
-    thermal_map = state::FuseThermalMap(
-        new_clouds, pose_graph, options.sensors().laser_height_above_floor(),
-        options.thermal());
+    new_clouds = thermal_plugin->TakeCompactClouds();
+    std::map<mapping::NodeId, common::Rigid3d> poses;
+    for (const proto::NodeState& node : pose_graph.nodes) {
+      const absl::StatusOr<common::Rigid3d> pose =
+          mapping::Rigid3dFromStateProto(node.global_pose(), "node");
+      if (pose.ok()) poses[mapping::FromProto(node.id())] = *pose;
+    }
+    thermal_map =
+        thermal::BuildThermalMap(new_clouds, poses,
+                                 options.sensors().laser_height_above_floor(),
+                                 options.thermal())
+            .points;
     const thermal::ThermalPlugin::Statistics stats =
         thermal_plugin->statistics();
     LOG(INFO) << "thermal plugin: " << stats.num_images << " images ("
               << stats.num_images_decoded << " decoded, "
               << stats.num_decode_errors << " bad), " << stats.num_nodes
               << " nodes (" << stats.num_nodes_without_image
-              << " without a frame), " << stats.num_points << " wall points in "
+              << " without a frame), " << stats.num_points << " wall points ("
+              << stats.cloud_bytes / 1e6 << " MB in memory, "
+              << stats.num_verbatim_points << " verbatim) in "
               << stats.cloud_seconds
               << " s; residuals: " << stats.num_residual_pairs << " pairs, "
               << stats.num_correspondences << " correspondences (last), "
@@ -228,11 +250,44 @@ absl::StatusOr<OfflineRunResult> RunOffline(
               << " s; thermal map: " << thermal_map.size() << " points from "
               << new_clouds.size() << " clouds";
   }
-  const state::SavedState saved = state::CollectState(
+  state::SavedState saved = state::CollectState(
       options,
       MakeSession(options, run_options, loaded.session.site_name(), first_time,
                   last_time),
-      pose_graph, loaded.thermal_clouds, new_clouds, thermal_map);
+      pose_graph, loaded.thermal_clouds, /*new_clouds=*/{}, thermal_map);
+  pose_graph = mapping::PoseGraphState();
+  thermal_map = {};
+  // This session's clouds, as CollectState would add them (nodes of the pose
+  // graph that have no loaded cloud), converted and freed one at a time so
+  // that the decoded clouds never exist all at once.
+  std::set<mapping::NodeId> nodes;
+  for (const proto::NodeState& node : saved.nodes) {
+    nodes.insert(mapping::FromProto(node.id()));
+  }
+  std::set<mapping::NodeId> have_cloud;
+  for (const proto::ThermalCloudState& cloud : saved.thermal_clouds) {
+    have_cloud.insert(mapping::FromProto(cloud.node_id()));
+  }
+  const bool append_only = have_cloud.empty();
+  for (auto it = new_clouds.begin(); it != new_clouds.end();
+       it = new_clouds.erase(it)) {
+    if (nodes.count(it->first) == 0 || have_cloud.count(it->first) != 0) {
+      continue;
+    }
+    saved.thermal_clouds.push_back(
+        thermal::ThermalCloudToProto(it->first, it->second->Decode()));
+  }
+  if (!append_only) {
+    std::sort(saved.thermal_clouds.begin(), saved.thermal_clouds.end(),
+              [](const proto::ThermalCloudState& a,
+                 const proto::ThermalCloudState& b) {
+                return mapping::FromProto(a.node_id()) <
+                       mapping::FromProto(b.node_id());
+              });
+  }
+  // Return the freed pages of the run (glibc keeps them otherwise) before
+  // the state file is written.
+  malloc_trim(0);
 
   const std::filesystem::path out(run_options.output_dir);
   const std::string state_path = (out / "state.pbstream").string();

@@ -175,6 +175,32 @@ std::vector<float> ExtrusionHeights(
   return heights;
 }
 
+Eigen::Vector3d WallPointInCamera(const Eigen::Matrix3d& rotation,
+                                  const Eigen::Vector3d& translation,
+                                  const WallColumn& column,
+                                  const float height) {
+  const Eigen::Vector3d base_in_camera =
+      rotation * Eigen::Vector3d(column.position.x(), column.position.y(), 0.) +
+      translation;
+  const Eigen::Vector3d up_in_camera = rotation.col(2);
+  return base_in_camera + height * up_in_camera;
+}
+
+float CosIncidence(const Eigen::Vector3f& position,
+                   const Eigen::Vector2f& normal,
+                   const Eigen::Vector3f& camera_position, const float range) {
+  const Eigen::Vector3f ray = (position - camera_position) / range;
+  return -ray.dot(Eigen::Vector3f(normal.x(), normal.y(), 0.f));
+}
+
+float IncidenceAngle(const float cos_incidence) {
+  return std::acos(std::min(1.f, cos_incidence));
+}
+
+float PixelFootprint(const float depth, const double fx) {
+  return static_cast<float>(depth / fx);
+}
+
 float SampleBilinear(const cv::Mat& image, const Eigen::Vector2d& pixel) {
   CHECK_EQ(image.type(), CV_32FC1);
   const double x0f = std::floor(pixel.x());
@@ -226,13 +252,9 @@ ThermalCloud ComputeThermalCloud(
   const double splat_pixels_metres =
       0.5 * options.occlusion_splat_size() * camera.fx();
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
-    const Eigen::Vector3d base_in_camera =
-        rotation * Eigen::Vector3d(columns[c].position.x(),
-                                   columns[c].position.y(), 0.) +
-        translation;
-    const Eigen::Vector3d up_in_camera = rotation.col(2);
     for (int h = 0; h < static_cast<int>(heights.size()); ++h) {
-      const Eigen::Vector3d p = base_in_camera + heights[h] * up_in_camera;
+      const Eigen::Vector3d p =
+          WallPointInCamera(rotation, translation, columns[c], heights[h]);
       const double range = p.norm();
       if (range > max_range) continue;
       const std::optional<Eigen::Vector2d> pixel =
@@ -273,9 +295,8 @@ ThermalCloud ComputeThermalCloud(
     const WallColumn& column = columns[candidate.column];
     const Eigen::Vector3f position(column.position.x(), column.position.y(),
                                    heights[candidate.height]);
-    const Eigen::Vector3f ray = (position - camera_position) / candidate.range;
-    const Eigen::Vector3f normal(column.normal.x(), column.normal.y(), 0.f);
-    const float cos_incidence = -ray.dot(normal);
+    const float cos_incidence =
+        CosIncidence(position, column.normal, camera_position, candidate.range);
     if (cos_incidence < cos_max_incidence) continue;
     const float temperature = SampleBilinear(celsius, candidate.pixel);
     if (!std::isfinite(temperature)) continue;
@@ -284,8 +305,8 @@ ThermalCloud ComputeThermalCloud(
     point.normal = column.normal;
     point.temperature = temperature;
     point.range = candidate.range;
-    point.incidence = std::acos(std::min(1.f, cos_incidence));
-    point.footprint = static_cast<float>(candidate.depth / camera.fx());
+    point.incidence = IncidenceAngle(cos_incidence);
+    point.footprint = PixelFootprint(candidate.depth, camera.fx());
     point.column = candidate.column;
     cloud.points.push_back(point);
   }

@@ -84,6 +84,25 @@ void CutDiscontinuousColumns(double vertical_spacing,
                              const proto::ColumnContinuityOptions& options,
                              std::vector<ThermalPoint>* points);
 
+// The view-dependent values of a wall point, split out of ComputeThermalCloud
+// so that CompactThermalCloud recomputes them with the same arithmetic (bit for
+// bit) instead of storing them:
+// The point of 'column' at 'height' (node frame) in the camera frame given by
+// rotation/translation (camera_from_node); its norm (as float) is the point's
+// range, its z (as float) the depth.
+Eigen::Vector3d WallPointInCamera(const Eigen::Matrix3d& rotation,
+                                  const Eigen::Vector3d& translation,
+                                  const WallColumn& column, float height);
+// The cosine of the angle between the viewing ray (from 'camera_position' to
+// 'position', 'range' away) and the horizontal 'normal'.
+float CosIncidence(const Eigen::Vector3f& position,
+                   const Eigen::Vector2f& normal,
+                   const Eigen::Vector3f& camera_position, float range);
+// ThermalPoint::incidence and ::footprint from the cosine above, the depth and
+// the camera's focal length fx (pixels).
+float IncidenceAngle(float cos_incidence);
+float PixelFootprint(float depth, double fx);
+
 // Bilinear interpolation of a CV_32FC1 image at 'pixel' (pixel centres at
 // integer coordinates); NaN outside the image or next to a NaN pixel.
 float SampleBilinear(const cv::Mat& image, const Eigen::Vector2d& pixel);

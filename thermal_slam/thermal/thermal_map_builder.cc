@@ -11,19 +11,11 @@
 namespace thermal_slam {
 namespace thermal {
 
-ThermalMapBuildResult BuildThermalMap(
-    const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
-        clouds,
-    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalOptions& options) {
-  ThermalMap map(options.map());
-  const common::Rigid3d lift =
-      common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
-  for (const auto& [id, cloud] : clouds) {
-    const auto it = map_from_node.find(id);
-    if (it == map_from_node.end()) continue;
-    map.AddCloud(*cloud, lift * it->second);
-  }
+namespace {
+
+// Extracts the fused points of 'map' and applies the non-wall filter.
+ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
+                                       const proto::ThermalOptions& options) {
   ThermalMapBuildResult result;
   std::vector<ThermalMapPoint> points = map.ExtractPoints();
   result.num_fused = static_cast<int>(points.size());
@@ -36,6 +28,42 @@ ThermalMapBuildResult BuildThermalMap(
     result.points = std::move(points);
   }
   return result;
+}
+
+common::Rigid3d Lift(const double z_offset) {
+  return common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
+}
+
+}  // namespace
+
+ThermalMapBuildResult BuildThermalMap(
+    const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const double z_offset, const proto::ThermalOptions& options) {
+  ThermalMap map(options.map());
+  const common::Rigid3d lift = Lift(z_offset);
+  for (const auto& [id, cloud] : clouds) {
+    const auto it = map_from_node.find(id);
+    if (it == map_from_node.end()) continue;
+    map.AddCloud(*cloud, lift * it->second);
+  }
+  return FinishThermalMap(map, options);
+}
+
+ThermalMapBuildResult BuildThermalMap(
+    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const double z_offset, const proto::ThermalOptions& options) {
+  ThermalMap map(options.map());
+  const common::Rigid3d lift = Lift(z_offset);
+  for (const auto& [id, cloud] : clouds) {
+    const auto it = map_from_node.find(id);
+    if (it == map_from_node.end()) continue;
+    map.AddCloud(cloud->Decode(), lift * it->second);
+  }
+  return FinishThermalMap(map, options);
 }
 
 std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(

@@ -12,6 +12,7 @@
 #include "mapping/id.h"
 #include "mapping/trajectory_node.h"
 #include "proto/thermal_options.pb.h"
+#include "thermal_slam/thermal/compact_thermal_cloud.h"
 #include "thermal_slam/thermal/non_wall_filter.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_map.h"
@@ -31,6 +32,13 @@ struct ThermalMapBuildResult {
 // filter if enabled.
 ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    double z_offset, const proto::ThermalOptions& options);
+
+// The same for the thermal plugin's compact clouds, decoding one at a time.
+ThermalMapBuildResult BuildThermalMap(
+    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
     double z_offset, const proto::ThermalOptions& options);

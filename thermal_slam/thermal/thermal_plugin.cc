@@ -99,7 +99,8 @@ ThermalPlugin::ThermalPlugin(const proto::ThermalSlamOptions& options,
       laser_from_camera_(common::ToRigid3(
           options.sensors().thermal_camera().laser_from_camera())),
       lua_projector_(std::move(lua_projector)),
-      heights_(std::move(heights)) {}
+      heights_(std::make_shared<const std::vector<float>>(std::move(heights))) {
+}
 
 ThermalPlugin::TrajectoryState& ThermalPlugin::GetTrajectory(
     const int trajectory_id) {
@@ -262,40 +263,46 @@ void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
       local_from_camera.inverse() * node.pose.local_pose;
   const std::vector<WallColumn> columns = ComputeWallColumns(
       node.returns, options_.extrusion(), options_.projection());
-  auto cloud = std::make_shared<ThermalCloud>(
-      ComputeThermalCloud(columns, heights_, camera_from_node, projector,
-                          nearest->celsius, options_.projection()));
-  cloud->node_time = node.time;
-  cloud->image_time = nearest->raw.time;
-  statistics_.num_points += static_cast<int64_t>(cloud->points.size());
-  clouds_[node.id] = std::move(cloud);
+  ThermalCloud cloud =
+      ComputeThermalCloud(columns, *heights_, camera_from_node, projector,
+                          nearest->celsius, options_.projection());
+  cloud.node_time = node.time;
+  cloud.image_time = nearest->raw.time;
+  auto compact =
+      std::make_shared<const CompactThermalCloud>(CompactThermalCloud::Create(
+          cloud, columns, heights_, camera_from_node, projector.fx()));
+  statistics_.num_points += static_cast<int64_t>(compact->size());
+  statistics_.cloud_bytes += static_cast<int64_t>(compact->MemoryBytes());
+  statistics_.num_verbatim_points +=
+      static_cast<int64_t>(compact->num_verbatim());
+  clouds_[node.id] = std::move(compact);
   statistics_.cloud_seconds += SecondsSince(start);
 }
 
 std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>
 ThermalPlugin::clouds() const {
+  std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>> result;
+  for (const auto& [id, cloud] : compact_clouds()) {
+    result[id] = std::make_shared<const ThermalCloud>(cloud->Decode());
+  }
+  return result;
+}
+
+std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
+ThermalPlugin::compact_clouds() const {
   absl::MutexLock lock(&mutex_);
   return clouds_;
+}
+
+std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
+ThermalPlugin::TakeCompactClouds() {
+  absl::MutexLock lock(&mutex_);
+  return std::move(clouds_);
 }
 
 ThermalPlugin::Statistics ThermalPlugin::statistics() const {
   absl::MutexLock lock(&mutex_);
   return statistics_;
-}
-
-std::shared_ptr<const ThermalCloudIndex> ThermalPlugin::GetIndex(
-    const mapping::NodeId& id,
-    const std::shared_ptr<const ThermalCloud>& cloud) {
-  auto it = indices_.find(id);
-  if (it == indices_.end() || &it->second->cloud() != cloud.get()) {
-    it = indices_
-             .insert_or_assign(
-                 id, std::make_shared<ThermalCloudIndex>(
-                         cloud, options_.residuals().temperature_scale(),
-                         options_.residuals().gradient_neighbours()))
-             .first;
-  }
-  return it->second;
 }
 
 void ThermalPlugin::AddResiduals(
@@ -307,30 +314,35 @@ void ThermalPlugin::AddResiduals(
     return;
   }
   const auto start = std::chrono::steady_clock::now();
-  const auto clouds = this->clouds();
+  const auto clouds = compact_clouds();
   struct Node {
     mapping::NodeId id;
     double* pose;
-    std::shared_ptr<const ThermalCloud> cloud;
+    std::shared_ptr<const CompactThermalCloud> cloud;
   };
   // Nodes with a cloud and a pose block, per trajectory (within one session
   // only: concrete temperatures change between sessions).
   std::map<int, std::vector<Node>> by_trajectory;
   for (const auto& [id, cloud] : clouds) {
-    if (cloud->points.empty()) continue;
+    if (cloud->empty()) continue;
     if (context.IsTrajectoryFrozen(id.trajectory_id)) continue;
     double* pose = context.node_pose(id);
     if (pose == nullptr) continue;
     by_trajectory[id.trajectory_id].push_back(Node{id, pose, cloud});
   }
-  int num_pairs = 0;
-  int num_correspondences = 0;
-  absl::MutexLock index_lock(&index_mutex_);
+  // The pairs (i, j) in the order their residuals go into the problem: per
+  // node i the nearest later nodes j far enough apart in the sequence.
+  struct Pair {
+    const Node* i;
+    const Node* j;
+    std::vector<ThermalCorrespondence> correspondences;
+    bool used = false;  // enough correspondences
+  };
+  std::vector<Pair> pairs;
   for (const auto& [trajectory_id, nodes] : by_trajectory) {
     for (size_t i = 0; i < nodes.size(); ++i) {
       const Node& node_i = nodes[i];
       const common::Rigid2d pose_i = ToRigid2(node_i.pose);
-      // The nearest later nodes, far enough apart in the sequence.
       std::vector<std::pair<double, size_t>> partners;
       for (size_t j = i + 1; j < nodes.size(); ++j) {
         if (nodes[j].id.node_index - node_i.id.node_index <
@@ -348,53 +360,71 @@ void ThermalPlugin::AddResiduals(
       if (static_cast<int>(partners.size()) > options.max_pairs_per_node()) {
         partners.resize(options.max_pairs_per_node());
       }
-      const std::vector<ThermalPoint>& points_i = node_i.cloud->points;
-      const size_t stride = std::max<size_t>(
-          1, points_i.size() /
-                 std::max(1, options.max_correspondences_per_pair()));
       for (const auto& [distance, j] : partners) {
-        const Node& node_j = nodes[j];
-        const common::Rigid2d j_from_i =
-            ToRigid2(node_j.pose).inverse() * pose_i;
-        const std::shared_ptr<const ThermalCloudIndex> index =
-            GetIndex(node_j.id, node_j.cloud);
-        std::vector<ThermalCorrespondence> correspondences;
-        for (size_t k = stride / 2; k < points_i.size(); k += stride) {
-          const ThermalPoint& a = points_i[k];
-          const Eigen::Vector2d a_in_j =
-              j_from_i * a.position.head<2>().cast<double>();
-          const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a.position.z());
-          const std::optional<int> b = index->FindNearest(
-              query, a.temperature, options.max_correspondence_distance());
-          if (!b.has_value()) continue;
-          const ThermalPoint& pb = index->cloud().points[*b];
-          // Opposite faces of a thin wall are not the same surface.
-          const Eigen::Vector2d normal_a_in_j =
-              j_from_i.rotation() * a.normal.cast<double>();
-          if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
-          correspondences.push_back(ThermalCorrespondence{
-              a.position.cast<double>(), a.temperature,
-              pb.position.cast<double>(), pb.normal.cast<double>(),
-              index->gradient(*b), pb.temperature});
-        }
-        if (static_cast<int>(correspondences.size()) <
-            options.min_correspondences()) {
-          continue;
-        }
-        // A pair weighs like one constraint, whatever its number of points.
-        const double scale = 1. / std::sqrt(correspondences.size());
-        for (const ThermalCorrespondence& c : correspondences) {
-          problem->AddResidualBlock(
-              ThermalPairCost::Create(c, scale * options.normal_weight(),
-                                      scale * options.tangential_weight(),
-                                      scale * options.temperature_weight()),
-              new ceres::HuberLoss(scale * options.huber_scale()), node_i.pose,
-              node_j.pose);
-        }
-        ++num_pairs;
-        num_correspondences += static_cast<int>(correspondences.size());
+        pairs.push_back(Pair{&node_i, &nodes[j], {}, false});
       }
     }
+  }
+  // The correspondences, grouped by node j: its cloud is decoded and indexed
+  // once per optimisation and freed after its pairs (an index of every cloud
+  // at once would need ~50 bytes per wall point).
+  std::map<const Node*, std::vector<Pair*>> by_j;
+  for (Pair& pair : pairs) by_j[pair.j].push_back(&pair);
+  for (const auto& [node_j, pairs_of_j] : by_j) {
+    const ThermalCloudIndex index(
+        std::make_shared<const ThermalCloud>(node_j->cloud->Decode()),
+        options.temperature_scale(), options.gradient_neighbours());
+    const common::Rigid2d pose_j = ToRigid2(node_j->pose);
+    for (Pair* pair : pairs_of_j) {
+      const CompactThermalCloud& cloud_i = *pair->i->cloud;
+      const size_t stride = std::max<size_t>(
+          1,
+          cloud_i.size() / std::max(1, options.max_correspondences_per_pair()));
+      const common::Rigid2d j_from_i =
+          pose_j.inverse() * ToRigid2(pair->i->pose);
+      std::vector<ThermalCorrespondence>& correspondences =
+          pair->correspondences;
+      for (size_t k = stride / 2; k < cloud_i.size(); k += stride) {
+        const Eigen::Vector3f a_position = cloud_i.position(k);
+        const float a_temperature = cloud_i.temperature(k);
+        const Eigen::Vector2d a_in_j =
+            j_from_i * a_position.head<2>().cast<double>();
+        const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a_position.z());
+        const std::optional<int> b = index.FindNearest(
+            query, a_temperature, options.max_correspondence_distance());
+        if (!b.has_value()) continue;
+        const ThermalPoint& pb = index.cloud().points[*b];
+        // Opposite faces of a thin wall are not the same surface.
+        const Eigen::Vector2d normal_a_in_j =
+            j_from_i.rotation() * cloud_i.normal(k).cast<double>();
+        if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
+        correspondences.push_back(ThermalCorrespondence{
+            a_position.cast<double>(), a_temperature,
+            pb.position.cast<double>(), pb.normal.cast<double>(),
+            index.gradient(*b), pb.temperature});
+      }
+      pair->used = static_cast<int>(correspondences.size()) >=
+                   options.min_correspondences();
+      if (!pair->used) correspondences = {};
+    }
+  }
+  int num_pairs = 0;
+  int num_correspondences = 0;
+  for (Pair& pair : pairs) {
+    if (!pair.used) continue;
+    // A pair weighs like one constraint, whatever its number of points.
+    const double scale = 1. / std::sqrt(pair.correspondences.size());
+    for (const ThermalCorrespondence& c : pair.correspondences) {
+      problem->AddResidualBlock(
+          ThermalPairCost::Create(c, scale * options.normal_weight(),
+                                  scale * options.tangential_weight(),
+                                  scale * options.temperature_weight()),
+          new ceres::HuberLoss(scale * options.huber_scale()), pair.i->pose,
+          pair.j->pose);
+    }
+    ++num_pairs;
+    num_correspondences += static_cast<int>(pair.correspondences.size());
+    pair.correspondences = {};
   }
   absl::MutexLock lock(&mutex_);
   statistics_.num_residual_pairs = num_pairs;

@@ -14,6 +14,7 @@
 #include "mapping/pose_graph/residual_provider.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "thermal_slam/thermal/camera_projector.h"
+#include "thermal_slam/thermal/compact_thermal_cloud.h"
 #include "thermal_slam/thermal/node_pose_history.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_residual.h"
@@ -41,11 +42,13 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
     int num_nodes_without_image = 0;  // no frame within the time offset
     int num_nodes_without_calibration = 0;
     int64_t num_points = 0;
-    double cloud_seconds = 0.;     // extrusion, projection, sampling
-    double residual_seconds = 0.;  // building residuals
-    int num_residual_pairs = 0;    // in the last optimisation
-    int num_correspondences = 0;   // in the last optimisation
-    absl::Status first_error;      // first bad image / calibration
+    int64_t cloud_bytes = 0;          // held by the compact clouds
+    int64_t num_verbatim_points = 0;  // kept verbatim (see CompactThermalCloud)
+    double cloud_seconds = 0.;        // extrusion, projection, sampling
+    double residual_seconds = 0.;     // building residuals
+    int num_residual_pairs = 0;       // in the last optimisation
+    int num_correspondences = 0;      // in the last optimisation
+    absl::Status first_error;         // first bad image / calibration
   };
 
   // InvalidArgument if the options cannot work (no image topic, bad
@@ -64,8 +67,17 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // call before the final optimisation.
   void Flush();
 
-  // Every thermal cloud so far (node frame).
+  // Every thermal cloud so far (node frame), decoded (sizeof(ThermalPoint)
+  // bytes per point for all of them at once: prefer compact_clouds()).
   std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>> clouds() const;
+  // The clouds as the plugin holds them (CompactThermalCloud::Decode() gives
+  // each one's ThermalCloud).
+  std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
+  compact_clouds() const;
+  // Hands the clouds over and forgets them (to free them one by one after the
+  // run); clouds() is empty afterwards.
+  std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
+  TakeCompactClouds();
   Statistics statistics() const;
   const proto::ThermalOptions& options() const { return options_; }
 
@@ -96,28 +108,20 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   TrajectoryState& GetTrajectory(int trajectory_id);
   void ProcessPending(TrajectoryState* trajectory, bool flush);
   void ProcessNode(TrajectoryState* trajectory, const PendingNode& node);
-  std::shared_ptr<const ThermalCloudIndex> GetIndex(
-      const mapping::NodeId& id,
-      const std::shared_ptr<const ThermalCloud>& cloud)
-      ABSL_EXCLUSIVE_LOCKS_REQUIRED(index_mutex_);
 
   const proto::ThermalOptions options_;
   const proto::SensorSetupOptions sensors_;
   const common::Rigid3d laser_from_camera_;
   const std::optional<CameraProjector> lua_projector_;
-  const std::vector<float> heights_;
+  const std::shared_ptr<const std::vector<float>> heights_;
 
   // Feeding thread only.
   std::map<int, TrajectoryState> trajectories_;
 
   mutable absl::Mutex mutex_;
-  std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>> clouds_
+  std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>> clouds_
       ABSL_GUARDED_BY(mutex_);
   Statistics statistics_ ABSL_GUARDED_BY(mutex_);
-
-  absl::Mutex index_mutex_;
-  std::map<mapping::NodeId, std::shared_ptr<const ThermalCloudIndex>> indices_
-      ABSL_GUARDED_BY(index_mutex_);
 };
 
 }  // namespace thermal

@@ -17,10 +17,8 @@ struct ThermalCloudIndex::Adaptor {
   }
 };
 
-namespace {
-
 // A 3D tree over positions only, for the gradient fits.
-struct PositionAdaptor {
+struct ThermalCloudIndex::PositionAdaptor {
   const ThermalCloud* cloud;
   size_t kdtree_get_point_count() const { return cloud->points.size(); }
   float kdtree_get_pt(size_t i, size_t dim) const {
@@ -31,15 +29,13 @@ struct PositionAdaptor {
     return false;
   }
 };
-using PositionTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<float, PositionAdaptor>, PositionAdaptor, 3>;
-
-}  // namespace
 
 ThermalCloudIndex::ThermalCloudIndex(std::shared_ptr<const ThermalCloud> cloud,
                                      const double temperature_scale,
                                      const int gradient_neighbours)
-    : cloud_(std::move(cloud)), temperature_scale_(temperature_scale) {
+    : cloud_(std::move(cloud)),
+      temperature_scale_(temperature_scale),
+      gradient_neighbours_(gradient_neighbours) {
   const std::vector<ThermalPoint>& points = cloud_->points;
   features_.reserve(points.size());
   for (const ThermalPoint& p : points) {
@@ -47,45 +43,60 @@ ThermalCloudIndex::ThermalCloudIndex(std::shared_ptr<const ThermalCloud> cloud,
         p.position.x(), p.position.y(), p.position.z(),
         static_cast<float>(temperature_scale_) * p.temperature);
   }
-  gradients_.assign(points.size(), Eigen::Vector3d::Zero());
   if (points.empty()) return;
   adaptor_ = std::make_unique<Adaptor>(Adaptor{&features_});
   // The constructor builds the index.
   tree_ = std::make_unique<Tree>(4, *adaptor_,
                                  nanoflann::KDTreeSingleIndexAdaptorParams(10));
+}
 
-  // Gradients in the wall plane: T ~ T_b + alpha * (t . dp) + beta * dz.
-  if (gradient_neighbours < 3) return;
-  PositionAdaptor position_adaptor{cloud_.get()};
-  PositionTree position_tree(3, position_adaptor,
-                             nanoflann::KDTreeSingleIndexAdaptorParams(10));
+const Eigen::Vector3d& ThermalCloudIndex::gradient(const int i) const {
+  if (gradients_.empty()) {
+    gradients_.assign(cloud_->points.size(), Eigen::Vector3d::Zero());
+    has_gradient_.assign(cloud_->points.size(), false);
+  }
+  if (!has_gradient_[i]) {
+    gradients_[i] = FitGradient(i);
+    has_gradient_[i] = true;
+  }
+  return gradients_[i];
+}
+
+// Gradient in the wall plane: T ~ T_b + alpha * (t . dp) + beta * dz, a
+// least-squares fit over the gradient_neighbours nearest points (positions).
+Eigen::Vector3d ThermalCloudIndex::FitGradient(const int i) const {
+  if (gradient_neighbours_ < 3) return Eigen::Vector3d::Zero();
+  const std::vector<ThermalPoint>& points = cloud_->points;
+  if (position_tree_ == nullptr) {
+    position_adaptor_ =
+        std::make_unique<PositionAdaptor>(PositionAdaptor{cloud_.get()});
+    position_tree_ = std::make_unique<PositionTree>(
+        3, *position_adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  }
   const size_t k =
-      std::min(points.size(), static_cast<size_t>(gradient_neighbours) + 1);
+      std::min(points.size(), static_cast<size_t>(gradient_neighbours_) + 1);
   std::vector<uint32_t> indices(k);
   std::vector<float> distances(k);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const ThermalPoint& b = points[i];
-    const size_t found = position_tree.knnSearch(
-        b.position.data(), k, indices.data(), distances.data());
-    const Eigen::Vector3d tangent(-b.normal.y(), b.normal.x(), 0.);
-    Eigen::Matrix2d normal_matrix = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
-    for (size_t n = 0; n < found; ++n) {
-      if (indices[n] == i) continue;
-      const ThermalPoint& q = points[indices[n]];
-      const Eigen::Vector3d dp = (q.position - b.position).cast<double>();
-      const Eigen::Vector2d basis(tangent.dot(dp), dp.z());
-      normal_matrix += basis * basis.transpose();
-      rhs += basis * (q.temperature - b.temperature);
-    }
-    // Rank-deficient neighbourhoods (one column) get no gradient across it.
-    const Eigen::Vector2d coefficients =
-        normal_matrix.completeOrthogonalDecomposition().solve(rhs);
-    if (coefficients.allFinite()) {
-      gradients_[i] = coefficients.x() * tangent +
-                      coefficients.y() * Eigen::Vector3d::UnitZ();
-    }
+  const ThermalPoint& b = points[i];
+  const size_t found = position_tree_->knnSearch(
+      b.position.data(), k, indices.data(), distances.data());
+  const Eigen::Vector3d tangent(-b.normal.y(), b.normal.x(), 0.);
+  Eigen::Matrix2d normal_matrix = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+  for (size_t n = 0; n < found; ++n) {
+    if (indices[n] == static_cast<uint32_t>(i)) continue;
+    const ThermalPoint& q = points[indices[n]];
+    const Eigen::Vector3d dp = (q.position - b.position).cast<double>();
+    const Eigen::Vector2d basis(tangent.dot(dp), dp.z());
+    normal_matrix += basis * basis.transpose();
+    rhs += basis * (q.temperature - b.temperature);
   }
+  // Rank-deficient neighbourhoods (one column) get no gradient across it.
+  const Eigen::Vector2d coefficients =
+      normal_matrix.completeOrthogonalDecomposition().solve(rhs);
+  if (!coefficients.allFinite()) return Eigen::Vector3d::Zero();
+  return coefficients.x() * tangent +
+         coefficients.y() * Eigen::Vector3d::UnitZ();
 }
 
 ThermalCloudIndex::~ThermalCloudIndex() = default;

@@ -90,8 +90,9 @@ class ThermalPairCost {
 };
 
 // Nearest-neighbour search over one node's thermal cloud (nanoflann k-d trees)
-// and the spatial temperature gradient of each of its points, built once per
-// cloud.
+// and the spatial temperature gradient of its points, each fitted when first
+// asked for (a search uses a few hundred of a cloud's thousands of points).
+// Not thread-safe (gradient() fills a cache).
 class ThermalCloudIndex {
  public:
   // 'temperature_scale' (m per degC) weighs temperature in the joint search;
@@ -107,19 +108,29 @@ class ThermalCloudIndex {
                                  double max_distance) const;
 
   const ThermalCloud& cloud() const { return *cloud_; }
-  const Eigen::Vector3d& gradient(int i) const { return gradients_[i]; }
+  const Eigen::Vector3d& gradient(int i) const;
 
  private:
   struct Adaptor;
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<
       nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 4>;
+  struct PositionAdaptor;
+  using PositionTree = nanoflann::KDTreeSingleIndexAdaptor<
+      nanoflann::L2_Simple_Adaptor<float, PositionAdaptor>, PositionAdaptor, 3>;
+
+  Eigen::Vector3d FitGradient(int i) const;
 
   std::shared_ptr<const ThermalCloud> cloud_;
   const double temperature_scale_;
+  const int gradient_neighbours_;
   std::vector<Eigen::Vector4f> features_;
   std::unique_ptr<Adaptor> adaptor_;
   std::unique_ptr<Tree> tree_;
-  std::vector<Eigen::Vector3d> gradients_;
+  // Built by the first gradient() call.
+  mutable std::unique_ptr<PositionAdaptor> position_adaptor_;
+  mutable std::unique_ptr<PositionTree> position_tree_;
+  mutable std::vector<Eigen::Vector3d> gradients_;
+  mutable std::vector<bool> has_gradient_;
 };
 
 }  // namespace thermal
