@@ -66,5 +66,6 @@ TRAJECTORY_BUILDER_2D = {
     use_imu_yaw_rate = true,
     use_odometry = false,
     max_odometry_gap_s = 0.5,
+    fit_velocity_to_queue = false,
   },
 }
