@@ -215,6 +215,10 @@ void PoseGraph2D::RunOptimization(const bool final_optimization) {
     AddConstraintLocked(constraint);
   }
   statistics_.total_wait_seconds += SecondsSince(wait_start);
+  // Every search is done: the final optimisation's problem (the largest of
+  // the run) need not share the memory with the matchers; a later search
+  // rebuilds them.
+  if (final_optimization) constraint_builder_.FreeCachedMatchers();
 
   const auto start = std::chrono::steady_clock::now();
   optimization_problem_.Solve(

@@ -172,6 +172,12 @@ void ConstraintBuilder2D::DeleteScanMatcher(const SubmapId& submap_id) {
   samplers_.erase(submap_id);
 }
 
+void ConstraintBuilder2D::FreeCachedMatchers() {
+  absl::MutexLock lock(&mutex_);
+  CHECK_EQ(num_pending_, 0) << "FreeCachedMatchers with searches scheduled";
+  matchers_.clear();
+}
+
 ConstraintBuilder2D::Statistics ConstraintBuilder2D::statistics() const {
   absl::MutexLock lock(&mutex_);
   return statistics_;

@@ -74,6 +74,13 @@ class ConstraintBuilder2D {
   // scheduled against it still complete.
   void DeleteScanMatcher(const SubmapId& submap_id);
 
+  // Frees every cached matcher (the grid pyramids: several bytes per cell of
+  // every finished submap) but keeps the samplers, so that the pairs searched
+  // later and their results do not change; a later search rebuilds its
+  // submap's matcher. Call when no search is scheduled (after
+  // WaitForAllComputations()).
+  void FreeCachedMatchers();
+
   Statistics statistics() const;
   int num_cached_matchers() const;
 

@@ -146,6 +146,47 @@ TEST_F(ConstraintBuilder2DTest, SamplesAndSkipsDistantPairs) {
   EXPECT_EQ(builder.num_cached_matchers(), 0);
 }
 
+TEST_F(ConstraintBuilder2DTest, FreedMatchersKeepSamplingAndResults) {
+  // Two builders see the same searches; one frees its matchers in between.
+  options_.set_sampling_ratio(0.5);
+  common::ThreadPool pool(0);
+  ConstraintBuilder2D kept(options_, &pool);
+  ConstraintBuilder2D freed(options_, &pool);
+  const auto node = MakeNode(testing::SimulateScan(walls_, drive_[10]));
+  const Rigid2d guess = InSubmap(*finished_[0], drive_[10]);
+  std::vector<Constraint> from_kept;
+  std::vector<Constraint> from_freed;
+  for (int round = 0; round < 2; ++round) {
+    for (int i = 0; i < 3; ++i) {
+      const NodeId id{0, 3 * round + i};
+      kept.MaybeAddConstraint({0, 0}, finished_[0], id, node, guess);
+      freed.MaybeAddConstraint({0, 0}, finished_[0], id, node, guess);
+    }
+    for (const Constraint& c : kept.WaitForAllComputations()) {
+      from_kept.push_back(c);
+    }
+    for (const Constraint& c : freed.WaitForAllComputations()) {
+      from_freed.push_back(c);
+    }
+    EXPECT_EQ(freed.num_cached_matchers(), 1);
+    freed.FreeCachedMatchers();
+    EXPECT_EQ(freed.num_cached_matchers(), 0);
+  }
+  // Sampling went on where it was: 3 of the 6 pulses searched, as without
+  // freeing.
+  EXPECT_EQ(freed.statistics().local_searches, 3);
+  EXPECT_EQ(kept.statistics().local_searches, 3);
+  ASSERT_EQ(from_freed.size(), from_kept.size());
+  ASSERT_FALSE(from_kept.empty());
+  for (size_t i = 0; i < from_kept.size(); ++i) {
+    EXPECT_EQ(from_freed[i].node_id, from_kept[i].node_id);
+    EXPECT_EQ(from_freed[i].pose.zbar_ij.translation(),
+              from_kept[i].pose.zbar_ij.translation());
+    EXPECT_EQ(from_freed[i].pose.zbar_ij.rotation().coeffs(),
+              from_kept[i].pose.zbar_ij.rotation().coeffs());
+  }
+}
+
 // Many searches on 1 and 2 threads give the same constraints, in the same
 // order, every time.
 TEST_F(ConstraintBuilder2DTest, DeterministicForAFixedThreadCount) {
