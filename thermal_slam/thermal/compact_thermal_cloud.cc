@@ -128,6 +128,14 @@ Eigen::Vector2f CompactThermalCloud::normal(const size_t i) const {
 }
 
 ThermalCloud CompactThermalCloud::Decode() const {
+  return DecodeWith(/*view_attributes=*/true);
+}
+
+ThermalCloud CompactThermalCloud::DecodeForMatching() const {
+  return DecodeWith(/*view_attributes=*/false);
+}
+
+ThermalCloud CompactThermalCloud::DecodeWith(const bool view_attributes) const {
   ThermalCloud cloud;
   cloud.node_time = node_time_;
   cloud.image_time = image_time_;
@@ -139,8 +147,18 @@ ThermalCloud CompactThermalCloud::Decode() const {
     if (column_slot_[i] == kVerbatim) {
       cloud.points.push_back(verbatim->second);
       ++verbatim;
-    } else {
+    } else if (view_attributes) {
       cloud.points.push_back(Recompute(i));
+    } else {
+      const Column& column = columns_[column_slot_[i]];
+      ThermalPoint point{};
+      point.position = Eigen::Vector3f(column.column.position.x(),
+                                       column.column.position.y(),
+                                       (*heights_)[height_index_[i]]);
+      point.normal = column.column.normal;
+      point.temperature = temperature_[i];
+      point.column = column.index;
+      cloud.points.push_back(point);
     }
   }
   return cloud;

@@ -42,6 +42,10 @@ class CompactThermalCloud {
 
   // The original cloud.
   ThermalCloud Decode() const;
+  // The cloud with only what matching needs (position, normal, temperature,
+  // column; range, incidence and footprint 0 except for verbatim points):
+  // Decode() without the per-point square root and arc cosine.
+  ThermalCloud DecodeForMatching() const;
 
   // Heap bytes held (the shared height table not counted).
   size_t MemoryBytes() const;
@@ -56,6 +60,7 @@ class CompactThermalCloud {
   static constexpr uint16_t kVerbatim = 0xffff;
 
   ThermalPoint Recompute(size_t i) const;
+  ThermalCloud DecodeWith(bool view_attributes) const;
 
   common::Time node_time_;
   common::Time image_time_;

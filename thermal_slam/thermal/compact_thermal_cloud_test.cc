@@ -106,6 +106,17 @@ TEST_F(CompactThermalCloudTest, DecodesBitForBitWithoutVerbatimPoints) {
     EXPECT_EQ(compact.normal(i), cloud_.points[i].normal);
     EXPECT_EQ(compact.temperature(i), cloud_.points[i].temperature);
   }
+  const ThermalCloud for_matching = compact.DecodeForMatching();
+  ASSERT_EQ(for_matching.points.size(), cloud_.points.size());
+  for (size_t i = 0; i < cloud_.points.size(); ++i) {
+    const ThermalPoint& a = for_matching.points[i];
+    const ThermalPoint& b = cloud_.points[i];
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.normal, b.normal);
+    EXPECT_EQ(a.temperature, b.temperature);
+    EXPECT_EQ(a.column, b.column);
+    EXPECT_EQ(a.range, 0.f);
+  }
 }
 
 TEST_F(CompactThermalCloudTest, KeepsPointsThatDoNotRecomputeVerbatim) {

@@ -332,11 +332,17 @@ void ThermalPlugin::AddResiduals(
   }
   // The pairs (i, j) in the order their residuals go into the problem: per
   // node i the nearest later nodes j far enough apart in the sequence.
+  // Each pair's residuals are created as soon as its correspondences are
+  // known (a correspondence lives on only inside its cost function) and go
+  // into the problem in this order afterwards; one Huber loss per pair (the
+  // problem deletes a shared loss once).
   struct Pair {
     const Node* i;
     const Node* j;
-    std::vector<ThermalCorrespondence> correspondences;
     bool used = false;  // enough correspondences
+    int num_correspondences = 0;
+    std::vector<ceres::CostFunction*> costs;
+    ceres::LossFunction* loss = nullptr;
   };
   std::vector<Pair> pairs;
   for (const auto& [trajectory_id, nodes] : by_trajectory) {
@@ -361,7 +367,9 @@ void ThermalPlugin::AddResiduals(
         partners.resize(options.max_pairs_per_node());
       }
       for (const auto& [distance, j] : partners) {
-        pairs.push_back(Pair{&node_i, &nodes[j], {}, false});
+        Pair& pair = pairs.emplace_back();
+        pair.i = &node_i;
+        pair.j = &nodes[j];
       }
     }
   }
@@ -371,9 +379,10 @@ void ThermalPlugin::AddResiduals(
   std::map<const Node*, std::vector<Pair*>> by_j;
   for (Pair& pair : pairs) by_j[pair.j].push_back(&pair);
   for (const auto& [node_j, pairs_of_j] : by_j) {
-    const ThermalCloudIndex index(
-        std::make_shared<const ThermalCloud>(node_j->cloud->Decode()),
-        options.temperature_scale(), options.gradient_neighbours());
+    const ThermalCloudIndex index(std::make_shared<const ThermalCloud>(
+                                      node_j->cloud->DecodeForMatching()),
+                                  options.temperature_scale(),
+                                  options.gradient_neighbours());
     const common::Rigid2d pose_j = ToRigid2(node_j->pose);
     for (Pair* pair : pairs_of_j) {
       const CompactThermalCloud& cloud_i = *pair->i->cloud;
@@ -382,8 +391,7 @@ void ThermalPlugin::AddResiduals(
           cloud_i.size() / std::max(1, options.max_correspondences_per_pair()));
       const common::Rigid2d j_from_i =
           pose_j.inverse() * ToRigid2(pair->i->pose);
-      std::vector<ThermalCorrespondence>& correspondences =
-          pair->correspondences;
+      std::vector<ThermalCorrespondence> correspondences;
       for (size_t k = stride / 2; k < cloud_i.size(); k += stride) {
         const Eigen::Vector3f a_position = cloud_i.position(k);
         const float a_temperature = cloud_i.temperature(k);
@@ -405,26 +413,30 @@ void ThermalPlugin::AddResiduals(
       }
       pair->used = static_cast<int>(correspondences.size()) >=
                    options.min_correspondences();
-      if (!pair->used) correspondences = {};
+      if (!pair->used || correspondences.empty()) continue;
+      pair->num_correspondences = static_cast<int>(correspondences.size());
+      // A pair weighs like one constraint, whatever its number of points.
+      const double scale = 1. / std::sqrt(correspondences.size());
+      pair->costs.reserve(correspondences.size());
+      for (const ThermalCorrespondence& c : correspondences) {
+        pair->costs.push_back(
+            ThermalPairCost::Create(c, scale * options.normal_weight(),
+                                    scale * options.tangential_weight(),
+                                    scale * options.temperature_weight()));
+      }
+      pair->loss = new ceres::HuberLoss(scale * options.huber_scale());
     }
   }
   int num_pairs = 0;
   int num_correspondences = 0;
   for (Pair& pair : pairs) {
     if (!pair.used) continue;
-    // A pair weighs like one constraint, whatever its number of points.
-    const double scale = 1. / std::sqrt(pair.correspondences.size());
-    for (const ThermalCorrespondence& c : pair.correspondences) {
-      problem->AddResidualBlock(
-          ThermalPairCost::Create(c, scale * options.normal_weight(),
-                                  scale * options.tangential_weight(),
-                                  scale * options.temperature_weight()),
-          new ceres::HuberLoss(scale * options.huber_scale()), pair.i->pose,
-          pair.j->pose);
+    for (ceres::CostFunction* cost : pair.costs) {
+      problem->AddResidualBlock(cost, pair.loss, pair.i->pose, pair.j->pose);
     }
     ++num_pairs;
-    num_correspondences += static_cast<int>(pair.correspondences.size());
-    pair.correspondences = {};
+    num_correspondences += pair.num_correspondences;
+    pair.costs = {};
   }
   absl::MutexLock lock(&mutex_);
   statistics_.num_residual_pairs = num_pairs;
