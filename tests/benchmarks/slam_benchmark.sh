@@ -11,6 +11,9 @@
 #   --site_bag=FILE     a site_floor bag to map (with --site_ground_truth=TUM)
 #   --simulate_site     simulate site_floor (seed 1) instead of using a bag
 #   --no_mit            skip MIT CSAIL
+#   --site_thermal_off  also map site_floor with the thermal plugin off
+#                       (rows site_floor_nothermal): the memory and time the
+#                       plugin costs (site_floor rows: the robot's default, on)
 #   --configuration_directory=DIR  robot files to use instead of the shipped ones
 #
 # Columns: data duration (s), wall time (s), CPU time user+sys (s), real-time
@@ -26,6 +29,7 @@ site_bag=""
 site_ground_truth=""
 simulate_site=0
 mit=1
+site_thermal_off=0
 configuration=()
 for argument in "$@"; do
   case "$argument" in
@@ -36,6 +40,7 @@ for argument in "$@"; do
     --site_ground_truth=*) site_ground_truth=${argument#*=} ;;
     --simulate_site) simulate_site=1 ;;
     --no_mit) mit=0 ;;
+    --site_thermal_off) site_thermal_off=1 ;;
     --configuration_directory=*) configuration=("$argument") ;;
     *) echo "slam_benchmark: unknown argument '$argument'" >&2; exit 1 ;;
   esac
@@ -52,14 +57,19 @@ mkdir -p "$out"
 rows="$out/rows.tsv"
 : > "$rows"
 
-# run_one NAME ROBOT INPUT EVALUATE_ARGS...: one timed run, appends a row.
+# run_one NAME ROBOT INPUT INDEX CONFIGURATION_DIRECTORY EVALUATE_ARGS...: one
+# timed run, appends a row (an empty CONFIGURATION_DIRECTORY: the default).
 run_one() {
-  local name=$1 robot=$2 input=$3 index=$4
-  shift 4
+  local name=$1 robot=$2 input=$3 index=$4 directory=$5
+  shift 5
+  local run_configuration=("${configuration[@]}")
+  if [[ -n "$directory" ]]; then
+    run_configuration=("--configuration_directory=$directory")
+  fi
   local dir="$out/$name-$index"
   rm -rf "$dir"
   mkdir -p "$dir"
-  if ! /usr/bin/time -v -o "$dir/time.txt" "$program" run "${configuration[@]}" \
+  if ! /usr/bin/time -v -o "$dir/time.txt" "$program" run "${run_configuration[@]}" \
       --configuration_basename="$robot" --input="$input" \
       --output_dir="$dir" --progress=false > "$dir/run.log" 2>&1; then
     echo "slam_benchmark: $name run $index failed, see $dir/run.log" >&2
@@ -92,7 +102,7 @@ run_one() {
 if (( mit )); then
   for ((i = 1; i <= runs; ++i)); do
     run_one mit_csail carmen_flaser.lua "$shared/data/mit-csail/mit-csail.clf" \
-      "$i" relations --relations="$shared/data/mit-csail/mit-csail.relations"
+      "$i" "" relations --relations="$shared/data/mit-csail/mit-csail.relations"
   done
 fi
 if (( simulate_site )) && [[ -z "$site_bag" ]]; then
@@ -107,9 +117,30 @@ if [[ -n "$site_bag" ]]; then
     exit 1
   fi
   for ((i = 1; i <= runs; ++i)); do
-    run_one site_floor sim_robot.lua "$site_bag" "$i" ate \
+    run_one site_floor sim_robot.lua "$site_bag" "$i" "" ate \
       --ground_truth="$site_ground_truth"
   done
+  if (( site_thermal_off )); then
+    # The same robot files with `options.thermal.enabled = false` appended to
+    # the robot's.
+    config_dir="$root/configuration_files"
+    if (( ${#configuration[@]} )); then config_dir=${configuration[0]#*=}; fi
+    thermal_off="$out/configuration_thermal_off"
+    rm -rf "$thermal_off"
+    mkdir -p "$thermal_off"
+    cp "$config_dir"/*.lua "$thermal_off/"
+    sed -i 's/^return options$/options.thermal.enabled = false\nreturn options/' \
+      "$thermal_off/sim_robot.lua"
+    if ! grep -q '^options.thermal.enabled = false$' "$thermal_off/sim_robot.lua"; then
+      echo "slam_benchmark: cannot switch the thermal plugin off in" \
+        "$thermal_off/sim_robot.lua (no 'return options' line)" >&2
+      exit 1
+    fi
+    for ((i = 1; i <= runs; ++i)); do
+      run_one site_floor_nothermal sim_robot.lua "$site_bag" "$i" \
+        "$thermal_off" ate --ground_truth="$site_ground_truth"
+    done
+  fi
 fi
 
 header='dataset\trun\tdata_s\twall_s\tcpu_s\tRTF_wall\tRTF_cpu\tpeak_MB\taccuracy'

@@ -6,7 +6,8 @@ Usage: state_ate_in_first_frame.py FIRST.tum FIRST_GT.tum SECOND.tum SECOND_GT.t
 The first trajectory is rigidly aligned to its ground truth (2D least squares,
 Umeyama 1991); that alignment is applied unchanged to the second trajectory,
 whose RMSE against its own ground truth is then "the ATE in the first map's
-frame". Also prints each trajectory's ATE after its own alignment.
+frame". Also prints each trajectory's ATE after its own alignment. Each line
+gives the RMSE and the largest position error.
 """
 import sys
 
@@ -35,8 +36,10 @@ def align(estimate, truth):
     return r, mean_t - r @ mean_e
 
 
-def rmse(estimate, truth, r, t):
-    return float(np.sqrt((((estimate @ r.T + t) - truth) ** 2).sum(1).mean()))
+def errors(estimate, truth, r, t):
+    """RMSE and maximum of the position errors after the alignment (r, t)."""
+    squared = (((estimate @ r.T + t) - truth) ** 2).sum(1)
+    return float(np.sqrt(squared.mean())), float(np.sqrt(squared.max()))
 
 
 def main():
@@ -48,10 +51,12 @@ def main():
     keep2, truth2 = interpolate(t2, g2t, g2)
     r1, o1 = align(e1[keep1], truth1)
     r2, o2 = align(e2[keep2], truth2)
-    print('first ATE (own alignment) %.4f m' % rmse(e1[keep1], truth1, r1, o1))
-    print('second ATE (own alignment) %.4f m' % rmse(e2[keep2], truth2, r2, o2))
-    print('second ATE in the first map frame %.4f m' %
-          rmse(e2[keep2], truth2, r1, o1))
+    for name, e, g, r, o in (
+            ('first ATE (own alignment)', e1[keep1], truth1, r1, o1),
+            ('second ATE (own alignment)', e2[keep2], truth2, r2, o2),
+            ('second ATE in the first map frame', e2[keep2], truth2, r1, o1)):
+        print('%s %.4f m (max %.4f m, %d poses)' % ((name,) + errors(e, g, r, o)
+                                                   + (len(e),)))
 
 
 if __name__ == '__main__':

@@ -7,8 +7,13 @@
 #      reads and validates everything) and `export` time vs the run's time, for
 #      site_floor and large_site.
 # Usage: tests/benchmarks/state_continuation_benchmark.sh BIN_DIR [WORK_DIR]
-#   (BIN_DIR holds the thermal_slam program, e.g. build/bin; set
-#   STATE_BENCHMARK_LARGE=0 to skip large_site, a 2000 s recording)
+#   (BIN_DIR holds the thermal_slam program, e.g. build/bin). Environment:
+#   STATE_BENCHMARK_LARGE=0 skips large_site (a 2000 s recording);
+#   STATE_BENCHMARK_LARGE_S=600 cuts it to its first 600 s;
+#   STATE_BENCHMARK_PARALLEL=1 runs the continued and the localise-only run at
+#   the same time (both only read the first state).
+# Every step's output stays in WORK_DIR/<step>.log; times are wall seconds,
+# CPU seconds (user + system) are in the logs' last line.
 set -euo pipefail
 build=${1:?usage: $0 BIN_DIR [WORK_DIR]}
 work=${2:-$(mktemp -d)}
@@ -17,42 +22,80 @@ slam="$build/thermal_slam"
 run="$slam run --configuration_basename=sim_robot.lua --progress=false"
 mkdir -p "$work"
 
-seconds() { local s=$(date +%s.%N); "$@" > "$work/last.log" 2>&1; \
-  echo "$(date +%s.%N) - $s" | bc; }
+# timed NAME COMMAND...: runs COMMAND into WORK/NAME.log, writes its wall
+# seconds to WORK/NAME.seconds and fails if it fails.
+timed() {
+  local name=$1
+  shift
+  local s=$(date +%s.%N)
+  if ! /usr/bin/time -f "cpu %U user %S system s, max rss %M kB" "$@" \
+      > "$work/$name.log" 2>&1; then
+    echo "$name failed:" >&2
+    tail -20 "$work/$name.log" >&2
+    return 1
+  fi
+  echo "$(date +%s.%N) - $s" | bc > "$work/$name.seconds"
+}
+seconds() { cat "$work/$1.seconds"; }
 
 for hours in 24 48; do
-  $slam simulate --scenario=site_floor --seed=$hours --hours_since_pour=$hours \
-    --output_dir="$work/sim$hours" > /dev/null
+  # Same site and robot path at both ages; the seed gives independent noise.
+  timed sim$hours $slam simulate --scenario=site_floor --seed=$hours \
+    --hours_since_pour=$hours --output_dir="$work/sim$hours"
 done
-t_run=$(seconds $run --hours_since_pour=24 --input="$work/sim24/site_floor.bag" \
-  --output_dir="$work/run24")
-grep "state:" "$work/last.log"
-t_cont=$(seconds $run --hours_since_pour=48 --load_state="$work/run24/state.pbstream" \
-  --input="$work/sim48/site_floor.bag" --output_dir="$work/cont48")
-grep "loaded\|state:" "$work/last.log"
-t_loc=$(seconds $run --localize_only --hours_since_pour=48 \
-  --load_state="$work/run24/state.pbstream" \
-  --input="$work/sim48/site_floor.bag" --output_dir="$work/loc48")
-echo "site_floor run ${t_run} s, continued ${t_cont} s, localise-only ${t_loc} s"
-echo "continued:"
-/usr/bin/python3 "$here/state_ate_in_first_frame.py" "$work/run24/trajectory.tum" \
-  "$work/sim24/ground_truth.tum" "$work/cont48/trajectory.tum" \
-  "$work/sim48/ground_truth.tum"
-echo "localise-only:"
-/usr/bin/python3 "$here/state_ate_in_first_frame.py" "$work/run24/trajectory.tum" \
-  "$work/sim24/ground_truth.tum" "$work/loc48/trajectory.tum" \
-  "$work/sim48/ground_truth.tum"
-
-report() {  # NAME RUN_DIR RUN_SECONDS
-  local t_info t_export
-  t_info=$(seconds $slam info --state="$2/state.pbstream")
-  t_export=$(seconds $slam export --state="$2/state.pbstream" --output_dir="$work/export_$1")
-  echo "$1: $(stat -c %s "$2/state.pbstream") bytes; run $3 s; load (info) ${t_info} s;" \
-    "export ${t_export} s; run/load $(echo "$3 / $t_info" | bc -l | cut -c1-6)x"
+timed run24 $run --hours_since_pour=24 --input="$work/sim24/site_floor.bag" \
+  --output_dir="$work/run24"
+continued() {
+  timed cont48 $run --hours_since_pour=48 \
+    --load_state="$work/run24/state.pbstream" \
+    --input="$work/sim48/site_floor.bag" --output_dir="$work/cont48"
 }
-report site_floor "$work/run24" "$t_run"
+localised() {
+  timed loc48 $run --localize_only --hours_since_pour=48 \
+    --load_state="$work/run24/state.pbstream" \
+    --input="$work/sim48/site_floor.bag" --output_dir="$work/loc48"
+}
+if [ "${STATE_BENCHMARK_PARALLEL:-0}" = 1 ]; then
+  continued &
+  pid=$!
+  localised
+  wait $pid
+else
+  continued
+  localised
+fi
+for name in run24 cont48 loc48; do
+  echo "== $name: $(seconds $name) s wall; $(tail -1 "$work/$name.log")"
+  grep "state:\|loaded\|loop closures\|constraints" "$work/$name.log" || true
+  $slam info --state="$work/$name/state.pbstream" | grep "trajectory\|constraints"
+done
+for name in cont48 loc48; do
+  echo "== $name, second trajectory in the first map's frame:"
+  /usr/bin/python3 "$here/state_ate_in_first_frame.py" \
+    "$work/run24/trajectory.tum" "$work/sim24/ground_truth.tum" \
+    "$work/$name/trajectory.tum" "$work/sim48/ground_truth.tum"
+done
+
+report() {  # NAME RUN_STEP
+  timed info_$1 $slam info --state="$work/$2/state.pbstream"
+  timed export_$1 $slam export --state="$work/$2/state.pbstream" \
+    --output_dir="$work/export_$1"
+  local t_run t_info
+  t_run=$(seconds $2)
+  t_info=$(seconds info_$1)
+  echo "$1: $(stat -c %s "$work/$2/state.pbstream") bytes; run ${t_run} s;" \
+    "load (info) ${t_info} s; export $(seconds export_$1) s;" \
+    "run/load $(echo "$t_run / $t_info" | bc -l | cut -c1-6)x"
+}
+report site_floor run24
 [ "${STATE_BENCHMARK_LARGE:-1}" = 0 ] && exit 0
-$slam simulate --scenario=large_site --seed=1 --output_dir="$work/sim_large" > /dev/null
-t_large=$(seconds $run --input="$work/sim_large/large_site.bag" --output_dir="$work/run_large")
-grep "state:" "$work/last.log"
-report large_site "$work/run_large" "$t_large"
+duration=()
+[ -n "${STATE_BENCHMARK_LARGE_S:-}" ] &&
+  duration=(--duration_s="$STATE_BENCHMARK_LARGE_S")
+timed sim_large $slam simulate --scenario=large_site --seed=1 "${duration[@]}" \
+  --output_dir="$work/sim_large"
+timed run_large $run --input="$work/sim_large/large_site.bag" \
+  --output_dir="$work/run_large"
+echo "== run_large: $(seconds run_large) s wall; $(tail -1 "$work/run_large.log")"
+grep "state:" "$work/run_large.log" || true
+report large_site run_large
