@@ -30,6 +30,9 @@ POSE_GRAPH = {
     fast_correlative_scan_matcher = copy_table(FAST_CORRELATIVE_SCAN_MATCHER_2D),
     ceres_scan_matcher = copy_table(CERES_SCAN_MATCHER_2D),
     log_matches = false,
+    -- Off: every match the search accepts becomes a constraint.
+    min_translation_curvature = 0.,
+    curvature_step = 0.025,
   },
   optimization = {
     -- The method's weights (Lee, Cho, Myung): translation 5.0, rotation 400.0.

@@ -130,22 +130,29 @@ absl::Status ValidateConstraintBuilderOptions(
     const proto::ConstraintBuilderOptions& options) {
   return Prefixed(
       "constraint_builder.",
-      FirstError({CheckRatio("sampling_ratio", options.sampling_ratio()),
-                  CheckFinite("",
-                              {{"max_constraint_distance",
-                                options.max_constraint_distance()},
-                               {"loop_closure_translation_weight",
-                                options.loop_closure_translation_weight()},
-                               {"loop_closure_rotation_weight",
-                                options.loop_closure_rotation_weight()}},
-                              /*positive=*/false),
-                  CheckRatio("min_score", options.min_score()),
-                  CheckRatio("global_localization_min_score",
-                             options.global_localization_min_score()),
-                  scan_matching::ValidateFastCorrelativeScanMatcherOptions(
-                      options.fast_correlative_scan_matcher()),
-                  scan_matching::ValidateCeresScanMatcherOptions(
-                      options.ceres_scan_matcher())}));
+      FirstError(
+          {CheckRatio("sampling_ratio", options.sampling_ratio()),
+           CheckFinite(
+               "",
+               {{"max_constraint_distance", options.max_constraint_distance()},
+                {"loop_closure_translation_weight",
+                 options.loop_closure_translation_weight()},
+                {"loop_closure_rotation_weight",
+                 options.loop_closure_rotation_weight()}},
+               /*positive=*/false),
+           CheckFinite("",
+                       {{"min_translation_curvature",
+                         options.min_translation_curvature()}},
+                       /*positive=*/false),
+           CheckFinite("", {{"curvature_step", options.curvature_step()}},
+                       /*positive=*/true),
+           CheckRatio("min_score", options.min_score()),
+           CheckRatio("global_localization_min_score",
+                      options.global_localization_min_score()),
+           scan_matching::ValidateFastCorrelativeScanMatcherOptions(
+               options.fast_correlative_scan_matcher()),
+           scan_matching::ValidateCeresScanMatcherOptions(
+               options.ceres_scan_matcher())}));
 }
 
 absl::Status ValidateOptimizationOptions(

@@ -349,6 +349,18 @@ TEST(OptionsValidationTest, ConstraintBuilder) {
          o->mutable_pose_graph()->mutable_constraint_builder()->set_min_score(
              kNaN);
        }},
+      {"pose_graph.constraint_builder.min_translation_curvature",
+       [](auto* o) {
+         o->mutable_pose_graph()
+             ->mutable_constraint_builder()
+             ->set_min_translation_curvature(-1.);
+       }},
+      {"pose_graph.constraint_builder.curvature_step",
+       [](auto* o) {
+         o->mutable_pose_graph()
+             ->mutable_constraint_builder()
+             ->set_curvature_step(0.);
+       }},
       {"pose_graph.constraint_builder.max_constraint_distance",
        [](auto* o) {
          o->mutable_pose_graph()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "Eigen/Eigenvalues"
 #include "common/math.h"
 #include "glog/logging.h"
 
@@ -123,13 +124,32 @@ void ConstraintBuilder2D::ComputeConstraint(
                             submap.grid(), &refined, nullptr);
   const common::Rigid2d submap_from_node =
       local_from_submap.inverse() * refined;
+  double curvature = 0.;
+  if (options_.min_translation_curvature() > 0.) {
+    const double weight = options_.ceres_scan_matcher().occupied_space_weight();
+    curvature =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(
+            ceres_scan_matcher_.TranslationCostHessian(
+                refined, points, submap.grid(), options_.curvature_step()))
+            .eigenvalues()
+            .minCoeff() /
+        (weight * weight);
+  }
+  const bool degenerate = curvature < options_.min_translation_curvature();
   if (options_.log_matches()) {
     const common::Rigid2d difference =
         initial_relative_pose.inverse() * submap_from_node;
     LOG(INFO) << (global ? "Global" : "Local") << " match node " << node_id
               << " in submap " << submap_id << ": score " << score
               << ", correction " << difference.translation().norm() << " m, "
-              << common::RadToDeg(difference.normalized_angle()) << " deg";
+              << common::RadToDeg(difference.normalized_angle()) << " deg"
+              << ", smallest curvature " << curvature
+              << (degenerate ? " (rejected)" : "");
+  }
+  if (degenerate) {
+    absl::MutexLock lock(&mutex_);
+    ++statistics_.degenerate_matches;
+    return;
   }
   Constraint constraint{submap_id,
                         node_id,

@@ -38,6 +38,8 @@ class ConstraintBuilder2D {
     int local_matches = 0;
     int global_searches = 0;
     int global_matches = 0;
+    // Matches rejected by min_translation_curvature (not counted above).
+    int degenerate_matches = 0;
   };
 
   // 'thread_pool' (not owned) must outlive this; with 0 threads searches run

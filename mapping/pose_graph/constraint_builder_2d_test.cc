@@ -187,6 +187,48 @@ TEST_F(ConstraintBuilder2DTest, FreedMatchersKeepSamplingAndResults) {
   }
 }
 
+// Between two long parallel walls nothing fixes a match along them: with
+// min_translation_curvature the corridor match is rejected and counted, the
+// room match (walls across every direction) is kept.
+TEST_F(ConstraintBuilder2DTest, RejectsMatchesAlongParallelWalls) {
+  const std::vector<testing::Segment> corridor = {{{-20., -1.}, {20., -1.}},
+                                                  {{-20., 1.}, {20., 1.}}};
+  proto::SubmapsOptions submaps_options = testing::ShippedSubmapsOptions();
+  submaps_options.set_num_range_data(10);
+  ActiveSubmaps2D active(submaps_options);
+  std::shared_ptr<const Submap2D> corridor_submap;
+  for (int i = 0; i < 30 && corridor_submap == nullptr; ++i) {
+    const Rigid2d pose({0.2 * i, 0.}, 0.);
+    for (const auto& submap : active.InsertRangeData(testing::ToRangeData(
+             testing::SimulateScan(corridor, pose, i), pose))) {
+      if (submap->insertion_finished()) corridor_submap = submap;
+    }
+  }
+  ASSERT_NE(corridor_submap, nullptr);
+  options_.set_min_translation_curvature(20.);
+  common::ThreadPool pool(0);
+  ConstraintBuilder2D builder(options_, &pool);
+  const Rigid2d in_corridor({1., 0.1}, 0.);
+  builder.MaybeAddConstraint(
+      {0, 0}, corridor_submap, {0, 0},
+      MakeNode(testing::SimulateScan(corridor, in_corridor, 500)),
+      InSubmap(*corridor_submap, in_corridor));
+  EXPECT_TRUE(builder.WaitForAllComputations().empty());
+  EXPECT_EQ(builder.statistics().degenerate_matches, 1);
+  EXPECT_EQ(builder.statistics().local_matches, 0);
+
+  const Rigid2d in_room = drive_[8] * Rigid2d({0.2, 0.3}, 0.);
+  builder.MaybeAddConstraint(
+      {0, 1}, finished_[0], {0, 1},
+      MakeNode(testing::SimulateScan(walls_, in_room, 501)),
+      InSubmap(*finished_[0], in_room));
+  const std::vector<Constraint> constraints = builder.WaitForAllComputations();
+  ASSERT_EQ(constraints.size(), 1u);
+  ExpectNear(constraints[0].pose.zbar_ij.ToRigid2(),
+             InSubmap(*finished_[0], in_room), 0.05, 1.);
+  EXPECT_EQ(builder.statistics().degenerate_matches, 1);
+}
+
 // Many searches on 1 and 2 threads give the same constraints, in the same
 // order, every time.
 TEST_F(ConstraintBuilder2DTest, DeterministicForAFixedThreadCount) {
