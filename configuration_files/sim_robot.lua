@@ -63,4 +63,14 @@ options.trajectory_builder.prediction_fusion.degenerate_curvature = 8.
 -- submap's dotted far walls do not hold the robot at the start.
 options.trajectory_builder.submaps.range_data_inserter.max_surface_gap = 0.3
 
+-- Loop closures: the site's bays repeat every ~3.9 m and its corridors are two
+-- parallel lines, so a 7 m search window found ~10 % of all closures in the
+-- wrong bay or slid along a corridor (site_floor seed 1: 212 of 2154 off by
+-- more than 2 m). Local SLAM drifts by centimetres here, so search 1 m around
+-- the estimate, and drop matches whose cost has no curvature along some
+-- direction. Full 360 s, thermal off, ATE RMSE (max): seed 1 0.0325 (0.082)
+-- -> 0.0177 (0.086) m, seed 2 0.0396 (0.085) -> 0.0241 (0.101) m.
+options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window = 1.
+options.pose_graph.constraint_builder.min_translation_curvature = 10.
+
 return options
