@@ -72,7 +72,7 @@ CompactThermalCloud CompactThermalCloud::Create(
     }
     result.column_slot_.push_back(static_cast<uint16_t>(slot));
     result.height_index_.push_back(static_cast<uint8_t>(height_index));
-    if (!SamePoint(result.Recompute(i), point)) {
+    if (!SamePoint(result.Recompute(i, /*view_attributes=*/true), point)) {
       result.column_slot_.back() = kVerbatim;
       result.verbatim_.emplace_back(static_cast<uint32_t>(i), point);
     }
@@ -82,14 +82,17 @@ CompactThermalCloud CompactThermalCloud::Create(
   return result;
 }
 
-ThermalPoint CompactThermalCloud::Recompute(const size_t i) const {
+ThermalPoint CompactThermalCloud::Recompute(const size_t i,
+                                            const bool view_attributes) const {
   const Column& column = columns_[column_slot_[i]];
   const float height = (*heights_)[height_index_[i]];
-  ThermalPoint point;
+  ThermalPoint point{};
   point.position = Eigen::Vector3f(column.column.position.x(),
                                    column.column.position.y(), height);
   point.normal = column.column.normal;
   point.temperature = temperature_[i];
+  point.column = column.index;
+  if (!view_attributes) return point;
   const Eigen::Vector3d in_camera =
       WallPointInCamera(rotation_, translation_, column.column, height);
   point.range = static_cast<float>(in_camera.norm());
@@ -97,7 +100,6 @@ ThermalPoint CompactThermalCloud::Recompute(const size_t i) const {
   point.incidence = IncidenceAngle(CosIncidence(point.position, point.normal,
                                                 camera_position_, point.range));
   point.footprint = PixelFootprint(depth, fx_);
-  point.column = column.index;
   return point;
 }
 
@@ -147,18 +149,8 @@ ThermalCloud CompactThermalCloud::DecodeWith(const bool view_attributes) const {
     if (column_slot_[i] == kVerbatim) {
       cloud.points.push_back(verbatim->second);
       ++verbatim;
-    } else if (view_attributes) {
-      cloud.points.push_back(Recompute(i));
     } else {
-      const Column& column = columns_[column_slot_[i]];
-      ThermalPoint point{};
-      point.position = Eigen::Vector3f(column.column.position.x(),
-                                       column.column.position.y(),
-                                       (*heights_)[height_index_[i]]);
-      point.normal = column.column.normal;
-      point.temperature = temperature_[i];
-      point.column = column.index;
-      cloud.points.push_back(point);
+      cloud.points.push_back(Recompute(i, view_attributes));
     }
   }
   return cloud;

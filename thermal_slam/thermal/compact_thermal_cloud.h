@@ -59,7 +59,9 @@ class CompactThermalCloud {
   };
   static constexpr uint16_t kVerbatim = 0xffff;
 
-  ThermalPoint Recompute(size_t i) const;
+  // Point i from its column, height and temperature; range, incidence and
+  // footprint only with 'view_attributes' (0 otherwise).
+  ThermalPoint Recompute(size_t i, bool view_attributes) const;
   ThermalCloud DecodeWith(bool view_attributes) const;
 
   common::Time node_time_;

@@ -340,7 +340,6 @@ void ThermalPlugin::AddResiduals(
     const Node* i;
     const Node* j;
     bool used = false;  // enough correspondences
-    int num_correspondences = 0;
     std::vector<ceres::CostFunction*> costs;
     ceres::LossFunction* loss = nullptr;
   };
@@ -414,7 +413,6 @@ void ThermalPlugin::AddResiduals(
       pair->used = static_cast<int>(correspondences.size()) >=
                    options.min_correspondences();
       if (!pair->used || correspondences.empty()) continue;
-      pair->num_correspondences = static_cast<int>(correspondences.size());
       // A pair weighs like one constraint, whatever its number of points.
       const double scale = 1. / std::sqrt(correspondences.size());
       pair->costs.reserve(correspondences.size());
@@ -435,7 +433,7 @@ void ThermalPlugin::AddResiduals(
       problem->AddResidualBlock(cost, pair.loss, pair.i->pose, pair.j->pose);
     }
     ++num_pairs;
-    num_correspondences += pair.num_correspondences;
+    num_correspondences += static_cast<int>(pair.costs.size());
     pair.costs = {};
   }
   absl::MutexLock lock(&mutex_);
