@@ -1,11 +1,18 @@
 #!/bin/bash
-# Processing-time and memory overhead of the thermal plugin (issue #5: at most
-# +30 % on site_floor): the same bag through `thermal_slam run` with the plugin
-# off, on without thermal residuals, and on with them; CPU time (user + system)
-# and peak RSS from /usr/bin/time, median of REPEATS runs each, ratios against
-# the plugin-off run of this script.
+# What the thermal plugin costs and what it gives (issue #5): the same bag
+# through `thermal_slam run` with the plugin off, on without thermal residuals,
+# on as shipped, and on with its non-wall filters off. Per variant: CPU time
+# (user + system), wall time and peak RSS from /usr/bin/time (median of REPEATS
+# runs, CPU ratio against the plugin-off run of this script), the ATE against
+# the simulator's ground truth and, with the plugin on, evaluate_thermal's
+# error, coverage and off-surface share of the thermal map (last run).
 #
-# Usage: tests/benchmarks/thermal_overhead.sh BUILD_DIR [SCENARIO] [SEED] [REPEATS] [DURATION_S]
+# Variants: off (plugin off), no_residuals (no thermal residuals in the
+# optimisation), on (sim_robot.lua as shipped), no_nonwall_filter
+# (non_wall_filter off), no_filters (non_wall_filter and the column
+# continuity cut off). VARIANTS="off on" picks some of them.
+#
+# Usage: [VARIANTS="..."] [KEEP=DIR] tests/benchmarks/thermal_overhead.sh BUILD_DIR [SCENARIO] [SEED] [REPEATS] [DURATION_S]
 #   e.g. tests/benchmarks/thermal_overhead.sh build-thermal site_floor 1 3 90
 # DURATION_S cuts the simulation (simulate --duration_s); default: the
 # scenario's own duration.
@@ -27,34 +34,44 @@ PROGRAM="$BUILD/bin/thermal_slam"
 [[ -z "$DURATION" || "$DURATION" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "DURATION_S must be a positive number of seconds, got '$DURATION'" >&2; exit 2; }
 command -v bc >/dev/null || { echo "bc is missing (apt-get install bc)" >&2; exit 2; }
 
-WORK=$(mktemp -d /tmp/thermal_overhead.XXXXXX)
-trap 'rm -rf "$WORK"' EXIT
+if [[ -n "${KEEP:-}" ]]; then
+  # Keep the bag, the outputs and the evaluations in KEEP.
+  mkdir -p "$KEEP"; WORK=$(realpath "$KEEP")
+else
+  WORK=$(mktemp -d /tmp/thermal_overhead.XXXXXX)
+  trap 'rm -rf "$WORK"' EXIT
+fi
 DATA="$WORK/data"
 "$PROGRAM" simulate --scenario="$SCENARIO" --seed="$SEED" --output_dir="$DATA" \
   ${DURATION:+--duration_s="$DURATION"} >/dev/null
 BAG="$DATA/$SCENARIO.bag"
 
 # Robot files that include the shipped one and switch parts of the plugin.
-cat >"$WORK/off.lua" <<'LUA'
-include "sim_robot.lua"
-options.thermal.enabled = false
-return options
-LUA
-cat >"$WORK/no_residuals.lua" <<'LUA'
-include "sim_robot.lua"
+write_robot() {
+  { echo 'include "sim_robot.lua"'; cat; echo 'return options'; } >"$WORK/$1.lua"
+}
+write_robot off <<<'options.thermal.enabled = false'
+write_robot no_residuals <<'LUA'
 options.thermal.residuals.use_in_periodic_optimization = false
 options.thermal.residuals.use_in_final_optimization = false
-return options
 LUA
-cat >"$WORK/on.lua" <<'LUA'
-include "sim_robot.lua"
-return options
+write_robot on </dev/null
+write_robot no_nonwall_filter <<<'options.thermal.non_wall_filter.enabled = false'
+write_robot no_filters <<'LUA'
+options.thermal.non_wall_filter.enabled = false
+options.thermal.projection.column_continuity.enabled = false
 LUA
+VARIANTS=${VARIANTS:-off no_residuals on no_nonwall_filter no_filters}
+for variant in $VARIANTS; do
+  [[ -f "$WORK/$variant.lua" ]] || { echo "unknown variant '$variant'" >&2; exit 2; }
+done
 
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# The value after WORD in the line of evaluate's output starting with PREFIX.
+field() { grep -m1 "^$1" | sed -E "s/.*$2 ([0-9.]+).*/\1/"; }
 
-declare -A CPU RSS WALL
-for variant in off no_residuals on; do
+declare -A CPU RSS WALL ATE ATE_MAX MAE COVERAGE OFF
+for variant in $VARIANTS; do
   : >"$WORK/$variant.cpu"; : >"$WORK/$variant.rss"; : >"$WORK/$variant.wall"
   for ((i = 0; i < REPEATS; ++i)); do
     /usr/bin/time -f "%U %S %M %e" -o "$WORK/time.txt" \
@@ -70,13 +87,34 @@ for variant in off no_residuals on; do
   CPU[$variant]=$(median <"$WORK/$variant.cpu")
   RSS[$variant]=$(median <"$WORK/$variant.rss")
   WALL[$variant]=$(median <"$WORK/$variant.wall")
+  "$PROGRAM" evaluate ate --estimate="$WORK/out_$variant/trajectory.tum" \
+    --ground_truth="$DATA/ground_truth.tum" >"$WORK/ate.txt"
+  ATE[$variant]=$(field 'ATE |translation|' rmse <"$WORK/ate.txt")
+  ATE_MAX[$variant]=$(field 'ATE |translation|' max <"$WORK/ate.txt")
+  MAE[$variant]=-; COVERAGE[$variant]=-; OFF[$variant]=-
+  if [[ -f "$WORK/out_$variant/thermal_map.ply" ]]; then
+    "$PROGRAM" evaluate_thermal --thermal_map="$WORK/out_$variant/thermal_map.ply" \
+      --wall_truth="$DATA/wall_truth.ply" --ground_truth="$DATA/ground_truth.tum" \
+      --trajectory="$WORK/out_$variant/trajectory.tum" --scenario="$SCENARIO" \
+      >"$WORK/thermal_$variant.txt"
+    MAE[$variant]=$(field 'temperature error' mean <"$WORK/thermal_$variant.txt")
+    COVERAGE[$variant]=$(grep -m1 '^coverage of what the camera saw' \
+      "$WORK/thermal_$variant.txt" | sed -E 's/.*saw: ([0-9.]+) %.*/\1/')
+    OFF[$variant]=$(grep -m1 'from any real surface' "$WORK/thermal_$variant.txt" |
+      sed -E 's/.*\(([0-9.]+) %\).*/\1/')
+  fi
 done
 
 printf "%s seed %s%s, median of %d runs\n" "$SCENARIO" "$SEED" \
   "${DURATION:+, ${DURATION} s}" "$REPEATS"
-printf "%-14s %10s %10s %12s %10s\n" variant "cpu_s" "wall_s" "peak_rss_MB" "cpu_ratio"
-for variant in off no_residuals on; do
-  printf "%-14s %10.2f %10.2f %12.0f %10.3f\n" "$variant" "${CPU[$variant]}" \
-    "${WALL[$variant]}" "$(echo "${RSS[$variant]} / 1024" | bc -l)" \
-    "$(echo "${CPU[$variant]} / ${CPU[off]}" | bc -l)"
+printf "%-18s %8s %8s %8s %9s %9s %9s %8s %8s %8s\n" variant cpu_s wall_s rss_MB \
+  cpu_ratio ate_rmse ate_max mae_degC seen_cov% off_surf%
+base=${CPU[off]:-}
+for variant in $VARIANTS; do
+  ratio=-
+  [[ -n "$base" ]] && ratio=$(printf "%.3f" "$(echo "${CPU[$variant]} / $base" | bc -l)")
+  printf "%-18s %8.2f %8.2f %8.0f %9s %9s %9s %8s %8s %8s\n" "$variant" \
+    "${CPU[$variant]}" "${WALL[$variant]}" "$(echo "${RSS[$variant]} / 1024" | bc -l)" \
+    "$ratio" "${ATE[$variant]}" "${ATE_MAX[$variant]}" "${MAE[$variant]}" \
+    "${COVERAGE[$variant]}" "${OFF[$variant]}"
 done
