@@ -42,7 +42,12 @@ THERMAL = {
   map = {
     voxel_size = 0.05,
     reference_range = 4.,
-    min_views = 1,
+    -- A voxel seen by one or two nodes only is mostly an extruded floor hit
+    -- (the laser plane meets an undulating floor 8-12 m ahead, a different
+    -- spot from every node); walls are seen by tens of nodes. site_floor
+    -- seed 1: points off every real surface 7.45 % -> 0.69 %, coverage of
+    -- what the camera saw 83.96 % -> 82.65 %.
+    min_views = 3,
   },
   residuals = {
     use_in_periodic_optimization = true,
@@ -50,8 +55,11 @@ THERMAL = {
     max_node_distance = 4.,
     min_node_index_separation = 3,
     max_pairs_per_node = 4,
-    max_correspondences_per_pair = 60,
-    min_correspondences = 20,
+    -- The solver's time grows with the correspondences; 20 per pair give the
+    -- same ATE as 60 on site_floor (seed 1: 0.0167 vs 0.0173 m) for ~20 s
+    -- less CPU and ~120 MB less memory.
+    max_correspondences_per_pair = 20,
+    min_correspondences = 10,
     -- 1 degC counts like 0.1 m when pairing points.
     temperature_scale = 0.1,
     max_correspondence_distance = 0.5,
@@ -60,6 +68,10 @@ THERMAL = {
     temperature_weight = 1.,
     huber_scale = 1.,
     gradient_neighbours = 8,
+    -- Periodic optimisations keep a pair's correspondences while it moves
+    -- less than 2 cm / 0.2 degrees (2 cm at 6 m); the final one searches anew.
+    correspondence_reuse_max_translation = 0.02,
+    correspondence_reuse_max_rotation = math.rad(0.2),
   },
   output = {
     colour_scale_min = 10.,

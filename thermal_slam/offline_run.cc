@@ -246,7 +246,8 @@ absl::StatusOr<OfflineRunResult> RunOffline(
               << stats.cloud_seconds
               << " s; residuals: " << stats.num_residual_pairs << " pairs, "
               << stats.num_correspondences << " correspondences (last), "
-              << stats.residual_seconds
+              << stats.num_pair_searches << " pair searches, "
+              << stats.num_pair_reuses << " reuses, " << stats.residual_seconds
               << " s; thermal map: " << thermal_map.size() << " points from "
               << new_clouds.size() << " clouds";
   }

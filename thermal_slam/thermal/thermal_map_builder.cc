@@ -134,7 +134,9 @@ absl::Status WriteThermalRunOutputs(
             << stats.cloud_seconds
             << " s; residuals: " << stats.num_residual_pairs << " pairs, "
             << stats.num_correspondences << " correspondences (last), "
-            << stats.residual_seconds << " s; map: " << map.num_fused
+            << stats.num_pair_searches << " pair searches, "
+            << stats.num_pair_reuses << " reuses, " << stats.residual_seconds
+            << " s; map: " << map.num_fused
             << " voxels fused, non-wall filter tested " << map.filter.num_tested
             << ", inconsistent " << map.filter.num_inconsistent << ", dropped "
             << map.filter.num_dropped_by_consistency << " (consistency, "

@@ -123,7 +123,11 @@ absl::Status ValidateResiduals(const proto::ThermalResidualOptions& o) {
                     {"temperature_scale", o.temperature_scale()},
                     {"normal_weight", o.normal_weight()},
                     {"tangential_weight", o.tangential_weight()},
-                    {"temperature_weight", o.temperature_weight()}},
+                    {"temperature_weight", o.temperature_weight()},
+                    {"correspondence_reuse_max_translation",
+                     o.correspondence_reuse_max_translation()},
+                    {"correspondence_reuse_max_rotation",
+                     o.correspondence_reuse_max_rotation()}},
                    /*positive=*/false),
        CheckFinite(
            "residuals.",

@@ -76,6 +76,11 @@ TEST(ThermalOptionsValidationTest, NamesTheKeyOfEveryGroup) {
            [](auto* o) { o->mutable_residuals()->set_huber_scale(0.); }},
           {"thermal.residuals.normal_weight",
            [nan](auto* o) { o->mutable_residuals()->set_normal_weight(nan); }},
+          {"thermal.residuals.correspondence_reuse_max_rotation",
+           [](auto* o) {
+             o->mutable_residuals()->set_correspondence_reuse_max_rotation(
+                 -0.01);
+           }},
           {"thermal.output.colour_scale_max",
            [](auto* o) { o->mutable_output()->set_colour_scale_max(5.); }},
           {"thermal.output.top_view_resolution",

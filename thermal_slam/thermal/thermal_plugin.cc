@@ -99,8 +99,10 @@ ThermalPlugin::ThermalPlugin(const proto::ThermalSlamOptions& options,
       laser_from_camera_(common::ToRigid3(
           options.sensors().thermal_camera().laser_from_camera())),
       lua_projector_(std::move(lua_projector)),
-      heights_(std::make_shared<const std::vector<float>>(std::move(heights))) {
-}
+      heights_(std::make_shared<const std::vector<float>>(std::move(heights))),
+      pair_cache_(
+          options.thermal().residuals().correspondence_reuse_max_translation(),
+          options.thermal().residuals().correspondence_reuse_max_rotation()) {}
 
 ThermalPlugin::TrajectoryState& ThermalPlugin::GetTrajectory(
     const int trajectory_id) {
@@ -372,11 +374,24 @@ void ThermalPlugin::AddResiduals(
       }
     }
   }
-  // The correspondences, grouped by node j: its cloud is decoded and indexed
+  // Pairs whose relative pose has barely moved since the last periodic
+  // optimisation keep their correspondences (ThermalPairCache); the others
+  // are searched again, grouped by node j: its cloud is decoded and indexed
   // once per optimisation and freed after its pairs (an index of every cloud
   // at once would need ~50 bytes per wall point).
+  absl::MutexLock cache_lock(&residual_mutex_);
+  const bool may_reuse = !context.is_final_optimization();
   std::map<const Node*, std::vector<Pair*>> by_j;
-  for (Pair& pair : pairs) by_j[pair.j].push_back(&pair);
+  int num_reused_pairs = 0;
+  for (Pair& pair : pairs) {
+    if (may_reuse && pair_cache_.Reuse({pair.i->id, pair.j->id},
+                                       ToRigid2(pair.j->pose).inverse() *
+                                           ToRigid2(pair.i->pose))) {
+      ++num_reused_pairs;
+    } else {
+      by_j[pair.j].push_back(&pair);
+    }
+  }
   for (const auto& [node_j, pairs_of_j] : by_j) {
     const ThermalCloudIndex index(std::make_shared<const ThermalCloud>(
                                       node_j->cloud->DecodeForMatching()),
@@ -410,20 +425,32 @@ void ThermalPlugin::AddResiduals(
             pb.position.cast<double>(), pb.normal.cast<double>(),
             index.gradient(*b), pb.temperature});
       }
-      pair->used = static_cast<int>(correspondences.size()) >=
-                   options.min_correspondences();
-      if (!pair->used || correspondences.empty()) continue;
-      // A pair weighs like one constraint, whatever its number of points.
-      const double scale = 1. / std::sqrt(correspondences.size());
-      pair->costs.reserve(correspondences.size());
-      for (const ThermalCorrespondence& c : correspondences) {
-        pair->costs.push_back(
-            ThermalPairCost::Create(c, scale * options.normal_weight(),
-                                    scale * options.tangential_weight(),
-                                    scale * options.temperature_weight()));
-      }
-      pair->loss = new ceres::HuberLoss(scale * options.huber_scale());
+      pair_cache_.Store({pair->i->id, pair->j->id}, j_from_i, correspondences);
     }
+  }
+  // Each pair's residuals, from its reused or new correspondences.
+  for (Pair& pair : pairs) {
+    const std::vector<ThermalCorrespondence> correspondences =
+        pair_cache_.Get({pair.i->id, pair.j->id});
+    pair.used = static_cast<int>(correspondences.size()) >=
+                options.min_correspondences();
+    if (!pair.used || correspondences.empty()) continue;
+    // A pair weighs like one constraint, whatever its number of points.
+    const double scale = 1. / std::sqrt(correspondences.size());
+    pair.costs.reserve(correspondences.size());
+    for (const ThermalCorrespondence& c : correspondences) {
+      pair.costs.push_back(
+          ThermalPairCost::Create(c, scale * options.normal_weight(),
+                                  scale * options.tangential_weight(),
+                                  scale * options.temperature_weight()));
+    }
+    pair.loss = new ceres::HuberLoss(scale * options.huber_scale());
+  }
+  // Kept for the next periodic optimisation; nothing after the final one.
+  if (may_reuse && pair_cache_.reuse_enabled()) {
+    pair_cache_.Commit();
+  } else {
+    pair_cache_.Clear();
   }
   int num_pairs = 0;
   int num_correspondences = 0;
@@ -439,6 +466,9 @@ void ThermalPlugin::AddResiduals(
   absl::MutexLock lock(&mutex_);
   statistics_.num_residual_pairs = num_pairs;
   statistics_.num_correspondences = num_correspondences;
+  statistics_.num_pair_reuses += num_reused_pairs;
+  statistics_.num_pair_searches +=
+      static_cast<int64_t>(pairs.size()) - num_reused_pairs;
   statistics_.residual_seconds += SecondsSince(start);
 }
 

@@ -17,6 +17,7 @@
 #include "thermal_slam/thermal/compact_thermal_cloud.h"
 #include "thermal_slam/thermal/node_pose_history.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
+#include "thermal_slam/thermal/thermal_pair_cache.h"
 #include "thermal_slam/thermal/thermal_residual.h"
 
 namespace thermal_slam {
@@ -48,7 +49,12 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
     double residual_seconds = 0.;     // building residuals
     int num_residual_pairs = 0;       // in the last optimisation
     int num_correspondences = 0;      // in the last optimisation
-    absl::Status first_error;         // first bad image / calibration
+    // Over all optimisations: pairs whose correspondences were searched, and
+    // pairs that reused an earlier optimisation's
+    // (ThermalResidualOptions.correspondence_reuse_*).
+    int64_t num_pair_searches = 0;
+    int64_t num_pair_reuses = 0;
+    absl::Status first_error;  // first bad image / calibration
   };
 
   // InvalidArgument if the options cannot work (no image topic, bad
@@ -122,6 +128,10 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>> clouds_
       ABSL_GUARDED_BY(mutex_);
   Statistics statistics_ ABSL_GUARDED_BY(mutex_);
+
+  // Optimisation thread; one optimisation at a time.
+  absl::Mutex residual_mutex_;
+  ThermalPairCache pair_cache_ ABSL_GUARDED_BY(residual_mutex_);
 };
 
 }  // namespace thermal
