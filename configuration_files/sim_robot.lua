@@ -45,6 +45,14 @@ options.trajectory_builder.adaptive_voxel_filter.min_num_points = 600
 -- deg; the start-up stall of local SLAM, 1.2 m lost in the first 5 s, is gone).
 options.trajectory_builder.imu_gravity.orientation_filter_time_constant_s = 2.
 
+-- The gyro predicts the heading between scans to far better than a degree, so
+-- the real-time correlative matcher need not search 20 degrees around it (at
+-- 30 m range its angular step is ~0.1 degrees: 420 rotations per scan, half
+-- of all CPU). 2 degrees give byte-identical trajectories on site_floor (seeds
+-- 1 and 2, full run seed 1) and large_site (150 s); site_floor seed 1, 360 s,
+-- thermal off: CPU 66.5 -> 41.7 s.
+options.trajectory_builder.real_time_correlative_scan_matcher.angular_search_window = math.rad(2.)
+
 -- The undulating floor tilts the laser plane by up to ~3 degrees: it meets the
 -- floor 10-15 m ahead and leaves the handrail's band 7 m ahead, returns that
 -- move with the robot; past the handrail (x 14-17 m) two parallel lines are
