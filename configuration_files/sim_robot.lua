@@ -79,6 +79,11 @@ options.trajectory_builder.submaps.range_data_inserter.max_surface_gap = 0.3
 -- direction. Full 360 s, thermal off, ATE RMSE (max): seed 1 0.0325 (0.082)
 -- -> 0.0177 (0.086) m, seed 2 0.0396 (0.085) -> 0.0241 (0.101) m.
 options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window = 1.
+-- Likewise the heading drifts by well under a degree: 5 degrees instead of 30
+-- give byte-identical trajectories (site_floor seeds 1 and 2, 360 s) for ~20 %
+-- less CPU (seed 2, thermal off: 34.9 -> 28.8 s). Global relocalisation
+-- searches whole submaps and does not use this window.
+options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window = math.rad(5.)
 options.pose_graph.constraint_builder.min_translation_curvature = 10.
 
 return options
