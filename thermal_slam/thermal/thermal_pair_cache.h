@@ -20,9 +20,9 @@ namespace thermal {
 // pair whose relative pose j_from_i has moved less than the thresholds since
 // would find the same points, so it keeps them.
 //
-// One optimisation: for each pair, Reuse() or else Store() what was searched;
-// then Get() each pair's correspondences; then Commit(). Pairs that took part
-// in neither are forgotten at Commit(). Points, normals and temperatures are
+// One optimisation: for each pair, Reuse() and Get() its correspondences, or
+// else Store() what was searched; then Commit(). Pairs that took part in
+// neither are forgotten at Commit(). Points, normals and temperatures are
 // kept in single precision, the clouds' own (so they come back exactly), the
 // fitted temperature gradient in double: 64 bytes per correspondence.
 // Not thread-safe.

@@ -380,13 +380,34 @@ void ThermalPlugin::AddResiduals(
   // once per optimisation and freed after its pairs (an index of every cloud
   // at once would need ~50 bytes per wall point).
   absl::MutexLock cache_lock(&residual_mutex_);
-  const bool may_reuse = !context.is_final_optimization();
+  // Kept for the next periodic optimisation; nothing after the final one.
+  const bool keep_correspondences =
+      !context.is_final_optimization() && pair_cache_.reuse_enabled();
+  const auto create_costs =
+      [&options](Pair* pair,
+                 const std::vector<ThermalCorrespondence>& correspondences) {
+        pair->used = static_cast<int>(correspondences.size()) >=
+                     options.min_correspondences();
+        if (!pair->used || correspondences.empty()) return;
+        // A pair weighs like one constraint, whatever its number of points.
+        const double scale = 1. / std::sqrt(correspondences.size());
+        pair->costs.reserve(correspondences.size());
+        for (const ThermalCorrespondence& c : correspondences) {
+          pair->costs.push_back(
+              ThermalPairCost::Create(c, scale * options.normal_weight(),
+                                      scale * options.tangential_weight(),
+                                      scale * options.temperature_weight()));
+        }
+        pair->loss = new ceres::HuberLoss(scale * options.huber_scale());
+      };
   std::map<const Node*, std::vector<Pair*>> by_j;
   int num_reused_pairs = 0;
   for (Pair& pair : pairs) {
-    if (may_reuse && pair_cache_.Reuse({pair.i->id, pair.j->id},
-                                       ToRigid2(pair.j->pose).inverse() *
-                                           ToRigid2(pair.i->pose))) {
+    const ThermalPairCache::Key key(pair.i->id, pair.j->id);
+    if (keep_correspondences &&
+        pair_cache_.Reuse(
+            key, ToRigid2(pair.j->pose).inverse() * ToRigid2(pair.i->pose))) {
+      create_costs(&pair, pair_cache_.Get(key));
       ++num_reused_pairs;
     } else {
       by_j[pair.j].push_back(&pair);
@@ -425,29 +446,14 @@ void ThermalPlugin::AddResiduals(
             pb.position.cast<double>(), pb.normal.cast<double>(),
             index.gradient(*b), pb.temperature});
       }
-      pair_cache_.Store({pair->i->id, pair->j->id}, j_from_i, correspondences);
+      if (keep_correspondences) {
+        pair_cache_.Store({pair->i->id, pair->j->id}, j_from_i,
+                          correspondences);
+      }
+      create_costs(pair, correspondences);
     }
   }
-  // Each pair's residuals, from its reused or new correspondences.
-  for (Pair& pair : pairs) {
-    const std::vector<ThermalCorrespondence> correspondences =
-        pair_cache_.Get({pair.i->id, pair.j->id});
-    pair.used = static_cast<int>(correspondences.size()) >=
-                options.min_correspondences();
-    if (!pair.used || correspondences.empty()) continue;
-    // A pair weighs like one constraint, whatever its number of points.
-    const double scale = 1. / std::sqrt(correspondences.size());
-    pair.costs.reserve(correspondences.size());
-    for (const ThermalCorrespondence& c : correspondences) {
-      pair.costs.push_back(
-          ThermalPairCost::Create(c, scale * options.normal_weight(),
-                                  scale * options.tangential_weight(),
-                                  scale * options.temperature_weight()));
-    }
-    pair.loss = new ceres::HuberLoss(scale * options.huber_scale());
-  }
-  // Kept for the next periodic optimisation; nothing after the final one.
-  if (may_reuse && pair_cache_.reuse_enabled()) {
+  if (keep_correspondences) {
     pair_cache_.Commit();
   } else {
     pair_cache_.Clear();
