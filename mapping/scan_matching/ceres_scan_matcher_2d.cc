@@ -6,88 +6,13 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "ceres/cubic_interpolation.h"
 #include "glog/logging.h"
-#include "mapping/probability_values.h"
+#include "mapping/scan_matching/occupied_space_cost_function_2d.h"
 
 namespace thermal_slam {
 namespace mapping {
 namespace scan_matching {
 namespace {
-
-// The grid's correspondence costs (1 - probability) as a function on integer
-// (row = y, column = x) cell indices for ceres::BiCubicInterpolator; cells
-// outside the grid cost the maximum, so points off the map are pulled back
-// only by the regularisation.
-class GridAdapter {
- public:
-  enum { DATA_DIMENSION = 1 };
-
-  explicit GridAdapter(const ProbabilityGrid& grid)
-      : cells_(grid.correspondence_cost_cells()),
-        cost_table_(ValueToCorrespondenceCostTable()),
-        num_x_(grid.limits().cell_limits().num_x_cells),
-        num_y_(grid.limits().cell_limits().num_y_cells) {}
-
-  void GetValue(const int row, const int column, double* value) const {
-    if (static_cast<unsigned>(column) >= static_cast<unsigned>(num_x_) ||
-        static_cast<unsigned>(row) >= static_cast<unsigned>(num_y_)) {
-      *value = kMaxCorrespondenceCost;
-      return;
-    }
-    *value = cost_table_[cells_[column + row * num_x_]];
-  }
-
- private:
-  const std::vector<uint16_t>& cells_;
-  const std::vector<float>& cost_table_;
-  const int num_x_;
-  const int num_y_;
-};
-
-// Residual k: weight * M(T p_k) with M the interpolated cost; the pose is (x,
-// y, theta).
-class OccupiedSpaceCostFunction {
- public:
-  OccupiedSpaceCostFunction(const double scaling_factor,
-                            const sensor::PointCloud& point_cloud,
-                            const ProbabilityGrid& grid)
-      : scaling_factor_(scaling_factor),
-        point_cloud_(point_cloud),
-        adapter_(grid),
-        interpolator_(adapter_),
-        min_(grid.limits().min()),
-        inverse_resolution_(1. / grid.limits().resolution()) {}
-
-  template <typename T>
-  bool operator()(const T* const pose, T* residual) const {
-    using std::cos;
-    using std::sin;
-    const T c = cos(pose[2]);
-    const T s = sin(pose[2]);
-    for (size_t i = 0; i < point_cloud_.size(); ++i) {
-      const double px = point_cloud_[i].x();
-      const double py = point_cloud_[i].y();
-      const T x = c * px - s * py + pose[0];
-      const T y = s * px + c * py + pose[1];
-      // Cell (i, j) has its centre at min + r (i + 0.5, j + 0.5), which the
-      // interpolator puts at integer (j, i).
-      const T column = (x - min_.x()) * inverse_resolution_ - 0.5;
-      const T row = (y - min_.y()) * inverse_resolution_ - 0.5;
-      interpolator_.Evaluate(row, column, &residual[i]);
-      residual[i] = scaling_factor_ * residual[i];
-    }
-    return true;
-  }
-
- private:
-  const double scaling_factor_;
-  const sensor::PointCloud& point_cloud_;
-  const GridAdapter adapter_;
-  const ceres::BiCubicInterpolator<GridAdapter> interpolator_;
-  const Eigen::Vector2d min_;
-  const double inverse_resolution_;
-};
 
 class TranslationDeltaCostFunction {
  public:
@@ -186,10 +111,7 @@ void CeresScanMatcher2D::Match(const Eigen::Vector2d& target_translation,
         options_.occupied_space_weight() /
         std::sqrt(static_cast<double>(point_cloud.size()));
     auto* cost_function =
-        new ceres::AutoDiffCostFunction<OccupiedSpaceCostFunction,
-                                        ceres::DYNAMIC, 3>(
-            new OccupiedSpaceCostFunction(scaling_factor, point_cloud, grid),
-            static_cast<int>(point_cloud.size()));
+        new OccupiedSpaceCostFunction2D(scaling_factor, point_cloud, grid);
     problem.AddResidualBlock(cost_function, nullptr, pose);
   }
   problem.AddResidualBlock(
@@ -214,7 +136,7 @@ Eigen::Matrix2d CeresScanMatcher2D::TranslationCostHessian(
     const ProbabilityGrid& grid, const double step) const {
   CHECK_GT(step, 0.);
   if (point_cloud.empty()) return Eigen::Matrix2d::Zero();
-  const OccupiedSpaceCostFunction cost_function(
+  const OccupiedSpaceCostFunction2D cost_function(
       options_.occupied_space_weight() /
           std::sqrt(static_cast<double>(point_cloud.size())),
       point_cloud, grid);
@@ -223,7 +145,7 @@ Eigen::Matrix2d CeresScanMatcher2D::TranslationCostHessian(
     const double shifted[3] = {pose.translation().x() + dx,
                                pose.translation().y() + dy,
                                pose.rotation().angle()};
-    cost_function(shifted, residuals.data());
+    cost_function.EvaluateResiduals(shifted, residuals.data());
     double sum = 0.;
     for (const double r : residuals) sum += r * r;
     return sum;
