@@ -55,31 +55,12 @@ void ProbabilityGrid::SetProbability(const Eigen::Array2i& cell,
   GrowKnownBox(grown_cell);
 }
 
-bool ProbabilityGrid::ApplyLookupTable(const Eigen::Array2i& cell,
-                                       const std::vector<uint16_t>& table) {
-  DCHECK_EQ(table.size(), static_cast<size_t>(kValueCount));
-  DCHECK(limits_.Contains(cell)) << cell.transpose();
-  const int flat_index = ToFlatIndex(cell);
-  uint16_t& value = cells_[flat_index];
-  if (value >= kUpdateMarker) return false;
-  update_indices_.push_back(flat_index);
-  value = table[value];
-  DCHECK_GE(value, kUpdateMarker);
-  GrowKnownBox(cell);
-  return true;
-}
-
 void ProbabilityGrid::FinishUpdate() {
   for (const int flat_index : update_indices_) {
     DCHECK_GE(cells_[flat_index], kUpdateMarker);
     cells_[flat_index] -= kUpdateMarker;
   }
   update_indices_.clear();
-}
-
-void ProbabilityGrid::GrowKnownBox(const Eigen::Array2i& cell) {
-  known_min_ = known_min_.min(cell);
-  known_max_ = known_max_.max(cell);
 }
 
 Eigen::Array2i ProbabilityGrid::GrowLimits(const Eigen::Vector2f& point) {

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "absl/base/attributes.h"
 #include "absl/status/statusor.h"
+#include "glog/logging.h"
 #include "mapping/map_limits.h"
 #include "mapping/probability_values.h"
 #include "proto/grid_2d.pb.h"
@@ -37,8 +39,22 @@ class ProbabilityGrid {
   // updated since the last FinishUpdate() (then returns false). 'cell' must be
   // inside the grid (call GrowLimits first). The table comes from
   // ComputeLookupTableToApplyOdds.
-  bool ApplyLookupTable(const Eigen::Array2i& cell,
-                        const std::vector<uint16_t>& table);
+  // Always inlined: ray casting calls it for every cell a beam crosses (a
+  // fifth of local SLAM's time on site_floor), and most calls find the cell
+  // already updated by another beam of the same scan.
+  ABSL_ATTRIBUTE_ALWAYS_INLINE bool ApplyLookupTable(
+      const Eigen::Array2i& cell, const std::vector<uint16_t>& table) {
+    DCHECK_EQ(table.size(), static_cast<size_t>(kValueCount));
+    DCHECK(limits_.Contains(cell)) << cell.transpose();
+    const int flat_index = ToFlatIndex(cell);
+    uint16_t& value = cells_[flat_index];
+    if (value >= kUpdateMarker) return false;
+    update_indices_.push_back(flat_index);
+    value = table[value];
+    DCHECK_GE(value, kUpdateMarker);
+    GrowKnownBox(cell);
+    return true;
+  }
   // Ends the current scan's updates: clears the update markers.
   void FinishUpdate();
 
@@ -70,7 +86,10 @@ class ProbabilityGrid {
       const proto::ProbabilityGrid2D& proto);
 
  private:
-  void GrowKnownBox(const Eigen::Array2i& cell);
+  void GrowKnownBox(const Eigen::Array2i& cell) {
+    known_min_ = known_min_.min(cell);
+    known_max_ = known_max_.max(cell);
+  }
 
   MapLimits limits_;
   std::vector<uint16_t> cells_;

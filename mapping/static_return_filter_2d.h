@@ -3,10 +3,10 @@
 
 #include <cstdint>
 #include <deque>
-#include <unordered_map>
 #include <vector>
 
 #include "Eigen/Core"
+#include "absl/container/flat_hash_map.h"
 #include "common/rigid_transform.h"
 #include "proto/filters_options.pb.h"
 #include "sensor/range_data.h"
@@ -66,7 +66,7 @@ class StaticReturnFilter2D {
   const proto::StaticReturnFilterOptions options_;
   std::deque<RememberedNode> nodes_;
   // Cell -> sequence numbers of the remembered nodes that hit it, ascending.
-  std::unordered_map<int64_t, std::vector<int64_t>> nodes_by_cell_;
+  absl::flat_hash_map<int64_t, std::vector<int64_t>> nodes_by_cell_;
   int64_t next_sequence_ = 0;
 };
 

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "common/math.h"
@@ -189,11 +191,25 @@ std::vector<float> RealTimeCorrelativeScanMatcher2D::RotationScoreBounds(
     window.max_y = std::max(window.max_y, linear.max_y);
   }
   // Per cell c touched by some rotated scan: the largest value any offset of
-  // the window reads at c + offset (computed on first use; -1 = not yet).
+  // the window reads at c + offset, computed on first use. An entry holds a
+  // value of this call only if its stamp is this call's: the scans touch a few
+  // thousand cells of a box of up to millions, which clearing every call
+  // would sweep (3 % of local SLAM's time on site_floor).
   const int box_x = max_cell.x() - min_cell.x() + 1;
   const int box_y = max_cell.y() - min_cell.y() + 1;
   thread_local std::vector<float> window_max;
-  window_max.assign(static_cast<size_t>(box_x) * box_y, -1.f);
+  thread_local std::vector<uint32_t> window_max_stamp;
+  thread_local uint32_t stamp = 0;
+  const size_t box_size = static_cast<size_t>(box_x) * box_y;
+  if (window_max.size() < box_size) {
+    window_max.resize(box_size);
+    window_max_stamp.resize(box_size, 0);
+  }
+  if (++stamp == 0) {
+    // Wrapped around: old stamps could collide with new ones.
+    std::fill(window_max_stamp.begin(), window_max_stamp.end(), 0);
+    stamp = 1;
+  }
   const auto value_at = [&](const int x, const int y) {
     if (static_cast<unsigned>(x) >= static_cast<unsigned>(num_x) ||
         static_cast<unsigned>(y) >= static_cast<unsigned>(num_y)) {
@@ -209,12 +225,29 @@ std::vector<float> RealTimeCorrelativeScanMatcher2D::RotationScoreBounds(
     // in the scan's order bounds every candidate's sum of this rotation.
     float sum = 0.f;
     for (const Eigen::Array2i& cell : scan) {
-      float& maximum = window_max[(cell.x() - min_cell.x()) +
-                                  (cell.y() - min_cell.y()) * box_x];
-      if (maximum < 0.f) {
-        for (int dy = window.min_y; dy <= window.max_y; ++dy) {
-          for (int dx = window.min_x; dx <= window.max_x; ++dx) {
-            maximum = std::max(maximum, value_at(cell.x() + dx, cell.y() + dy));
+      const size_t index = static_cast<size_t>(cell.x() - min_cell.x()) +
+                           static_cast<size_t>(cell.y() - min_cell.y()) * box_x;
+      float& maximum = window_max[index];
+      if (window_max_stamp[index] != stamp) {
+        window_max_stamp[index] = stamp;
+        maximum = -1.f;
+        if (cell.x() + window.min_x >= 0 && cell.y() + window.min_y >= 0 &&
+            cell.x() + window.max_x < num_x &&
+            cell.y() + window.max_y < num_y) {
+          // The whole window inside the grid: no bounds checks.
+          const uint16_t* row = cells.data() + (cell.x() + window.min_x) +
+                                (cell.y() + window.min_y) * num_x;
+          for (int dy = window.min_y; dy <= window.max_y; ++dy, row += num_x) {
+            for (int dx = 0; dx <= window.max_x - window.min_x; ++dx) {
+              maximum = std::max(maximum, probability_table[row[dx]]);
+            }
+          }
+        } else {
+          for (int dy = window.min_y; dy <= window.max_y; ++dy) {
+            for (int dx = window.min_x; dx <= window.max_x; ++dx) {
+              maximum =
+                  std::max(maximum, value_at(cell.x() + dx, cell.y() + dy));
+            }
           }
         }
       }
