@@ -156,14 +156,18 @@ Eigen::Matrix2d CeresScanMatcher2D::TranslationCostHessian(
       line += " " + std::to_string(cost(0.02 * k, 0.) - cost(0., 0.));
     VLOG(3) << line;
   }
+  // costs[i][j]: the cost at the pose moved by ((i - 1) step, (j - 1) step).
+  const double pose_array[3] = {pose.translation().x(), pose.translation().y(),
+                                pose.rotation().angle()};
+  double costs[3][3];
+  cost_function.SumsOfSquaresAroundTranslation(pose_array, step, costs);
   const double h2 = step * step;
-  const double center = cost(0., 0.);
+  const double center = costs[1][1];
   Eigen::Matrix2d hessian;
-  hessian(0, 0) = (cost(step, 0.) - 2. * center + cost(-step, 0.)) / h2;
-  hessian(1, 1) = (cost(0., step) - 2. * center + cost(0., -step)) / h2;
-  hessian(0, 1) = hessian(1, 0) = (cost(step, step) - cost(step, -step) -
-                                   cost(-step, step) + cost(-step, -step)) /
-                                  (4. * h2);
+  hessian(0, 0) = (costs[2][1] - 2. * center + costs[0][1]) / h2;
+  hessian(1, 1) = (costs[1][2] - 2. * center + costs[1][0]) / h2;
+  hessian(0, 1) = hessian(1, 0) =
+      (costs[2][2] - costs[2][0] - costs[0][2] + costs[0][0]) / (4. * h2);
   return hessian;
 }
 

@@ -91,6 +91,90 @@ void OccupiedSpaceCostFunction2D::EvaluateResiduals(const double* pose,
   Evaluate(&pose, residuals, nullptr);
 }
 
+void OccupiedSpaceCostFunction2D::SumsOfSquaresAroundTranslation(
+    const double* pose, const double step, double sums[3][3]) const {
+  // Shifts as the caller of EvaluateResiduals would add them to the pose.
+  const double shifts[3] = {-step, 0., step};
+  double shifted_x[3];
+  double shifted_y[3];
+  for (int k = 0; k < 3; ++k) {
+    shifted_x[k] = pose[0] + shifts[k];
+    shifted_y[k] = pose[1] + shifts[k];
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) sums[i][j] = 0.;
+  }
+  const double cos_theta = std::cos(pose[2]);
+  const double sin_theta = std::sin(pose[2]);
+  constexpr int kMaxBlock = 5;
+  for (size_t n = 0; n < point_cloud_.size(); ++n) {
+    const double px = point_cloud_[n].x();
+    const double py = point_cloud_[n].y();
+    const double rotated_x = cos_theta * px - sin_theta * py;
+    const double rotated_y = sin_theta * px + cos_theta * py;
+    double columns[3];
+    double rows[3];
+    int cells_x[3];
+    int cells_y[3];
+    for (int k = 0; k < 3; ++k) {
+      columns[k] =
+          (rotated_x + shifted_x[k] - min_.x()) * inverse_resolution_ - 0.5;
+      rows[k] =
+          (rotated_y + shifted_y[k] - min_.y()) * inverse_resolution_ - 0.5;
+      cells_x[k] = std::floor(columns[k]);
+      cells_y[k] = std::floor(rows[k]);
+    }
+    // Shifts grow with k, so do the cells.
+    const int low_x = cells_x[0] - 1;
+    const int low_y = cells_y[0] - 1;
+    if (cells_x[2] + 2 - low_x >= kMaxBlock ||
+        cells_y[2] + 2 - low_y >= kMaxBlock) {
+      // A step over a cell: evaluate each shifted point on its own.
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          double value;
+          interpolator_.Evaluate(rows[j], columns[i], &value, nullptr, nullptr);
+          const double residual = scaling_factor_ * value;
+          sums[i][j] += residual * residual;
+        }
+      }
+      continue;
+    }
+    // The costs of the cells all 9 stencils read, then the splines along
+    // each needed row at each of the 3 columns, then across the rows.
+    double block[kMaxBlock][kMaxBlock];
+    const int height = cells_y[2] + 2 - low_y + 1;
+    const int width = cells_x[2] + 2 - low_x + 1;
+    for (int r = 0; r < height; ++r) {
+      for (int c = 0; c < width; ++c) {
+        block[r][c] = interpolator_.CellCost(low_y + r, low_x + c);
+      }
+    }
+    double along_rows[3][kMaxBlock];
+    for (int i = 0; i < 3; ++i) {
+      const int first = cells_x[i] - 1 - low_x;
+      const double x = columns[i] - cells_x[i];
+      for (int r = 0; r < height; ++r) {
+        double unused_derivative;
+        CubicHermiteSpline(block[r][first], block[r][first + 1],
+                           block[r][first + 2], block[r][first + 3], x,
+                           &along_rows[i][r], &unused_derivative);
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const int first = cells_y[j] - 1 - low_y;
+        double value;
+        CubicHermiteSpline(along_rows[i][first], along_rows[i][first + 1],
+                           along_rows[i][first + 2], along_rows[i][first + 3],
+                           rows[j] - cells_y[j], &value, nullptr);
+        const double residual = scaling_factor_ * value;
+        sums[i][j] += residual * residual;
+      }
+    }
+  }
+}
+
 bool OccupiedSpaceCostFunction2D::Evaluate(double const* const* parameters,
                                            double* residuals,
                                            double** jacobians) const {

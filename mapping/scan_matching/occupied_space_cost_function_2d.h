@@ -30,9 +30,10 @@ class BicubicCostInterpolator {
   void Evaluate(double row, double column, double* value, double* d_row,
                 double* d_column) const;
 
- private:
+  // The cost of cell (x = column, y = row) as the interpolation reads it.
   double CellCost(int row, int column) const;
 
+ private:
   const std::vector<uint16_t>& cells_;
   const std::vector<float>& cost_table_;
   const int num_x_;
@@ -56,6 +57,13 @@ class OccupiedSpaceCostFunction2D : public ceres::CostFunction {
 
   // The residuals alone at 'pose' (x, y, theta), one per point.
   void EvaluateResiduals(const double* pose, double* residuals) const;
+
+  // sums[i][j] = the sum over the points of the squared residuals at 'pose'
+  // moved by ((i - 1) step, (j - 1) step) in translation: bit-identical to
+  // summing EvaluateResiduals' output in point order at each of the 9 poses,
+  // but the shifted points share cells and splines (for a step up to a cell).
+  void SumsOfSquaresAroundTranslation(const double* pose, double step,
+                                      double sums[3][3]) const;
 
  private:
   const double scaling_factor_;

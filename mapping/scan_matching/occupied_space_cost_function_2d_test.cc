@@ -167,6 +167,29 @@ TEST_F(OccupiedSpaceCostFunction2DTest, JacobianMatchesCentralDifferences) {
   EXPECT_GT(num_checked, 500);
 }
 
+TEST_F(OccupiedSpaceCostFunction2DTest,
+       SumsAroundTranslationMatchNineEvaluations) {
+  const OccupiedSpaceCostFunction2D cost(0.3, points_, *grid_);
+  const double pose[3] = {0.017, -0.029, 0.4};
+  std::vector<double> residuals(points_.size());
+  // Half a cell (the shared stencil), a cell and four (each point on its own).
+  for (const double step : {0.025, 0.05, 0.2}) {
+    double sums[3][3];
+    cost.SumsOfSquaresAroundTranslation(pose, step, sums);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const double shifted[3] = {pose[0] + (i - 1) * step,
+                                   pose[1] + (j - 1) * step, pose[2]};
+        cost.EvaluateResiduals(shifted, residuals.data());
+        double expected = 0.;
+        for (const double r : residuals) expected += r * r;
+        EXPECT_EQ(sums[i][j], expected)
+            << "step " << step << " shift " << i << ", " << j;
+      }
+    }
+  }
+}
+
 TEST_F(OccupiedSpaceCostFunction2DTest, OutsideTheGridCostsTheMaximum) {
   const BicubicCostInterpolator interpolator(*grid_);
   double value, d_row, d_column;
