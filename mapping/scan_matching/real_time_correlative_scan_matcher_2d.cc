@@ -191,25 +191,16 @@ std::vector<float> RealTimeCorrelativeScanMatcher2D::RotationScoreBounds(
     window.max_y = std::max(window.max_y, linear.max_y);
   }
   // Per cell c touched by some rotated scan: the largest value any offset of
-  // the window reads at c + offset, computed on first use. An entry holds a
-  // value of this call only if its stamp is this call's: the scans touch a few
-  // thousand cells of a box of up to millions, which clearing every call
-  // would sweep (3 % of local SLAM's time on site_floor).
+  // the window reads at c + offset, computed on first use (-1 = not yet).
+  // The scans touch a few thousand cells of a box of up to millions: the
+  // entries used are reset afterwards instead of clearing the whole box
+  // every call (3 % of local SLAM's time on site_floor).
   const int box_x = max_cell.x() - min_cell.x() + 1;
   const int box_y = max_cell.y() - min_cell.y() + 1;
   thread_local std::vector<float> window_max;
-  thread_local std::vector<uint32_t> window_max_stamp;
-  thread_local uint32_t stamp = 0;
+  thread_local std::vector<size_t> used_entries;
   const size_t box_size = static_cast<size_t>(box_x) * box_y;
-  if (window_max.size() < box_size) {
-    window_max.resize(box_size);
-    window_max_stamp.resize(box_size, 0);
-  }
-  if (++stamp == 0) {
-    // Wrapped around: old stamps could collide with new ones.
-    std::fill(window_max_stamp.begin(), window_max_stamp.end(), 0);
-    stamp = 1;
-  }
+  if (window_max.size() < box_size) window_max.resize(box_size, -1.f);
   const auto value_at = [&](const int x, const int y) {
     if (static_cast<unsigned>(x) >= static_cast<unsigned>(num_x) ||
         static_cast<unsigned>(y) >= static_cast<unsigned>(num_y)) {
@@ -228,9 +219,8 @@ std::vector<float> RealTimeCorrelativeScanMatcher2D::RotationScoreBounds(
       const size_t index = static_cast<size_t>(cell.x() - min_cell.x()) +
                            static_cast<size_t>(cell.y() - min_cell.y()) * box_x;
       float& maximum = window_max[index];
-      if (window_max_stamp[index] != stamp) {
-        window_max_stamp[index] = stamp;
-        maximum = -1.f;
+      if (maximum < 0.f) {
+        used_entries.push_back(index);
         if (cell.x() + window.min_x >= 0 && cell.y() + window.min_y >= 0 &&
             cell.x() + window.max_x < num_x &&
             cell.y() + window.max_y < num_y) {
@@ -262,6 +252,8 @@ std::vector<float> RealTimeCorrelativeScanMatcher2D::RotationScoreBounds(
                            std::exp(-options_.rotation_delta_cost_weight() *
                                     common::Pow2(orientation)));
   }
+  for (const size_t index : used_entries) window_max[index] = -1.f;
+  used_entries.clear();
   return bounds;
 }
 
