@@ -6,6 +6,14 @@
 
 namespace thermal_slam {
 namespace thermal {
+namespace {
+
+// Points per k-d tree leaf. An index serves a few hundred queries of a cloud
+// of thousands of points and lives for one optimisation, so building it is
+// most of its cost: larger leaves build faster (nanoflann's default is 10).
+constexpr size_t kLeafSize = 32;
+
+}  // namespace
 
 struct ThermalCloudIndex::Adaptor {
   const std::vector<Eigen::Vector4f>* points;
@@ -46,8 +54,8 @@ ThermalCloudIndex::ThermalCloudIndex(std::shared_ptr<const ThermalCloud> cloud,
   if (points.empty()) return;
   adaptor_ = std::make_unique<Adaptor>(Adaptor{&features_});
   // The constructor builds the index.
-  tree_ = std::make_unique<Tree>(4, *adaptor_,
-                                 nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  tree_ = std::make_unique<Tree>(
+      4, *adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));
 }
 
 const Eigen::Vector3d& ThermalCloudIndex::gradient(const int i) const {
@@ -71,7 +79,8 @@ Eigen::Vector3d ThermalCloudIndex::FitGradient(const int i) const {
     position_adaptor_ =
         std::make_unique<PositionAdaptor>(PositionAdaptor{cloud_.get()});
     position_tree_ = std::make_unique<PositionTree>(
-        3, *position_adaptor_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+        3, *position_adaptor_,
+        nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));
   }
   const size_t k =
       std::min(points.size(), static_cast<size_t>(gradient_neighbours_) + 1);
