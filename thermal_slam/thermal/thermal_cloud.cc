@@ -251,7 +251,21 @@ ThermalCloud ComputeThermalCloud(
   const double max_range = options.max_viewing_range();
   const double splat_pixels_metres =
       0.5 * options.occlusion_splat_size() * camera.fx();
+  // A wall point is at least as far from the camera as its column is
+  // horizontally: columns farther than max_range have no point in range and
+  // are skipped whole (most of a 30 m scan beyond a 10 m viewing range). The
+  // margin keeps rounding in the camera transform from deciding a point on
+  // the border differently.
+  constexpr double kRangeMargin = 1e-6;
+  const Eigen::Vector2d camera_xy =
+      camera_from_node.inverse().translation().head<2>();
+  const double max_horizontal_squared =
+      (max_range + kRangeMargin) * (max_range + kRangeMargin);
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
+    if ((columns[c].position.cast<double>() - camera_xy).squaredNorm() >
+        max_horizontal_squared) {
+      continue;
+    }
     for (int h = 0; h < static_cast<int>(heights.size()); ++h) {
       const Eigen::Vector3d p =
           WallPointInCamera(rotation, translation, columns[c], heights[h]);
