@@ -193,6 +193,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
           map_builder->local_trajectory_builder(trajectory_id)) {
     result.local_slam = builder->statistics();
   }
+  result.global_slam = map_builder->pose_graph()->statistics();
 
   mapping::PoseGraphState pose_graph = map_builder->SaveState();
   for (const proto::TrajectoryState& trajectory : pose_graph.trajectories) {

@@ -11,6 +11,7 @@
 #include "common/time.h"
 #include "io/tum_trajectory.h"
 #include "mapping/local_trajectory_builder_2d.h"
+#include "mapping/pose_graph_2d.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "sensor/source_report.h"
 
@@ -48,6 +49,8 @@ struct OfflineRunResult {
   sensor::SourceReport report;
   // Local SLAM's counters of the new trajectory.
   mapping::LocalTrajectoryBuilder2D::Statistics local_slam;
+  // The pose graph's counters and timings (all trajectories).
+  mapping::PoseGraph2D::Statistics global_slam;
   // A pose for every matched scan of the new trajectory in time order, in the
   // map frame.
   std::vector<io::TimedPose> trajectory;

@@ -69,6 +69,7 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
   }
   std::cout << sensor::ToString(result->report);
   std::cout << LocalSlamSummary(result->local_slam);
+  std::cout << GlobalSlamSummary(result->global_slam);
   std::cout << absl::StrFormat(
       "%d scans, %d nodes, %d constraints (%d loop closures); %.1f s of data "
       "in "

@@ -55,5 +55,14 @@ std::string LocalSlamSummary(
   return out;
 }
 
+std::string GlobalSlamSummary(
+    const mapping::PoseGraph2D::Statistics& statistics) {
+  return absl::StrFormat(
+      "global SLAM: %d optimisations, %.1f s solving (longest %.1f s), %.1f s "
+      "waiting for constraint searches\n",
+      statistics.num_optimizations, statistics.total_optimization_seconds,
+      statistics.max_optimization_seconds, statistics.total_wait_seconds);
+}
+
 }  // namespace app
 }  // namespace thermal_slam

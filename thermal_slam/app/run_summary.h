@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mapping/local_trajectory_builder_2d.h"
+#include "mapping/pose_graph_2d.h"
 
 namespace thermal_slam {
 namespace app {
@@ -17,6 +18,15 @@ namespace app {
 // and inserted returns it did not confirm (dropped) out of those it saw.
 std::string LocalSlamSummary(
     const mapping::LocalTrajectoryBuilder2D::Statistics& statistics);
+
+// The global SLAM line of the summary: where the pose graph's time went, e.g.
+//   global SLAM: 19 optimisations, 6.2 s solving (longest 1.9 s), 3.1 s
+//   waiting for constraint searches
+// Waiting is time local SLAM stood still before an optimisation until the
+// background searches were done: large when they, not local SLAM, set the
+// pace.
+std::string GlobalSlamSummary(
+    const mapping::PoseGraph2D::Statistics& statistics);
 
 }  // namespace app
 }  // namespace thermal_slam

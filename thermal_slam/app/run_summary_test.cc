@@ -57,6 +57,17 @@ TEST(RunSummaryTest, NoScans) {
             "  static return filter: off\n");
 }
 
+TEST(RunSummaryTest, GlobalSlamTimings) {
+  mapping::PoseGraph2D::Statistics statistics;
+  statistics.num_optimizations = 19;
+  statistics.total_optimization_seconds = 6.24;
+  statistics.max_optimization_seconds = 1.86;
+  statistics.total_wait_seconds = 3.04;
+  EXPECT_EQ(GlobalSlamSummary(statistics),
+            "global SLAM: 19 optimisations, 6.2 s solving (longest 1.9 s), "
+            "3.0 s waiting for constraint searches\n");
+}
+
 }  // namespace
 }  // namespace app
 }  // namespace thermal_slam
