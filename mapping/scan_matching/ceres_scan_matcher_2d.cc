@@ -140,17 +140,17 @@ Eigen::Matrix2d CeresScanMatcher2D::TranslationCostHessian(
       options_.occupied_space_weight() /
           std::sqrt(static_cast<double>(point_cloud.size())),
       point_cloud, grid);
-  std::vector<double> residuals(point_cloud.size());
-  const auto cost = [&](const double dx, const double dy) {
-    const double shifted[3] = {pose.translation().x() + dx,
-                               pose.translation().y() + dy,
-                               pose.rotation().angle()};
-    cost_function.EvaluateResiduals(shifted, residuals.data());
-    double sum = 0.;
-    for (const double r : residuals) sum += r * r;
-    return sum;
-  };
   if (VLOG_IS_ON(3)) {
+    std::vector<double> residuals(point_cloud.size());
+    const auto cost = [&](const double dx, const double dy) {
+      const double shifted[3] = {pose.translation().x() + dx,
+                                 pose.translation().y() + dy,
+                                 pose.rotation().angle()};
+      cost_function.EvaluateResiduals(shifted, residuals.data());
+      double sum = 0.;
+      for (const double r : residuals) sum += r * r;
+      return sum;
+    };
     std::string line = "landscape";
     for (int k = -15; k <= 15; ++k)
       line += " " + std::to_string(cost(0.02 * k, 0.) - cost(0., 0.));

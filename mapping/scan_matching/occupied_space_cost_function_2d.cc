@@ -64,7 +64,7 @@ void BicubicCostInterpolator::Evaluate(const double row, const double column,
   double df_dcolumn[4];
   for (int i = 0; i < 4; ++i) {
     CubicHermiteSpline(p[i][0], p[i][1], p[i][2], p[i][3], x, &f[i],
-                       &df_dcolumn[i]);
+                       d_column != nullptr ? &df_dcolumn[i] : nullptr);
   }
   const double y = row - r;
   CubicHermiteSpline(f[0], f[1], f[2], f[3], y, value, d_row);
@@ -117,10 +117,8 @@ void OccupiedSpaceCostFunction2D::SumsOfSquaresAroundTranslation(
     int cells_x[3];
     int cells_y[3];
     for (int k = 0; k < 3; ++k) {
-      columns[k] =
-          (rotated_x + shifted_x[k] - min_.x()) * inverse_resolution_ - 0.5;
-      rows[k] =
-          (rotated_y + shifted_y[k] - min_.y()) * inverse_resolution_ - 0.5;
+      columns[k] = GridColumn(rotated_x + shifted_x[k]);
+      rows[k] = GridRow(rotated_y + shifted_y[k]);
       cells_x[k] = std::floor(columns[k]);
       cells_y[k] = std::floor(rows[k]);
     }
@@ -155,10 +153,9 @@ void OccupiedSpaceCostFunction2D::SumsOfSquaresAroundTranslation(
       const int first = cells_x[i] - 1 - low_x;
       const double x = columns[i] - cells_x[i];
       for (int r = 0; r < height; ++r) {
-        double unused_derivative;
         CubicHermiteSpline(block[r][first], block[r][first + 1],
                            block[r][first + 2], block[r][first + 3], x,
-                           &along_rows[i][r], &unused_derivative);
+                           &along_rows[i][r], nullptr);
       }
     }
     for (int i = 0; i < 3; ++i) {
@@ -187,10 +184,8 @@ bool OccupiedSpaceCostFunction2D::Evaluate(double const* const* parameters,
     const double py = point_cloud_[i].y();
     const double x = cos_theta * px - sin_theta * py + pose[0];
     const double y = sin_theta * px + cos_theta * py + pose[1];
-    // Cell (i, j) has its centre at min + r (i + 0.5, j + 0.5), which the
-    // interpolator puts at integer (j, i).
-    const double column = (x - min_.x()) * inverse_resolution_ - 0.5;
-    const double row = (y - min_.y()) * inverse_resolution_ - 0.5;
+    const double column = GridColumn(x);
+    const double row = GridRow(y);
     if (jacobian == nullptr) {
       double value;
       interpolator_.Evaluate(row, column, &value, nullptr, nullptr);

@@ -66,6 +66,16 @@ class OccupiedSpaceCostFunction2D : public ceres::CostFunction {
                                       double sums[3][3]) const;
 
  private:
+  // Continuous grid coordinates of a point in the grid's frame: cell (i, j)
+  // has its centre at min + r (i + 0.5, j + 0.5), which the interpolator puts
+  // at integer (column j, row i).
+  double GridColumn(double x) const {
+    return (x - min_.x()) * inverse_resolution_ - 0.5;
+  }
+  double GridRow(double y) const {
+    return (y - min_.y()) * inverse_resolution_ - 0.5;
+  }
+
   const double scaling_factor_;
   const sensor::PointCloud& point_cloud_;
   const BicubicCostInterpolator interpolator_;

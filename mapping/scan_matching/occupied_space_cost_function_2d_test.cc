@@ -1,6 +1,5 @@
 #include "mapping/scan_matching/occupied_space_cost_function_2d.h"
 
-#include <cstring>
 #include <memory>
 #include <random>
 #include <vector>

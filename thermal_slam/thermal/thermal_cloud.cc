@@ -231,8 +231,9 @@ ThermalCloud ComputeThermalCloud(
   CHECK_EQ(celsius.cols, camera.width());
   CHECK_EQ(celsius.rows, camera.height());
   ThermalCloud cloud;
-  cloud.camera_position =
-      camera_from_node.inverse().translation().cast<float>();
+  const Eigen::Vector3d camera_in_node =
+      camera_from_node.inverse().translation();
+  cloud.camera_position = camera_in_node.cast<float>();
 
   struct Candidate {
     int column;
@@ -257,8 +258,7 @@ ThermalCloud ComputeThermalCloud(
   // margin keeps rounding in the camera transform from deciding a point on
   // the border differently.
   constexpr double kRangeMargin = 1e-6;
-  const Eigen::Vector2d camera_xy =
-      camera_from_node.inverse().translation().head<2>();
+  const Eigen::Vector2d camera_xy = camera_in_node.head<2>();
   const double max_horizontal_squared =
       (max_range + kRangeMargin) * (max_range + kRangeMargin);
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) {
