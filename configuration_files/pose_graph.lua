@@ -54,6 +54,9 @@ POSE_GRAPH = {
   global_sampling_ratio = 0.003,
   global_constraint_search_after_n_seconds = 10.,
   num_background_threads = 1,
+  -- Local SLAM runs ahead of global SLAM by up to this many nodes (0: global
+  -- SLAM works inside AddNode); the result is the same.
+  max_queued_nodes = 100,
 }
 
 -- Refinement of loop closures: trust the grid more than the branch-and-bound

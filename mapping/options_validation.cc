@@ -190,7 +190,8 @@ absl::Status ValidatePoseGraphOptions(const proto::PoseGraphOptions& options) {
                          options.global_constraint_search_after_n_seconds()}},
                        /*positive=*/false),
            CheckAtLeast("num_background_threads",
-                        options.num_background_threads(), 0)}));
+                        options.num_background_threads(), 0),
+           CheckAtLeast("max_queued_nodes", options.max_queued_nodes(), 0)}));
 }
 
 absl::Status ValidateMapBuilderOptions(

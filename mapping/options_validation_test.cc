@@ -302,6 +302,8 @@ TEST(OptionsValidationTest, PoseGraph) {
        [](auto* o) {
          o->mutable_pose_graph()->set_num_background_threads(-1);
        }},
+      {"pose_graph.max_queued_nodes",
+       [](auto* o) { o->mutable_pose_graph()->set_max_queued_nodes(-1); }},
   });
 }
 

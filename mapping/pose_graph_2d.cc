@@ -39,9 +39,52 @@ PoseGraph2D::PoseGraph2D(const proto::PoseGraphOptions& options,
                          common::ThreadPool* thread_pool)
     : options_(options),
       optimization_problem_(options.optimization()),
-      constraint_builder_(options.constraint_builder(), thread_pool) {}
+      constraint_builder_(options.constraint_builder(), thread_pool) {
+  if (options_.max_queued_nodes() > 0) {
+    queue_thread_ = std::thread([this] { ProcessQueue(); });
+  }
+}
 
-PoseGraph2D::~PoseGraph2D() = default;
+PoseGraph2D::~PoseGraph2D() {
+  if (!queue_thread_.joinable()) return;
+  {
+    // Nodes still queued are dropped: nobody can read the graph any more.
+    absl::MutexLock lock(&queue_mutex_);
+    stop_ = true;
+  }
+  queue_thread_.join();
+}
+
+void PoseGraph2D::ProcessQueue() {
+  for (;;) {
+    QueuedNode node;
+    {
+      absl::MutexLock lock(&queue_mutex_);
+      queue_mutex_.Await(
+          absl::Condition(this, &PoseGraph2D::QueueHasWorkOrStop));
+      if (stop_) return;
+      node = std::move(queue_.front());
+      queue_.pop_front();
+      processing_ = true;
+    }
+    {
+      absl::MutexLock lock(&mutex_);
+      InsertQueuedNode(node);
+    }
+    absl::MutexLock lock(&queue_mutex_);
+    processing_ = false;
+  }
+}
+
+void PoseGraph2D::WaitForQueuedNodes() const {
+  if (!queue_thread_.joinable()) return;
+  absl::MutexLock lock(&queue_mutex_);
+  queue_mutex_.Await(absl::Condition(this, &PoseGraph2D::QueueIsDone));
+}
+
+NodeId PoseGraph2D::NextNodeId(const int trajectory_id) {
+  return NodeId{trajectory_id, next_node_index_[trajectory_id]++};
+}
 
 PoseGraph2D::TrajectoryState& PoseGraph2D::GetTrajectory(
     const int trajectory_id) {
@@ -91,10 +134,43 @@ NodeId PoseGraph2D::AddNode(
     const std::vector<std::shared_ptr<const Submap2D>>& insertion_submaps) {
   CHECK(constant_data != nullptr);
   CHECK(!insertion_submaps.empty());
-  absl::MutexLock lock(&mutex_);
-  TrajectoryState& trajectory = GetTrajectory(trajectory_id);
-  const NodeId node_id{trajectory_id, trajectory.next_node_index++};
+  QueuedNode node;
+  node.constant_data = std::move(constant_data);
+  node.insertion_submaps = insertion_submaps;
+  for (const std::shared_ptr<const Submap2D>& submap : insertion_submaps) {
+    CHECK(submap != nullptr);
+    node.insertion_finished.push_back(submap->insertion_finished());
+  }
+  if (!queue_thread_.joinable()) {
+    {
+      absl::MutexLock lock(&queue_mutex_);
+      node.node_id = NextNodeId(trajectory_id);
+    }
+    absl::MutexLock lock(&mutex_);
+    InsertQueuedNode(node);
+    return node.node_id;
+  }
+  // Not mutex_: an optimisation may hold it for seconds.
+  absl::MutexLock lock(&queue_mutex_);
+  if (!QueueHasRoom()) {
+    const auto start = std::chrono::steady_clock::now();
+    queue_mutex_.Await(absl::Condition(this, &PoseGraph2D::QueueHasRoom));
+    full_queue_wait_seconds_ += SecondsSince(start);
+  }
+  const NodeId node_id = node.node_id = NextNodeId(trajectory_id);
+  queue_.push_back(std::move(node));
+  max_queue_length_ =
+      std::max(max_queue_length_, static_cast<int>(queue_.size()));
+  return node_id;
+}
 
+void PoseGraph2D::InsertQueuedNode(const QueuedNode& node) {
+  const NodeId& node_id = node.node_id;
+  const int trajectory_id = node_id.trajectory_id;
+  const std::shared_ptr<const TrajectoryNode::Data>& constant_data =
+      node.constant_data;
+  const std::vector<std::shared_ptr<const Submap2D>>& insertion_submaps =
+      node.insertion_submaps;
   std::vector<SubmapId> insertion_ids;
   for (const std::shared_ptr<const Submap2D>& submap : insertion_submaps) {
     CHECK(submap != nullptr);
@@ -132,7 +208,7 @@ NodeId PoseGraph2D::AddNode(
   // ... and every node against a submap this insertion finished.
   for (size_t i = 0; i < insertion_ids.size(); ++i) {
     SubmapState& submap = submaps_.at(insertion_ids[i]);
-    if (!submap.finished && insertion_submaps[i]->insertion_finished()) {
+    if (!submap.finished && node.insertion_finished[i]) {
       submap.finished = true;
       SearchAllNodesIn(insertion_ids[i]);
     }
@@ -141,9 +217,8 @@ NodeId PoseGraph2D::AddNode(
   ++num_nodes_since_last_optimization_;
   if (options_.optimize_every_n_nodes() > 0 &&
       num_nodes_since_last_optimization_ >= options_.optimize_every_n_nodes()) {
-    RunOptimization(/*final_optimization=*/false);
+    RunOptimization(/*final_optimization=*/false, node_id);
   }
-  return node_id;
 }
 
 void PoseGraph2D::SearchAllNodesIn(const SubmapId& submap_id) {
@@ -207,7 +282,8 @@ void PoseGraph2D::AddConstraintLocked(const Constraint& constraint) {
   }
 }
 
-void PoseGraph2D::RunOptimization(const bool final_optimization) {
+void PoseGraph2D::RunOptimization(const bool final_optimization,
+                                  const std::optional<NodeId>& scheduled_by) {
   num_nodes_since_last_optimization_ = 0;
   const auto wait_start = std::chrono::steady_clock::now();
   for (const Constraint& constraint :
@@ -225,7 +301,7 @@ void PoseGraph2D::RunOptimization(const bool final_optimization) {
       constraints_, frozen_trajectories_, residual_providers_,
       final_optimization ? options_.max_num_final_iterations()
                          : options_.optimization().max_num_iterations(),
-      final_optimization);
+      final_optimization, scheduled_by);
   const double seconds = SecondsSince(start);
   ++statistics_.num_optimizations;
   statistics_.last_optimization_seconds = seconds;
@@ -235,6 +311,7 @@ void PoseGraph2D::RunOptimization(const bool final_optimization) {
 }
 
 void PoseGraph2D::FinishTrajectory(const int trajectory_id) {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   for (auto it = submaps_.lower_bound(SubmapId{trajectory_id, 0});
        it != submaps_.end() && it->first.trajectory_id == trajectory_id; ++it) {
@@ -246,11 +323,15 @@ void PoseGraph2D::FinishTrajectory(const int trajectory_id) {
 }
 
 void PoseGraph2D::RunFinalOptimization() {
+  const auto start = std::chrono::steady_clock::now();
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
-  RunOptimization(/*final_optimization=*/true);
+  statistics_.total_queue_wait_seconds += SecondsSince(start);
+  RunOptimization(/*final_optimization=*/true, std::nullopt);
 }
 
 std::map<NodeId, TrajectoryNode> PoseGraph2D::GetTrajectoryNodes() const {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   std::map<NodeId, TrajectoryNode> result;
   for (const auto& [id, data] : nodes_) {
@@ -265,6 +346,7 @@ std::map<NodeId, TrajectoryNode> PoseGraph2D::GetTrajectoryNodes() const {
 
 std::map<SubmapId, PoseGraph2D::SubmapData> PoseGraph2D::GetAllSubmapData()
     const {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   std::map<SubmapId, SubmapData> result;
   for (const auto& [id, submap] : submaps_) {
@@ -278,6 +360,7 @@ std::map<SubmapId, PoseGraph2D::SubmapData> PoseGraph2D::GetAllSubmapData()
 }
 
 std::vector<Constraint> PoseGraph2D::constraints() const {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   return constraints_;
 }
@@ -289,17 +372,20 @@ common::Rigid3d PoseGraph2D::GetLocalToGlobalTransform(
 }
 
 void PoseGraph2D::FreezeTrajectory(const int trajectory_id) {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   frozen_trajectories_.insert(trajectory_id);
 }
 
 bool PoseGraph2D::IsTrajectoryFrozen(const int trajectory_id) const {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   return IsFrozen(trajectory_id);
 }
 
 void PoseGraph2D::SetInitialTrajectoryPose(
     const int trajectory_id, const common::Rigid3d& global_from_local) {
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   GetTrajectory(trajectory_id).initial_global_from_local =
       global_from_local.ToRigid2();
@@ -307,6 +393,7 @@ void PoseGraph2D::SetInitialTrajectoryPose(
 
 void PoseGraph2D::AddResidualProvider(PoseGraphResidualProvider* provider) {
   CHECK(provider != nullptr);
+  WaitForQueuedNodes();
   absl::MutexLock lock(&mutex_);
   residual_providers_.push_back(provider);
 }
@@ -314,6 +401,7 @@ void PoseGraph2D::AddResidualProvider(PoseGraphResidualProvider* provider) {
 absl::Status PoseGraph2D::AddSubmapFromSavedState(
     const SubmapId& submap_id, std::shared_ptr<const Submap2D> submap,
     const common::Rigid3d& global_pose) {
+  WaitForQueuedNodes();
   if (submap == nullptr) {
     return absl::InvalidArgumentError(
         absl::StrCat("saved submap ", ToString(submap_id), " has no grid"));
@@ -343,6 +431,7 @@ absl::Status PoseGraph2D::AddNodeFromSavedState(
     const NodeId& node_id,
     std::shared_ptr<const TrajectoryNode::Data> constant_data,
     const common::Rigid3d& global_pose) {
+  WaitForQueuedNodes();
   if (constant_data == nullptr) {
     return absl::InvalidArgumentError(
         absl::StrCat("saved node ", ToString(node_id), " has no data"));
@@ -358,9 +447,11 @@ absl::Status PoseGraph2D::AddNodeFromSavedState(
     return absl::InvalidArgumentError(
         absl::StrCat("duplicate saved node ", ToString(node_id)));
   }
-  TrajectoryState& trajectory = GetTrajectory(node_id.trajectory_id);
-  trajectory.next_node_index =
-      std::max(trajectory.next_node_index, node_id.node_index + 1);
+  {
+    absl::MutexLock queue_lock(&queue_mutex_);
+    int& next_index = next_node_index_[node_id.trajectory_id];
+    next_index = std::max(next_index, node_id.node_index + 1);
+  }
   NodeSpec2D spec;
   spec.time = constant_data->time;
   spec.local_pose_2d = constant_data->local_pose.ToRigid2();
@@ -372,6 +463,7 @@ absl::Status PoseGraph2D::AddNodeFromSavedState(
 }
 
 absl::Status PoseGraph2D::AddConstraint(const Constraint& constraint) {
+  WaitForQueuedNodes();
   const std::string name =
       absl::StrCat("constraint between submap ", ToString(constraint.submap_id),
                    " and node ", ToString(constraint.node_id));
@@ -401,6 +493,9 @@ PoseGraph2D::Statistics PoseGraph2D::statistics() const {
   absl::MutexLock lock(&mutex_);
   Statistics result = statistics_;
   result.searches = constraint_builder_.statistics();
+  absl::MutexLock queue_lock(&queue_mutex_);
+  result.total_queue_wait_seconds += full_queue_wait_seconds_;
+  result.max_queue_length = max_queue_length_;
   return result;
 }
 

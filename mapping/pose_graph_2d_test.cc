@@ -177,8 +177,13 @@ class NudgeProvider : public PoseGraphResidualProvider {
                     ceres::Problem* problem) override {
     if (!context.is_final_optimization()) {
       ++intermediate_calls;
+      EXPECT_TRUE(context.scheduled_by().has_value());
+      if (context.scheduled_by().has_value()) {
+        scheduled_by.push_back(*context.scheduled_by());
+      }
       return;
     }
+    EXPECT_FALSE(context.scheduled_by().has_value());
     ++final_calls;
     double* pose = context.node_pose(node_);
     ASSERT_NE(pose, nullptr);
@@ -190,6 +195,7 @@ class NudgeProvider : public PoseGraphResidualProvider {
 
   int intermediate_calls = 0;
   int final_calls = 0;
+  std::vector<NodeId> scheduled_by;  // of the intermediate calls
   Eigen::Vector2d target;
 
  private:
@@ -205,8 +211,15 @@ TEST(PoseGraph2DTest, ResidualProviderTakesPartInOptimisations) {
   NudgeProvider provider({0, 17});
   pose_graph.AddResidualProvider(&provider);
   run.Run(0, TestSubmapsOptions(), &pose_graph);
-  EXPECT_EQ(provider.intermediate_calls,
-            static_cast<int>(run.truth.size()) / 20);
+  // The provider's counters are not the pose graph's: wait for its thread.
+  pose_graph.WaitForQueuedNodes();
+  const int num_periodic = static_cast<int>(run.truth.size()) / 20;
+  EXPECT_EQ(provider.intermediate_calls, num_periodic);
+  // Every 20th node scheduled one.
+  ASSERT_EQ(provider.scheduled_by.size(), static_cast<size_t>(num_periodic));
+  for (int i = 0; i < num_periodic; ++i) {
+    EXPECT_EQ(provider.scheduled_by[i], (NodeId{0, 20 * i + 19}));
+  }
   pose_graph.RunFinalOptimization();
   EXPECT_EQ(provider.final_calls, 1);
   const std::map<NodeId, TrajectoryNode> nodes =
@@ -321,6 +334,54 @@ TEST(PoseGraph2DTest, DeterministicForAFixedThreadCount) {
   for (size_t i = 0; i < one.size(); ++i) {
     EXPECT_EQ(one[i].translation(), two[i].translation()) << i;
     EXPECT_EQ(one[i].rotation().angle(), two[i].rotation().angle()) << i;
+  }
+}
+
+// Local SLAM running ahead (a queue of 1 or of the shipped length) gives the
+// graph that inserting each node inside AddNode gives, bit for bit.
+TEST(PoseGraph2DTest, QueuedNodesGiveTheSameGraphAsInsertionInAddNode) {
+  const SimulatedRun run(testing::LoopDrive(0.2, 0.8), common::DegToRad(0.1),
+                         9);
+  const auto build = [&run](int max_queued_nodes,
+                            std::vector<Constraint>* constraints) {
+    proto::PoseGraphOptions options = TestPoseGraphOptions();
+    options.set_max_queued_nodes(max_queued_nodes);
+    common::ThreadPool pool(1);
+    PoseGraph2D pose_graph(options, &pool);
+    run.Run(0, TestSubmapsOptions(), &pose_graph);
+    pose_graph.RunFinalOptimization();
+    *constraints = pose_graph.constraints();
+    const PoseGraph2D::Statistics statistics = pose_graph.statistics();
+    EXPECT_LE(statistics.max_queue_length, max_queued_nodes);
+    EXPECT_EQ(statistics.num_optimizations,
+              static_cast<int>(run.truth.size()) / 20 + 1);
+    return GlobalPoses(pose_graph, 0);
+  };
+  ASSERT_GT(testing::ShippedPoseGraphOptions().max_queued_nodes(), 1);
+  std::vector<Constraint> in_add_node_constraints;
+  const std::vector<Rigid2d> in_add_node = build(0, &in_add_node_constraints);
+  for (const int max_queued_nodes :
+       {1, testing::ShippedPoseGraphOptions().max_queued_nodes()}) {
+    SCOPED_TRACE(max_queued_nodes);
+    std::vector<Constraint> queued_constraints;
+    const std::vector<Rigid2d> queued =
+        build(max_queued_nodes, &queued_constraints);
+    ASSERT_EQ(queued.size(), in_add_node.size());
+    for (size_t i = 0; i < queued.size(); ++i) {
+      EXPECT_EQ(queued[i].translation(), in_add_node[i].translation()) << i;
+      EXPECT_EQ(queued[i].rotation().angle(), in_add_node[i].rotation().angle())
+          << i;
+    }
+    ASSERT_EQ(queued_constraints.size(), in_add_node_constraints.size());
+    for (size_t i = 0; i < queued_constraints.size(); ++i) {
+      EXPECT_EQ(queued_constraints[i].submap_id,
+                in_add_node_constraints[i].submap_id);
+      EXPECT_EQ(queued_constraints[i].node_id,
+                in_add_node_constraints[i].node_id);
+      EXPECT_TRUE(queued_constraints[i].pose.zbar_ij.translation() ==
+                  in_add_node_constraints[i].pose.zbar_ij.translation())
+          << i;
+    }
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -89,6 +91,49 @@ TEST(ThermalRunTest, ShortSiteFloorRunGivesAnAccurateThermalMap) {
       "/trajectory.tum --ground_truth=" + data + "/ground_truth.tum");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("coverage:"));
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(file), {});
+}
+
+// Global SLAM on its own thread (the shipped queue) while the plugin goes on
+// making clouds for later nodes: the periodic optimisations use the clouds
+// they would have seen inside AddNode, so trajectory and thermal map are
+// byte-identical to max_queued_nodes = 0.
+TEST(ThermalRunTest, QueuedGlobalSlamGivesTheSameOutputs) {
+  const std::string data = testing::MakeTemporaryDirectory("thermal_queue_sim");
+  auto result = testing::RunThermalSlam(
+      "simulate --scenario=site_floor --seed=1 --duration_s=20 --output_dir=" +
+      data);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::string outputs[2];
+  for (const int max_queued_nodes : {0, 100}) {
+    const std::string config =
+        testing::MakeTemporaryDirectory("thermal_queue_config");
+    const std::string out =
+        testing::MakeTemporaryDirectory("thermal_queue_out");
+    {
+      // Many periodic optimisations with thermal residuals.
+      std::ofstream file(config + "/robot.lua");
+      file << "include \"sim_robot.lua\"\n"
+           << "options.pose_graph.optimize_every_n_nodes = 5\n"
+           << "options.pose_graph.max_queued_nodes = " << max_queued_nodes
+           << "\nreturn options\n";
+    }
+    result = testing::RunThermalSlam(
+        "run --configuration_directory=" + config +
+        " --configuration_basename=robot.lua --input=" + data +
+        "/site_floor.bag --output_dir=" + out);
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    const std::string trajectory = ReadFile(out + "/trajectory.tum");
+    const std::string map = ReadFile(out + "/thermal_map.ply");
+    ASSERT_GT(trajectory.size(), 1000u);
+    ASSERT_GT(map.size(), 10000u);
+    outputs[max_queued_nodes == 0 ? 0 : 1] = trajectory + map;
+  }
+  EXPECT_TRUE(outputs[0] == outputs[1]);
 }
 
 TEST(ThermalRunTest, EvaluateThermalNamesAMissingFile) {

@@ -26,7 +26,8 @@ ceres::Solver::Summary OptimizationProblem2D::Solve(
     const std::vector<Constraint>& constraints,
     const std::set<int>& frozen_trajectories,
     const std::vector<PoseGraphResidualProvider*>& residual_providers,
-    const int max_num_iterations, const bool final_optimization) {
+    const int max_num_iterations, const bool final_optimization,
+    const std::optional<NodeId>& scheduled_by) {
   ceres::Solver::Summary summary;
   if (nodes_.empty() && submaps_.empty()) return summary;
 
@@ -120,7 +121,7 @@ ceres::Solver::Summary OptimizationProblem2D::Solve(
 
   const ResidualProviderContext context(&nodes_, &node_poses, &submaps_,
                                         &submap_poses, &frozen_trajectories,
-                                        final_optimization);
+                                        final_optimization, scheduled_by);
   for (PoseGraphResidualProvider* provider : residual_providers) {
     provider->AddResiduals(context, &problem);
   }

@@ -2,6 +2,7 @@
 #define THERMAL_SLAM_MAPPING_POSE_GRAPH_OPTIMIZATION_PROBLEM_2D_H_
 
 #include <map>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -38,12 +39,14 @@ class OptimizationProblem2D {
   // 'frozen_trajectories' (those stay constant). Without a frozen trajectory,
   // the first submap is held fixed (the gauge). Constraints naming a node or
   // submap that is not in the problem are skipped. Each provider then adds its
-  // residuals. Returns Ceres' summary.
+  // residuals ('scheduled_by': see ResidualProviderContext). Returns Ceres'
+  // summary.
   ceres::Solver::Summary Solve(
       const std::vector<Constraint>& constraints,
       const std::set<int>& frozen_trajectories,
       const std::vector<PoseGraphResidualProvider*>& residual_providers,
-      int max_num_iterations, bool final_optimization);
+      int max_num_iterations, bool final_optimization,
+      const std::optional<NodeId>& scheduled_by = std::nullopt);
 
   const std::map<NodeId, NodeSpec2D>& nodes() const { return nodes_; }
   const std::map<SubmapId, SubmapSpec2D>& submaps() const { return submaps_; }

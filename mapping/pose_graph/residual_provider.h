@@ -3,6 +3,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "ceres/problem.h"
@@ -25,13 +26,15 @@ class ResidualProviderContext {
                           const std::map<SubmapId, SubmapSpec2D>* submaps,
                           SubmapPoseBlocks* submap_poses,
                           const std::set<int>* frozen_trajectories,
-                          bool final_optimization)
+                          bool final_optimization,
+                          std::optional<NodeId> scheduled_by = std::nullopt)
       : nodes_(nodes),
         node_poses_(node_poses),
         submaps_(submaps),
         submap_poses_(submap_poses),
         frozen_trajectories_(frozen_trajectories),
-        final_optimization_(final_optimization) {}
+        final_optimization_(final_optimization),
+        scheduled_by_(scheduled_by) {}
 
   // The parameter block of a node / submap; nullptr if it is not in the
   // problem. Blocks of frozen trajectories are constant.
@@ -55,6 +58,12 @@ class ResidualProviderContext {
   // True for the final optimisation (RunFinalOptimization), when a provider
   // may add its expensive terms.
   bool is_final_optimization() const { return final_optimization_; }
+  // The node whose arrival triggered this periodic optimisation (empty for the
+  // final one). The pose graph runs it on its own thread, possibly after the
+  // feeding thread has gone on to later nodes: a provider that collects data
+  // from MapBuilderObserver should use only what it had before OnNode of this
+  // node, as if the optimisation had run inside AddNode, to be deterministic.
+  const std::optional<NodeId>& scheduled_by() const { return scheduled_by_; }
 
  private:
   const std::map<NodeId, NodeSpec2D>* nodes_;
@@ -63,6 +72,7 @@ class ResidualProviderContext {
   SubmapPoseBlocks* submap_poses_;
   const std::set<int>* frozen_trajectories_;
   const bool final_optimization_;
+  const std::optional<NodeId> scheduled_by_;
 };
 
 // An extension point of global SLAM: adds residual blocks over node and submap

@@ -59,9 +59,11 @@ std::string GlobalSlamSummary(
     const mapping::PoseGraph2D::Statistics& statistics) {
   return absl::StrFormat(
       "global SLAM: %d optimisations, %.1f s solving (longest %.1f s), %.1f s "
-      "waiting for constraint searches\n",
+      "waiting for constraint searches\n"
+      "  local SLAM waited %.1f s for global SLAM (queue up to %d nodes)\n",
       statistics.num_optimizations, statistics.total_optimization_seconds,
-      statistics.max_optimization_seconds, statistics.total_wait_seconds);
+      statistics.max_optimization_seconds, statistics.total_wait_seconds,
+      statistics.total_queue_wait_seconds, statistics.max_queue_length);
 }
 
 }  // namespace app

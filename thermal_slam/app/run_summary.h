@@ -19,11 +19,13 @@ namespace app {
 std::string LocalSlamSummary(
     const mapping::LocalTrajectoryBuilder2D::Statistics& statistics);
 
-// The global SLAM line of the summary: where the pose graph's time went, e.g.
+// The global SLAM lines of the summary: where the pose graph's time went, e.g.
 //   global SLAM: 19 optimisations, 6.2 s solving (longest 1.9 s), 3.1 s
 //   waiting for constraint searches
-// Waiting is time local SLAM stood still before an optimisation until the
-// background searches were done: large when they, not local SLAM, set the
+//   local SLAM waited 0.4 s for global SLAM (queue up to 100 nodes)
+// The first waiting is the pose graph's thread's, before an optimisation
+// until the background searches were done; the second is local SLAM's, on a
+// full queue and at the end: large when global SLAM, not local SLAM, sets the
 // pace.
 std::string GlobalSlamSummary(
     const mapping::PoseGraph2D::Statistics& statistics);

@@ -63,9 +63,13 @@ TEST(RunSummaryTest, GlobalSlamTimings) {
   statistics.total_optimization_seconds = 6.24;
   statistics.max_optimization_seconds = 1.86;
   statistics.total_wait_seconds = 3.04;
+  statistics.total_queue_wait_seconds = 0.44;
+  statistics.max_queue_length = 37;
   EXPECT_EQ(GlobalSlamSummary(statistics),
             "global SLAM: 19 optimisations, 6.2 s solving (longest 1.9 s), "
-            "3.0 s waiting for constraint searches\n");
+            "3.0 s waiting for constraint searches\n"
+            "  local SLAM waited 0.4 s for global SLAM (queue up to 37 "
+            "nodes)\n");
 }
 
 }  // namespace

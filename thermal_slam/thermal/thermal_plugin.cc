@@ -169,6 +169,10 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
 
 void ThermalPlugin::OnNode(const mapping::NodeId& node_id,
                            const mapping::TrajectoryNode::Data& data) {
+  {
+    absl::MutexLock lock(&mutex_);
+    node_events_[node_id] = current_event_ = next_event_++;
+  }
   TrajectoryState& trajectory = GetTrajectory(node_id.trajectory_id);
   const NodePoseHistory::Pose pose{data.local_pose, data.gravity_alignment};
   trajectory.history.Add(data.time, pose);
@@ -178,6 +182,10 @@ void ThermalPlugin::OnNode(const mapping::NodeId& node_id,
 }
 
 void ThermalPlugin::Flush() {
+  {
+    absl::MutexLock lock(&mutex_);
+    current_event_ = next_event_++;
+  }
   for (auto& [id, trajectory] : trajectories_) {
     ProcessPending(&trajectory, /*flush=*/true);
   }
@@ -278,6 +286,7 @@ void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
   statistics_.num_verbatim_points +=
       static_cast<int64_t>(compact->num_verbatim());
   clouds_[node.id] = std::move(compact);
+  cloud_events_[node.id] = current_event_;
   statistics_.cloud_seconds += SecondsSince(start);
 }
 
@@ -299,7 +308,25 @@ ThermalPlugin::compact_clouds() const {
 std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
 ThermalPlugin::TakeCompactClouds() {
   absl::MutexLock lock(&mutex_);
+  cloud_events_.clear();
   return std::move(clouds_);
+}
+
+std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
+ThermalPlugin::CloudsBefore(
+    const std::optional<mapping::NodeId>& node_id) const {
+  absl::MutexLock lock(&mutex_);
+  if (!node_id.has_value()) return clouds_;
+  const auto node_event = node_events_.find(*node_id);
+  // OnNode has not seen the node yet: every cloud so far came before it.
+  if (node_event == node_events_.end()) return clouds_;
+  std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>> result;
+  for (const auto& [id, cloud] : clouds_) {
+    if (cloud_events_.at(id) < node_event->second) {
+      result.emplace_hint(result.end(), id, cloud);
+    }
+  }
+  return result;
 }
 
 ThermalPlugin::Statistics ThermalPlugin::statistics() const {
@@ -316,7 +343,7 @@ void ThermalPlugin::AddResiduals(
     return;
   }
   const auto start = std::chrono::steady_clock::now();
-  const auto clouds = compact_clouds();
+  const auto clouds = CloudsBefore(context.scheduled_by());
   struct Node {
     mapping::NodeId id;
     double* pose;

@@ -31,7 +31,10 @@ namespace thermal {
 // overlapping nodes of one trajectory to the pose graph optimisations.
 //
 // Thread safety: OnSensorData/OnNode/Flush come from the thread that feeds the
-// map builder; AddResiduals may come from the optimisation thread.
+// map builder; AddResiduals may come from the optimisation thread, also while
+// the feeding thread goes on. A periodic optimisation uses the clouds made
+// before OnNode of the node that scheduled it (ResidualProviderContext::
+// scheduled_by), whenever it runs, so its result does not depend on timing.
 class ThermalPlugin : public mapping::MapBuilderObserver,
                       public mapping::PoseGraphResidualProvider {
  public:
@@ -112,6 +115,9 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
                 std::vector<float> heights);
 
   TrajectoryState& GetTrajectory(int trajectory_id);
+  // The clouds made before OnNode(node_id) (all of them for no node).
+  std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
+  CloudsBefore(const std::optional<mapping::NodeId>& node_id) const;
   void ProcessPending(TrajectoryState* trajectory, bool flush);
   void ProcessNode(TrajectoryState* trajectory, const PendingNode& node);
 
@@ -123,11 +129,17 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
 
   // Feeding thread only.
   std::map<int, TrajectoryState> trajectories_;
+  // The OnNode or Flush call in progress, numbered in call order.
+  int64_t current_event_ = -1;
 
   mutable absl::Mutex mutex_;
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>> clouds_
       ABSL_GUARDED_BY(mutex_);
   Statistics statistics_ ABSL_GUARDED_BY(mutex_);
+  int64_t next_event_ ABSL_GUARDED_BY(mutex_) = 0;
+  // The event of OnNode per node, and the event that made each cloud.
+  std::map<mapping::NodeId, int64_t> node_events_ ABSL_GUARDED_BY(mutex_);
+  std::map<mapping::NodeId, int64_t> cloud_events_ ABSL_GUARDED_BY(mutex_);
 
   // Optimisation thread; one optimisation at a time.
   absl::Mutex residual_mutex_;
