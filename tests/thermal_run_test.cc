@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "gmock/gmock.h"
@@ -93,11 +92,6 @@ TEST(ThermalRunTest, ShortSiteFloorRunGivesAnAccurateThermalMap) {
   EXPECT_THAT(result.output, HasSubstr("coverage:"));
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(file), {});
-}
-
 // Global SLAM on its own thread (the shipped queue) while the plugin goes on
 // making clouds for later nodes: the periodic optimisations use the clouds
 // they would have seen inside AddNode, so trajectory and thermal map are
@@ -127,8 +121,9 @@ TEST(ThermalRunTest, QueuedGlobalSlamGivesTheSameOutputs) {
         " --configuration_basename=robot.lua --input=" + data +
         "/site_floor.bag --output_dir=" + out);
     ASSERT_EQ(result.exit_code, 0) << result.output;
-    const std::string trajectory = ReadFile(out + "/trajectory.tum");
-    const std::string map = ReadFile(out + "/thermal_map.ply");
+    const std::string trajectory =
+        testing::ReadFileOrEmpty(out + "/trajectory.tum");
+    const std::string map = testing::ReadFileOrEmpty(out + "/thermal_map.ply");
     ASSERT_GT(trajectory.size(), 1000u);
     ASSERT_GT(map.size(), 10000u);
     outputs[max_queued_nodes == 0 ? 0 : 1] = trajectory + map;

@@ -4,9 +4,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
+#include <vector>
 
 #include "gtest/gtest.h"
 
@@ -30,14 +33,37 @@ ProgramResult RunThermalSlam(const std::string& arguments) {
   return RunCommand(std::string(THERMAL_SLAM_PROGRAM) + " " + arguments);
 }
 
+namespace {
+
+// The directories MakeTemporaryDirectory made in this process.
+std::vector<std::filesystem::path>& TemporaryDirectories() {
+  static auto* directories = new std::vector<std::filesystem::path>();
+  return *directories;
+}
+
+// At exit: removes them if every test passed (kept for a look otherwise, and
+// with THERMAL_SLAM_KEEP_TEST_OUTPUT set). Simulated sites take ~15 MB each.
+void RemoveTemporaryDirectories() {
+  if (std::getenv("THERMAL_SLAM_KEEP_TEST_OUTPUT") != nullptr) return;
+  if (!::testing::UnitTest::GetInstance()->Passed()) return;
+  for (const std::filesystem::path& path : TemporaryDirectories()) {
+    std::error_code error;
+    std::filesystem::remove_all(path, error);
+  }
+}
+
+}  // namespace
+
 std::string MakeTemporaryDirectory(const std::string& name) {
-  // CTest runs each test of a binary in its own process, in parallel: the process
-  // id keeps their directories apart.
+  // CTest runs each test of a binary in its own process, in parallel: the
+  // process id keeps their directories apart.
   const std::filesystem::path path =
       std::filesystem::path(::testing::TempDir()) /
       ("thermal_slam_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(path);
   std::filesystem::create_directories(path);
+  if (TemporaryDirectories().empty()) std::atexit(RemoveTemporaryDirectories);
+  TemporaryDirectories().push_back(path);
   return path.string();
 }
 

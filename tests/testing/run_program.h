@@ -18,7 +18,9 @@ ProgramResult RunThermalSlam(const std::string& arguments);
 // Runs any shell command line the same way.
 ProgramResult RunCommand(const std::string& command_line);
 
-// A fresh empty directory under the test temporary directory.
+// A fresh empty directory under the test temporary directory, one per 'name'
+// and process (calling it again empties it). Removed when the process exits if
+// every test passed, unless THERMAL_SLAM_KEEP_TEST_OUTPUT is set.
 std::string MakeTemporaryDirectory(const std::string& name);
 
 // Reads a whole file ("" if it cannot be read).
