@@ -4,6 +4,8 @@
 
 THERMAL = {
   enabled = true,
+  -- Clouds are made on a thread of their own (0: on the feeding thread).
+  num_cloud_threads = 1,
   extrusion = {
     -- Wall columns every 5 cm from the floor to the ceiling.
     vertical_spacing = 0.05,

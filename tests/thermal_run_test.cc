@@ -92,29 +92,33 @@ TEST(ThermalRunTest, ShortSiteFloorRunGivesAnAccurateThermalMap) {
   EXPECT_THAT(result.output, HasSubstr("coverage:"));
 }
 
-// Global SLAM on its own thread (the shipped queue) while the plugin goes on
-// making clouds for later nodes: the periodic optimisations use the clouds
-// they would have seen inside AddNode, so trajectory and thermal map are
-// byte-identical to max_queued_nodes = 0.
-TEST(ThermalRunTest, QueuedGlobalSlamGivesTheSameOutputs) {
+// Global SLAM on its own thread (the shipped queue) and the clouds made on
+// another while the feeding thread goes on: the periodic optimisations use the
+// clouds they would have seen inside AddNode, so trajectory and thermal map are
+// byte-identical to everything on the feeding thread.
+TEST(ThermalRunTest, BackgroundThreadsGiveTheSameOutputs) {
   const std::string data = testing::MakeTemporaryDirectory("thermal_queue_sim");
   auto result = testing::RunThermalSlam(
       "simulate --scenario=site_floor --seed=1 --duration_s=20 --output_dir=" +
       data);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   std::string outputs[2];
-  for (const int max_queued_nodes : {0, 100}) {
+  for (const bool background : {false, true}) {
     const std::string config =
         testing::MakeTemporaryDirectory("thermal_queue_config");
     const std::string out =
         testing::MakeTemporaryDirectory("thermal_queue_out");
     {
-      // Many periodic optimisations with thermal residuals.
+      // Many periodic optimisations with thermal residuals; the shipped
+      // thread settings, or none.
       std::ofstream file(config + "/robot.lua");
       file << "include \"sim_robot.lua\"\n"
-           << "options.pose_graph.optimize_every_n_nodes = 5\n"
-           << "options.pose_graph.max_queued_nodes = " << max_queued_nodes
-           << "\nreturn options\n";
+           << "options.pose_graph.optimize_every_n_nodes = 5\n";
+      if (!background) {
+        file << "options.pose_graph.max_queued_nodes = 0\n"
+             << "options.thermal.num_cloud_threads = 0\n";
+      }
+      file << "return options\n";
     }
     result = testing::RunThermalSlam(
         "run --configuration_directory=" + config +
@@ -126,7 +130,7 @@ TEST(ThermalRunTest, QueuedGlobalSlamGivesTheSameOutputs) {
     const std::string map = testing::ReadFileOrEmpty(out + "/thermal_map.ply");
     ASSERT_GT(trajectory.size(), 1000u);
     ASSERT_GT(map.size(), 10000u);
-    outputs[max_queued_nodes == 0 ? 0 : 1] = trajectory + map;
+    outputs[background ? 1 : 0] = trajectory + map;
   }
   EXPECT_TRUE(outputs[0] == outputs[1]);
 }

@@ -180,8 +180,8 @@ absl::Status ValidateThermalOptions(const proto::ThermalOptions& options) {
                     {"reference_range", options.map().reference_range()}},
                    /*positive=*/true),
        CheckAtLeast("map.min_views", options.map().min_views(), 1),
-       ValidateResiduals(options.residuals()),
-       ValidateOutput(options.output())});
+       ValidateResiduals(options.residuals()), ValidateOutput(options.output()),
+       CheckAtLeast("num_cloud_threads", options.num_cloud_threads(), 0)});
 }
 
 }  // namespace thermal

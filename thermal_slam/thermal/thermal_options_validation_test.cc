@@ -85,6 +85,8 @@ TEST(ThermalOptionsValidationTest, NamesTheKeyOfEveryGroup) {
            [](auto* o) { o->mutable_output()->set_colour_scale_max(5.); }},
           {"thermal.output.top_view_resolution",
            [](auto* o) { o->mutable_output()->set_top_view_resolution(0.); }},
+          {"thermal.num_cloud_threads",
+           [](auto* o) { o->set_num_cloud_threads(-1); }},
       };
   for (const auto& [key, mutate] : cases) {
     proto::ThermalOptions options = ShippedDefaults();

@@ -102,7 +102,17 @@ ThermalPlugin::ThermalPlugin(const proto::ThermalSlamOptions& options,
       heights_(std::make_shared<const std::vector<float>>(std::move(heights))),
       pair_cache_(
           options.thermal().residuals().correspondence_reuse_max_translation(),
-          options.thermal().residuals().correspondence_reuse_max_rotation()) {}
+          options.thermal().residuals().correspondence_reuse_max_rotation()) {
+  if (options_.num_cloud_threads() > 0) {
+    cloud_pool_ =
+        std::make_unique<common::ThreadPool>(options_.num_cloud_threads());
+  }
+}
+
+ThermalPlugin::~ThermalPlugin() {
+  // The clouds still being made use the members.
+  cloud_pool_.reset();
+}
 
 ThermalPlugin::TrajectoryState& ThermalPlugin::GetTrajectory(
     const int trajectory_id) {
@@ -189,6 +199,8 @@ void ThermalPlugin::Flush() {
   for (auto& [id, trajectory] : trajectories_) {
     ProcessPending(&trajectory, /*flush=*/true);
   }
+  absl::MutexLock lock(&mutex_);
+  WaitForClouds(kAllEvents);
 }
 
 void ThermalPlugin::ProcessPending(TrajectoryState* trajectory,
@@ -271,23 +283,69 @@ void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
       NodePoseHistory::LocalFromLaser(*at_image) * laser_from_camera_;
   const common::Rigid3d camera_from_node =
       local_from_camera.inverse() * node.pose.local_pose;
-  const std::vector<WallColumn> columns = ComputeWallColumns(
-      node.returns, options_.extrusion(), options_.projection());
+  statistics_.cloud_seconds += SecondsSince(start);
+  if (cloud_pool_ == nullptr) {
+    StoreCloud(node.id, current_event_,
+               MakeCloud(node.time, nearest->raw.time, node.returns,
+                         camera_from_node, projector, nearest->celsius));
+    return;
+  }
+  ++unfinished_clouds_[current_event_];
+  // The cv::Mat shares the decoded frame, which stays as it is.
+  cloud_pool_->Schedule([this, id = node.id, event = current_event_,
+                         node_time = node.time, image_time = nearest->raw.time,
+                         returns = node.returns, camera_from_node, projector,
+                         celsius = nearest->celsius] {
+    MadeCloud cloud = MakeCloud(node_time, image_time, returns,
+                                camera_from_node, projector, celsius);
+    absl::MutexLock lock(&mutex_);
+    StoreCloud(id, event, std::move(cloud));
+    const auto it = unfinished_clouds_.find(event);
+    if (--it->second == 0) unfinished_clouds_.erase(it);
+  });
+}
+
+ThermalPlugin::MadeCloud ThermalPlugin::MakeCloud(
+    const common::Time node_time, const common::Time image_time,
+    const sensor::PointCloud& returns, const common::Rigid3d& camera_from_node,
+    const CameraProjector& projector, const cv::Mat& celsius) const {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<WallColumn> columns =
+      ComputeWallColumns(returns, options_.extrusion(), options_.projection());
   ThermalCloud cloud =
       ComputeThermalCloud(columns, *heights_, camera_from_node, projector,
-                          nearest->celsius, options_.projection());
-  cloud.node_time = node.time;
-  cloud.image_time = nearest->raw.time;
-  auto compact =
+                          celsius, options_.projection());
+  cloud.node_time = node_time;
+  cloud.image_time = image_time;
+  MadeCloud result;
+  result.cloud =
       std::make_shared<const CompactThermalCloud>(CompactThermalCloud::Create(
           cloud, columns, heights_, camera_from_node, projector.fx()));
-  statistics_.num_points += static_cast<int64_t>(compact->size());
-  statistics_.cloud_bytes += static_cast<int64_t>(compact->MemoryBytes());
+  result.seconds = SecondsSince(start);
+  return result;
+}
+
+void ThermalPlugin::StoreCloud(const mapping::NodeId& id, const int64_t event,
+                               MadeCloud made) {
+  const CompactThermalCloud& compact = *made.cloud;
+  statistics_.num_points += static_cast<int64_t>(compact.size());
+  statistics_.cloud_bytes += static_cast<int64_t>(compact.MemoryBytes());
   statistics_.num_verbatim_points +=
-      static_cast<int64_t>(compact->num_verbatim());
-  clouds_[node.id] = std::move(compact);
-  cloud_events_[node.id] = current_event_;
-  statistics_.cloud_seconds += SecondsSince(start);
+      static_cast<int64_t>(compact.num_verbatim());
+  statistics_.cloud_seconds += made.seconds;
+  clouds_[id] = std::move(made.cloud);
+  cloud_events_[id] = event;
+}
+
+bool ThermalPlugin::CloudsDone(const CloudWait* wait) {
+  const auto& unfinished = wait->plugin->unfinished_clouds_;
+  return unfinished.empty() || unfinished.begin()->first >= wait->before_event;
+}
+
+void ThermalPlugin::WaitForClouds(const int64_t before_event) const {
+  if (cloud_pool_ == nullptr) return;
+  const CloudWait wait{this, before_event};
+  mutex_.Await(absl::Condition(&ThermalPlugin::CloudsDone, &wait));
 }
 
 std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>
@@ -302,12 +360,14 @@ ThermalPlugin::clouds() const {
 std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
 ThermalPlugin::compact_clouds() const {
   absl::MutexLock lock(&mutex_);
+  WaitForClouds(kAllEvents);
   return clouds_;
 }
 
 std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
 ThermalPlugin::TakeCompactClouds() {
   absl::MutexLock lock(&mutex_);
+  WaitForClouds(kAllEvents);
   cloud_events_.clear();
   return std::move(clouds_);
 }
@@ -316,13 +376,23 @@ std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
 ThermalPlugin::CloudsBefore(
     const std::optional<mapping::NodeId>& node_id) const {
   absl::MutexLock lock(&mutex_);
-  if (!node_id.has_value()) return clouds_;
-  const auto node_event = node_events_.find(*node_id);
-  // OnNode has not seen the node yet: every cloud so far came before it.
-  if (node_event == node_events_.end()) return clouds_;
+  if (!node_id.has_value()) {
+    WaitForClouds(kAllEvents);
+    return clouds_;
+  }
+  const auto event_of_node =
+      [this, &node_id]() ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_) {
+        const auto it = node_events_.find(*node_id);
+        return it == node_events_.end() ? kAllEvents : it->second;
+      };
+  // Until OnNode sees the node, every cloud scheduled came before it; the
+  // feeding thread may get there while this waits.
+  int64_t before_event = event_of_node();
+  WaitForClouds(before_event);
+  before_event = event_of_node();
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>> result;
   for (const auto& [id, cloud] : clouds_) {
-    if (cloud_events_.at(id) < node_event->second) {
+    if (cloud_events_.at(id) < before_event) {
       result.emplace_hint(result.end(), id, cloud);
     }
   }

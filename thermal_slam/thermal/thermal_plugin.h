@@ -1,7 +1,9 @@
 #ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_PLUGIN_H_
 #define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_PLUGIN_H_
 
+#include <cstdint>
 #include <deque>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -10,6 +12,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
+#include "common/thread_pool.h"
 #include "mapping/map_builder.h"
 #include "mapping/pose_graph/residual_provider.h"
 #include "proto/thermal_slam_options.pb.h"
@@ -64,6 +67,7 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // encoding, non-positive spacing or heights, bad Lua intrinsics).
   static absl::StatusOr<std::unique_ptr<ThermalPlugin>> Create(
       const proto::ThermalSlamOptions& options);
+  ~ThermalPlugin() override;
 
   void OnSensorData(int trajectory_id,
                     const sensor::SensorMessage& message) override;
@@ -74,6 +78,7 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
 
   // Colours the nodes still waiting for a later node (the end of the data);
   // call before the final optimisation.
+  // Returns once every cloud is made.
   void Flush();
 
   // Every thermal cloud so far (node frame), decoded (sizeof(ThermalPoint)
@@ -114,7 +119,31 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
                 std::optional<CameraProjector> lua_projector,
                 std::vector<float> heights);
 
+  // A cloud and the time it took.
+  struct MadeCloud {
+    std::shared_ptr<const CompactThermalCloud> cloud;
+    double seconds = 0.;
+  };
+  struct CloudWait {
+    const ThermalPlugin* plugin;
+    int64_t before_event;
+  };
+  static constexpr int64_t kAllEvents = std::numeric_limits<int64_t>::max();
+
   TrajectoryState& GetTrajectory(int trajectory_id);
+  // Extrusion, projection and colouring: any thread.
+  MadeCloud MakeCloud(common::Time node_time, common::Time image_time,
+                      const sensor::PointCloud& returns,
+                      const common::Rigid3d& camera_from_node,
+                      const CameraProjector& projector,
+                      const cv::Mat& celsius) const;
+  void StoreCloud(const mapping::NodeId& id, int64_t event, MadeCloud made)
+      ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_);
+  // Until no cloud of an OnNode/Flush event before 'before_event' is still
+  // being made.
+  void WaitForClouds(int64_t before_event) const
+      ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_);
+  static bool CloudsDone(const CloudWait* wait) ABSL_NO_THREAD_SAFETY_ANALYSIS;
   // The clouds made before OnNode(node_id) (all of them for no node).
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
   CloudsBefore(const std::optional<mapping::NodeId>& node_id) const;
@@ -140,10 +169,16 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // The event of OnNode per node, and the event that made each cloud.
   std::map<mapping::NodeId, int64_t> node_events_ ABSL_GUARDED_BY(mutex_);
   std::map<mapping::NodeId, int64_t> cloud_events_ ABSL_GUARDED_BY(mutex_);
+  // Clouds scheduled on cloud_pool_ and not stored yet, by event.
+  std::map<int64_t, int> unfinished_clouds_ ABSL_GUARDED_BY(mutex_);
 
   // Optimisation thread; one optimisation at a time.
   absl::Mutex residual_mutex_;
   ThermalPairCache pair_cache_ ABSL_GUARDED_BY(residual_mutex_);
+
+  // Makes the clouds if options.num_cloud_threads() > 0; reset first by the
+  // destructor.
+  std::unique_ptr<common::ThreadPool> cloud_pool_;
 };
 
 }  // namespace thermal
