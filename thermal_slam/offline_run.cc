@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <thread>
 #include <tuple>
 
 #include "absl/strings/str_cat.h"
@@ -214,6 +215,9 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   // Peak memory: from here on the map builder's data lives on in 'pose_graph'
   // (and then in the state), the thermal clouds in their compact form.
   map_builder.reset();
+  // The run's threads (pose graph, searches, clouds) each had a glibc arena:
+  // give their free pages back before the state is assembled on this one.
+  malloc_trim(0);
 
   // The thermal map of this session's clouds: temperatures change between
   // sessions (curing), so fusing them with the loaded ones would mix ages
@@ -293,19 +297,27 @@ absl::StatusOr<OfflineRunResult> RunOffline(
 
   const std::filesystem::path out(run_options.output_dir);
   const std::string state_path = (out / "state.pbstream").string();
-  const auto save_start = std::chrono::steady_clock::now();
-  absl::Status status = state::WriteStateFile(saved, state_path);
-  if (!status.ok()) return status;
-  result.state_save_seconds = std::chrono::duration<double>(
-                                  std::chrono::steady_clock::now() - save_start)
-                                  .count();
-  result.state_file_bytes = std::filesystem::file_size(state_path, error);
+  // The state file (compression, ~2 s for site_floor with the plugin) and the
+  // other outputs both only read 'saved': write them side by side.
+  absl::Status state_status;
+  std::thread state_writer([&saved, &state_path, &state_status, &result] {
+    const auto save_start = std::chrono::steady_clock::now();
+    state_status = state::WriteStateFile(saved, state_path);
+    result.state_save_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      save_start)
+            .count();
+  });
   absl::StatusOr<std::vector<io::TimedPose>> poses =
       state::ScanPosesInMap(saved, trajectory_id);
-  if (!poses.ok()) return poses.status();
-  result.trajectory = std::move(*poses);
-  status = state::WriteStateOutputs(saved, run_options.output_dir);
+  absl::Status status =
+      poses.ok() ? state::WriteStateOutputs(saved, run_options.output_dir)
+                 : poses.status();
+  state_writer.join();
+  if (!state_status.ok()) return state_status;
   if (!status.ok()) return status;
+  result.state_file_bytes = std::filesystem::file_size(state_path, error);
+  result.trajectory = std::move(*poses);
   return result;
 }
 

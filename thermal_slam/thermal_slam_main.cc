@@ -1,6 +1,8 @@
 // The `thermal_slam` program: one binary with subcommands (`thermal_slam
 // help`).
 
+#include <malloc.h>
+
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,6 +13,12 @@
 #include "thermal_slam/app/repeated_flags.h"
 
 int main(int argc, char** argv) {
+  // One glibc heap for all threads. By default each thread that allocates
+  // (local SLAM, the pose graph's, the searches', the thermal clouds', the
+  // state writer) gets an arena of its own, and memory freed in one cannot
+  // serve another: site_floor with the plugin peaked at 580 MB instead of
+  // 460 MB (measured with MALLOC_ARENA_MAX=1; no clear change in speed).
+  mallopt(M_ARENA_MAX, 1);
   google::InitGoogleLogging(argv[0]);
   FLAGS_logtostderr = true;
   if (argc < 2) {
