@@ -58,9 +58,9 @@ absl::Status ValidateOptimizationOptions(
     const proto::OptimizationOptions& options);
 
 // "pose_graph.<key path>": optimize_every_n_nodes, max_num_final_iterations,
-// num_background_threads and max_queued_nodes >= 0, global_sampling_ratio in [0, 1],
-// global_constraint_search_after_n_seconds finite and >= 0, optimization and
-// constraint_builder.
+// num_background_threads and max_queued_nodes >= 0, global_sampling_ratio in
+// [0, 1], global_constraint_search_after_n_seconds finite and >= 0,
+// optimization and constraint_builder.
 absl::Status ValidatePoseGraphOptions(const proto::PoseGraphOptions& options);
 
 // What MapBuilder uses: "sensors.", "trajectory_builder." and "pose_graph."
