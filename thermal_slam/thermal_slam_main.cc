@@ -3,6 +3,7 @@
 
 #include <malloc.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   // state writer) gets an arena of its own, and memory freed in one cannot
   // serve another: site_floor with the plugin peaked at 580 MB instead of
   // 460 MB (measured with MALLOC_ARENA_MAX=1; no clear change in speed).
-  mallopt(M_ARENA_MAX, 1);
+  // A MALLOC_ARENA_MAX in the environment wins.
+  if (std::getenv("MALLOC_ARENA_MAX") == nullptr) mallopt(M_ARENA_MAX, 1);
   google::InitGoogleLogging(argv[0]);
   FLAGS_logtostderr = true;
   if (argc < 2) {
