@@ -16,6 +16,23 @@ bool IsFinite(const Eigen::Vector3f& point) {
 
 }  // namespace
 
+void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
+                   const bool include_end, const std::vector<uint16_t>& table,
+                   ProbabilityGrid* grid) {
+  const MapLimits& limits = grid->limits();
+  bool visited = false;
+  Eigen::Array2i last;
+  CastRay(limits, begin, end, include_end, [&](const Eigen::Array2i& cell) {
+    grid->ApplyLookupTableAtFlatIndex(grid->ToFlatIndex(cell), table);
+    last = cell;
+    visited = true;
+  });
+  if (!visited) return;
+  // The first cell CastRay visits is the one of 'begin'.
+  grid->IncludeInKnownBox(limits.GetCellIndex(begin));
+  grid->IncludeInKnownBox(last);
+}
+
 absl::Status ValidateRangeDataInserterOptions(
     const proto::RangeDataInserterOptions2D& options) {
   if (!(options.hit_probability() > 0.5 && options.hit_probability() < 1.)) {
@@ -86,9 +103,6 @@ void ProbabilityGridRangeDataInserter2D::Insert(
   if (options_.max_surface_gap() > 0.) {
     const float max_gap_squared = static_cast<float>(
         options_.max_surface_gap() * options_.max_surface_gap());
-    const auto apply_hit = [&](const Eigen::Array2i& cell) {
-      grid->ApplyLookupTable(cell, hit_table_);
-    };
     for (size_t i = 1; i < range_data.returns.size(); ++i) {
       const Eigen::Vector2f a = range_data.returns[i - 1].head<2>();
       const Eigen::Vector2f b = range_data.returns[i].head<2>();
@@ -97,13 +111,10 @@ void ProbabilityGridRangeDataInserter2D::Insert(
           (b - a).squaredNorm() > max_gap_squared) {
         continue;
       }
-      CastRay(limits, a, b, /*include_end=*/false, apply_hit);
+      ApplyAlongRay(a, b, /*include_end=*/false, hit_table_, grid);
     }
   }
   if (options_.insert_free_space()) {
-    const auto apply_miss = [&](const Eigen::Array2i& cell) {
-      grid->ApplyLookupTable(cell, miss_table_);
-    };
     const Eigen::Vector2f origin = range_data.origin.head<2>();
     const bool limit_free_space =
         options_.free_space_max_height_offset() > 0. &&
@@ -116,19 +127,20 @@ void ProbabilityGridRangeDataInserter2D::Insert(
       const float height =
           limit_free_space ? std::abs(range_data.return_heights[i]) : 0.f;
       if (height <= max_height_offset || !std::isfinite(height)) {
-        CastRay(limits, origin, hit.head<2>(), /*include_end=*/false,
-                apply_miss);
+        ApplyAlongRay(origin, hit.head<2>(), /*include_end=*/false, miss_table_,
+                      grid);
       } else {
         // The beam's height grows linearly along it: free up to where it
         // leaves the band.
         const Eigen::Vector2f end =
             origin + (max_height_offset / height) * (hit.head<2>() - origin);
-        CastRay(limits, origin, end, /*include_end=*/true, apply_miss);
+        ApplyAlongRay(origin, end, /*include_end=*/true, miss_table_, grid);
       }
     }
     for (const Eigen::Vector3f& miss : range_data.misses) {
       if (!IsFinite(miss)) continue;
-      CastRay(limits, origin, miss.head<2>(), /*include_end=*/true, apply_miss);
+      ApplyAlongRay(origin, miss.head<2>(), /*include_end=*/true, miss_table_,
+                    grid);
     }
   }
   grid->FinishUpdate();

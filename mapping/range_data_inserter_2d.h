@@ -30,6 +30,16 @@ template <typename Visitor>
 void CastRay(const MapLimits& limits, const Eigen::Vector2f& begin,
              const Eigen::Vector2f& end, bool include_end, Visitor&& visitor);
 
+// CastRay's walk, updating 'grid' with 'table' in every cell it visits (all
+// inside the grid), and the known-cells box once per ray: the walk is
+// monotone along both axes, so the box of its first and last cells holds
+// every cell it visits (ApplyLookupTable grows the box only with the cells it
+// updates, but a cell it skips was updated earlier in this scan, so is in the
+// box already: the box comes out the same).
+void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
+                   bool include_end, const std::vector<uint16_t>& table,
+                   ProbabilityGrid* grid);
+
 class ProbabilityGridRangeDataInserter2D {
  public:
   explicit ProbabilityGridRangeDataInserter2D(

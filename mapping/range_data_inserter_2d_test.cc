@@ -1,10 +1,12 @@
 #include "mapping/range_data_inserter_2d.h"
 
 #include <cmath>
+#include <random>
 #include <set>
 #include <tuple>
 
 #include "gtest/gtest.h"
+#include "mapping/probability_grid.h"
 #include "mapping/probability_values.h"
 
 namespace thermal_slam {
@@ -53,6 +55,58 @@ TEST(CastRayTest, VisitsEveryCrossedCellOnce) {
   EXPECT_EQ(unique.size(), cells.size());
   // Within one cell.
   EXPECT_TRUE(Ray(limits, {0.2f, 0.2f}, {0.7f, 0.8f}, false).empty());
+}
+
+// ApplyAlongRay gives the cells and the known-cells box that ApplyLookupTable
+// on every cell CastRay visits gives, over rays in all directions that cross
+// one another within a scan (cells updated twice are skipped).
+TEST(CastRayTest, ApplyAlongRayMatchesApplyLookupTablePerCell) {
+  const MapLimits limits(0.05, Eigen::Vector2d(5., 5.), CellLimits{200, 200});
+  const std::vector<uint16_t> table =
+      ComputeLookupTableToApplyOdds(Odds(0.45f));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coordinate(-4.9f, 4.9f);
+  ProbabilityGrid per_cell(limits);
+  ProbabilityGrid along_ray(limits);
+  for (int scan = 0; scan < 20; ++scan) {
+    const Eigen::Vector2f origin(coordinate(rng), coordinate(rng));
+    for (int beam = 0; beam < 50; ++beam) {
+      const Eigen::Vector2f end(coordinate(rng), coordinate(rng));
+      const bool include_end = beam % 2 == 0;
+      CastRay(limits, origin, end, include_end,
+              [&](const Eigen::Array2i& cell) {
+                per_cell.ApplyLookupTable(cell, table);
+              });
+      ApplyAlongRay(origin, end, include_end, table, &along_ray);
+    }
+    per_cell.FinishUpdate();
+    along_ray.FinishUpdate();
+  }
+  ASSERT_TRUE(per_cell.correspondence_cost_cells() ==
+              along_ray.correspondence_cost_cells());
+  Eigen::Array2i offset_per_cell, offset_along_ray;
+  CellLimits limits_per_cell, limits_along_ray;
+  per_cell.ComputeCroppedLimits(&offset_per_cell, &limits_per_cell);
+  along_ray.ComputeCroppedLimits(&offset_along_ray, &limits_along_ray);
+  EXPECT_EQ(offset_per_cell.x(), offset_along_ray.x());
+  EXPECT_EQ(offset_per_cell.y(), offset_along_ray.y());
+  EXPECT_EQ(limits_per_cell.num_x_cells, limits_along_ray.num_x_cells);
+  EXPECT_EQ(limits_per_cell.num_y_cells, limits_along_ray.num_y_cells);
+  // A single short ray: the box is exactly its cells.
+  ProbabilityGrid one_ray(limits);
+  ApplyAlongRay(Eigen::Vector2f(0.01f, 0.01f), Eigen::Vector2f(0.32f, 0.12f),
+                /*include_end=*/false, table, &one_ray);
+  one_ray.FinishUpdate();
+  Eigen::Array2i offset;
+  CellLimits box;
+  one_ray.ComputeCroppedLimits(&offset, &box);
+  int num_known = 0;
+  for (const uint16_t value : one_ray.correspondence_cost_cells()) {
+    if (value != kUnknownValue) ++num_known;
+  }
+  EXPECT_EQ(num_known, 8);  // 6 steps in x, 2 in y, the end cell left out
+  EXPECT_EQ(box.num_x_cells, 6);
+  EXPECT_EQ(box.num_y_cells, 3);
 }
 
 TEST(RangeDataInserter2DTest, HitIsProbableAndBeamIsFree) {

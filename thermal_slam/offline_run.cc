@@ -49,10 +49,14 @@ class ProgressPrinter {
     last_print_s_ = wall_seconds;
     last_tenth_ = tenth;
     const double rtf = wall_seconds > 0. ? data_seconds / wall_seconds : 0.;
-    const double eta =
-        fraction > 0. ? wall_seconds * (1. - fraction) / fraction : 0.;
-    std::fprintf(stderr, "%s%5.1f %%  real-time factor %.1fx  ETA %.0f s%s",
-                 on_terminal_ ? "\r" : "", 100. * fraction, rtf, eta,
+    // Extrapolated from the first messages, the ETA would be hours.
+    const std::string eta =
+        fraction >= kMinFractionForEta
+            ? absl::StrFormat("%.0f s",
+                              wall_seconds * (1. - fraction) / fraction)
+            : std::string("-");
+    std::fprintf(stderr, "%s%5.1f %%  real-time factor %.1fx  ETA %s%s",
+                 on_terminal_ ? "\r" : "", 100. * fraction, rtf, eta.c_str(),
                  on_terminal_ ? "   " : "\n");
     std::fflush(stderr);
   }
@@ -63,6 +67,7 @@ class ProgressPrinter {
 
  private:
   static constexpr double kTerminalPeriodS = 0.5;
+  static constexpr double kMinFractionForEta = 0.01;
   const bool enabled_;
   const bool on_terminal_;
   double last_print_s_ = -1.;
