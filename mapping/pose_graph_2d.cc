@@ -155,7 +155,7 @@ NodeId PoseGraph2D::AddNode(
   if (!QueueHasRoom()) {
     const auto start = std::chrono::steady_clock::now();
     queue_mutex_.Await(absl::Condition(this, &PoseGraph2D::QueueHasRoom));
-    full_queue_wait_seconds_ += SecondsSince(start);
+    queue_wait_seconds_ += SecondsSince(start);
   }
   const NodeId node_id = node.node_id = NextNodeId(trajectory_id);
   queue_.push_back(std::move(node));
@@ -173,7 +173,6 @@ void PoseGraph2D::InsertQueuedNode(const QueuedNode& node) {
       node.insertion_submaps;
   std::vector<SubmapId> insertion_ids;
   for (const std::shared_ptr<const Submap2D>& submap : insertion_submaps) {
-    CHECK(submap != nullptr);
     insertion_ids.push_back(AddOrFindSubmap(trajectory_id, submap));
   }
 
@@ -325,8 +324,11 @@ void PoseGraph2D::FinishTrajectory(const int trajectory_id) {
 void PoseGraph2D::RunFinalOptimization() {
   const auto start = std::chrono::steady_clock::now();
   WaitForQueuedNodes();
+  {
+    absl::MutexLock queue_lock(&queue_mutex_);
+    queue_wait_seconds_ += SecondsSince(start);
+  }
   absl::MutexLock lock(&mutex_);
-  statistics_.total_queue_wait_seconds += SecondsSince(start);
   RunOptimization(/*final_optimization=*/true, std::nullopt);
 }
 
@@ -494,7 +496,7 @@ PoseGraph2D::Statistics PoseGraph2D::statistics() const {
   Statistics result = statistics_;
   result.searches = constraint_builder_.statistics();
   absl::MutexLock queue_lock(&queue_mutex_);
-  result.total_queue_wait_seconds += full_queue_wait_seconds_;
+  result.total_queue_wait_seconds = queue_wait_seconds_;
   result.max_queue_length = max_queue_length_;
   return result;
 }

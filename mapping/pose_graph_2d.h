@@ -244,7 +244,8 @@ class PoseGraph2D {
   bool processing_ ABSL_GUARDED_BY(queue_mutex_) = false;  // one popped node
   bool stop_ ABSL_GUARDED_BY(queue_mutex_) = false;
   std::map<int, int> next_node_index_ ABSL_GUARDED_BY(queue_mutex_);
-  double full_queue_wait_seconds_ ABSL_GUARDED_BY(queue_mutex_) = 0.;
+  // Statistics::total_queue_wait_seconds and max_queue_length.
+  double queue_wait_seconds_ ABSL_GUARDED_BY(queue_mutex_) = 0.;
   int max_queue_length_ ABSL_GUARDED_BY(queue_mutex_) = 0;
   // Runs ProcessQueue if max_queued_nodes > 0; joined by the destructor
   // before any member goes.

@@ -44,6 +44,15 @@ class ProbabilityGrid {
   // already updated by another beam of the same scan.
   ABSL_ATTRIBUTE_ALWAYS_INLINE bool ApplyLookupTable(
       const Eigen::Array2i& cell, const std::vector<uint16_t>& table) {
+    if (!ApplyLookupTableWithoutKnownBox(cell, table)) return false;
+    GrowKnownBox(cell);
+    return true;
+  }
+  // ApplyLookupTable without growing the known-cells box: for the cells of a
+  // ray, whose box the caller grows once with IncludeInKnownBox, from the
+  // ray's first and last cell.
+  ABSL_ATTRIBUTE_ALWAYS_INLINE bool ApplyLookupTableWithoutKnownBox(
+      const Eigen::Array2i& cell, const std::vector<uint16_t>& table) {
     DCHECK_EQ(table.size(), static_cast<size_t>(kValueCount));
     DCHECK(limits_.Contains(cell)) << cell.transpose();
     const int flat_index = ToFlatIndex(cell);
@@ -52,19 +61,7 @@ class ProbabilityGrid {
     update_indices_.push_back(flat_index);
     value = table[value];
     DCHECK_GE(value, kUpdateMarker);
-    GrowKnownBox(cell);
     return true;
-  }
-  // ApplyLookupTable for the cells of a ray walked by flat index (ToFlatIndex),
-  // all inside the grid: the caller then grows the known-cells box once with
-  // IncludeInKnownBox, from the ray's first and last cell.
-  ABSL_ATTRIBUTE_ALWAYS_INLINE void ApplyLookupTableAtFlatIndex(
-      const int flat_index, const std::vector<uint16_t>& table) {
-    DCHECK_EQ(table.size(), static_cast<size_t>(kValueCount));
-    uint16_t& value = cells_[flat_index];
-    if (value >= kUpdateMarker) return;
-    update_indices_.push_back(flat_index);
-    value = table[value];
   }
   void IncludeInKnownBox(const Eigen::Array2i& cell) { GrowKnownBox(cell); }
   // Ends the current scan's updates: clears the update markers.

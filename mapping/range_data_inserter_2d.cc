@@ -23,7 +23,7 @@ void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
   bool visited = false;
   Eigen::Array2i last;
   CastRay(limits, begin, end, include_end, [&](const Eigen::Array2i& cell) {
-    grid->ApplyLookupTableAtFlatIndex(grid->ToFlatIndex(cell), table);
+    grid->ApplyLookupTableWithoutKnownBox(cell, table);
     last = cell;
     visited = true;
   });

@@ -109,11 +109,6 @@ ThermalPlugin::ThermalPlugin(const proto::ThermalSlamOptions& options,
   }
 }
 
-ThermalPlugin::~ThermalPlugin() {
-  // The clouds still being made use the members.
-  cloud_pool_.reset();
-}
-
 ThermalPlugin::TrajectoryState& ThermalPlugin::GetTrajectory(
     const int trajectory_id) {
   auto it = trajectories_.find(trajectory_id);
@@ -179,9 +174,10 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
 
 void ThermalPlugin::OnNode(const mapping::NodeId& node_id,
                            const mapping::TrajectoryNode::Data& data) {
+  ++current_event_;
   {
     absl::MutexLock lock(&mutex_);
-    node_events_[node_id] = current_event_ = next_event_++;
+    node_events_[node_id] = current_event_;
   }
   TrajectoryState& trajectory = GetTrajectory(node_id.trajectory_id);
   const NodePoseHistory::Pose pose{data.local_pose, data.gravity_alignment};
@@ -192,10 +188,7 @@ void ThermalPlugin::OnNode(const mapping::NodeId& node_id,
 }
 
 void ThermalPlugin::Flush() {
-  {
-    absl::MutexLock lock(&mutex_);
-    current_event_ = next_event_++;
-  }
+  ++current_event_;
   for (auto& [id, trajectory] : trajectories_) {
     ProcessPending(&trajectory, /*flush=*/true);
   }

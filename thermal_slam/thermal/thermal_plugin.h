@@ -67,7 +67,6 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // encoding, non-positive spacing or heights, bad Lua intrinsics).
   static absl::StatusOr<std::unique_ptr<ThermalPlugin>> Create(
       const proto::ThermalSlamOptions& options);
-  ~ThermalPlugin() override;
 
   void OnSensorData(int trajectory_id,
                     const sensor::SensorMessage& message) override;
@@ -158,14 +157,14 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
 
   // Feeding thread only.
   std::map<int, TrajectoryState> trajectories_;
-  // The OnNode or Flush call in progress, numbered in call order.
+  // The OnNode or Flush call in progress (or the last one), numbered in call
+  // order from 0.
   int64_t current_event_ = -1;
 
   mutable absl::Mutex mutex_;
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>> clouds_
       ABSL_GUARDED_BY(mutex_);
   Statistics statistics_ ABSL_GUARDED_BY(mutex_);
-  int64_t next_event_ ABSL_GUARDED_BY(mutex_) = 0;
   // The event of OnNode per node, and the event that made each cloud.
   std::map<mapping::NodeId, int64_t> node_events_ ABSL_GUARDED_BY(mutex_);
   std::map<mapping::NodeId, int64_t> cloud_events_ ABSL_GUARDED_BY(mutex_);
@@ -176,8 +175,9 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   absl::Mutex residual_mutex_;
   ThermalPairCache pair_cache_ ABSL_GUARDED_BY(residual_mutex_);
 
-  // Makes the clouds if options.num_cloud_threads() > 0; reset first by the
-  // destructor.
+  // Makes the clouds if options.num_cloud_threads() > 0. Declared last, so
+  // destroyed first: it finishes the clouds still being made while the
+  // members they use exist.
   std::unique_ptr<common::ThreadPool> cloud_pool_;
 };
 
