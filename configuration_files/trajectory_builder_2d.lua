@@ -67,5 +67,8 @@ TRAJECTORY_BUILDER_2D = {
     use_odometry = false,
     max_odometry_gap_s = 0.5,
     fit_velocity_to_queue = false,
+    -- Longer gaps between scans (pauses, clock jumps) are not bridged by the
+    -- velocity: the scan is predicted at the last pose.
+    max_extrapolation_s = 10.,
   },
 }

@@ -12,7 +12,10 @@ CarmenLineClock::CarmenLineClock(const common::Duration step,
   CHECK_GT(max_jump_, 0);
 }
 
-void CarmenLineClock::StartFile() { anchor_raw_.reset(); }
+void CarmenLineClock::StartFile() {
+  anchor_raw_.reset();
+  stamps_in_file_ = 0;
+}
 
 common::Time CarmenLineClock::Stamp(
     const std::optional<int64_t> raw_nanoseconds, bool* const trusted) {
@@ -23,8 +26,11 @@ common::Time CarmenLineClock::Stamp(
   if (usable) {
     const int64_t raw = *raw_nanoseconds;
     if (!anchor_raw_.has_value()) {
-      // First usable stamp of a file.
-      if (!previous_.has_value() || raw > *previous_) {
+      // First usable stamp of a file. After substitute stamps of this file it
+      // must also be a plausible step from them.
+      if (!previous_.has_value() ||
+          (raw > *previous_ &&
+           (stamps_in_file_ == 0 || raw - *previous_ <= max_jump_))) {
         time = raw;
         *trusted = true;
       }
@@ -42,6 +48,7 @@ common::Time CarmenLineClock::Stamp(
     }
   }
   previous_ = time;
+  ++stamps_in_file_;
   return common::FromNanoseconds(time);
 }
 

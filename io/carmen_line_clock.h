@@ -26,7 +26,9 @@ namespace io {
 // instead of jumping. The first message of a file keeps its raw stamp if it is
 // after every stamp given so far (so a log split into several files keeps its
 // clock); otherwise it gets previous + step (0 for the very first message if
-// its stamp is unusable).
+// its stamp is unusable). The first usable stamp after unusable ones of the
+// same file is kept only if it is also at most max_jump after them (the
+// infinite-corridor log: four negative stamps, then 4294967295 s).
 class CarmenLineClock {
  public:
   CarmenLineClock(common::Duration step, common::Duration max_jump);
@@ -45,6 +47,7 @@ class CarmenLineClock {
   std::optional<int64_t> previous_;    // last stamp given
   std::optional<int64_t> anchor_raw_;  // last trusted raw stamp in this file
   int64_t anchor_time_ = 0;            // the stamp it was given
+  int64_t stamps_in_file_ = 0;         // stamps given since StartFile()
 };
 
 }  // namespace io

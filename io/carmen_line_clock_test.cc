@@ -79,6 +79,24 @@ TEST(CarmenLineClockFirstStampTest, UnusableFirstStampStartsAtZero) {
   EXPECT_TRUE(trusted);
 }
 
+TEST(CarmenLineClockFirstStampTest, GarbageJumpAfterUnusableStampsSteps) {
+  // infinite-corridor-corrected.log: negative stamps, then 4294967295 s (a
+  // wrapped unsigned clock) for every later line.
+  CarmenLineClock clock(common::Duration(kMs), common::Duration(60 * kS));
+  clock.StartFile();
+  bool trusted = true;
+  EXPECT_EQ(common::ToNanoseconds(clock.Stamp(-446 * kMs, &trusted)), 0);
+  EXPECT_EQ(common::ToNanoseconds(clock.Stamp(-913 * kMs, &trusted)), kMs);
+  const int64_t wrapped = 4294967295 * kS;
+  EXPECT_EQ(common::ToNanoseconds(clock.Stamp(wrapped, &trusted)), 2 * kMs);
+  EXPECT_FALSE(trusted);
+  EXPECT_EQ(common::ToNanoseconds(clock.Stamp(wrapped, &trusted)), 3 * kMs);
+  // Its own steps are kept again.
+  EXPECT_EQ(common::ToNanoseconds(clock.Stamp(wrapped + kS, &trusted)),
+            2 * kMs + kS);
+  EXPECT_TRUE(trusted);
+}
+
 }  // namespace
 }  // namespace io
 }  // namespace thermal_slam

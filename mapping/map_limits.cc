@@ -14,6 +14,18 @@ namespace {
 // Larger grids (over a billion cells) are certainly damaged data.
 constexpr int64_t kMaxNumCells = int64_t{1} << 30;
 
+// Cell indices of points far outside any grid saturate here: well clear of
+// every grid, with room to add search offsets without overflowing an int.
+constexpr double kMaxCellIndex = double{1 << 29};
+
+// floor(value) as an int, saturated to +-kMaxCellIndex (NaN to the low end):
+// casting an out-of-range double to int is undefined behaviour.
+int SaturatedFloor(const double value) {
+  if (!(value > -kMaxCellIndex)) return -static_cast<int>(kMaxCellIndex);
+  if (value >= kMaxCellIndex) return static_cast<int>(kMaxCellIndex);
+  return static_cast<int>(std::floor(value));
+}
+
 }  // namespace
 
 MapLimits::MapLimits(const double resolution, const Eigen::Vector2d& max,
@@ -29,9 +41,8 @@ MapLimits::MapLimits(const double resolution, const Eigen::Vector2d& max,
 }
 
 Eigen::Array2i MapLimits::GetCellIndex(const Eigen::Vector2f& point) const {
-  return Eigen::Array2i(
-      static_cast<int>(std::floor((point.x() - min_.x()) / resolution_)),
-      static_cast<int>(std::floor((point.y() - min_.y()) / resolution_)));
+  return Eigen::Array2i(SaturatedFloor((point.x() - min_.x()) / resolution_),
+                        SaturatedFloor((point.y() - min_.y()) / resolution_));
 }
 
 Eigen::Vector2f MapLimits::GetCellCenter(const Eigen::Array2i& cell) const {

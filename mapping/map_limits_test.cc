@@ -1,5 +1,7 @@
 #include "mapping/map_limits.h"
 
+#include <limits>
+
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -26,6 +28,19 @@ TEST(MapLimitsTest, CellIndexAndCenterAreConsistent) {
   EXPECT_TRUE(limits.Contains(Eigen::Array2i(9, 19)));
   EXPECT_FALSE(limits.Contains(Eigen::Array2i(10, 0)));
   EXPECT_FALSE(limits.Contains(Eigen::Array2i(0, -1)));
+}
+
+TEST(MapLimitsTest, FarAndNonFinitePointsSaturate) {
+  const MapLimits limits(0.05, Eigen::Vector2d(1., 2.), CellLimits{40, 40});
+  const Eigen::Array2i far =
+      limits.GetCellIndex(Eigen::Vector2f(1.7e11f, -1.7e11f));
+  EXPECT_EQ(far.x(), 1 << 29);
+  EXPECT_EQ(far.y(), -(1 << 29));
+  const Eigen::Array2i nan = limits.GetCellIndex(
+      Eigen::Vector2f(std::numeric_limits<float>::quiet_NaN(), 0.f));
+  EXPECT_EQ(nan.x(), -(1 << 29));
+  EXPECT_FALSE(limits.Contains(far));
+  EXPECT_FALSE(limits.Contains(nan));
 }
 
 TEST(MapLimitsTest, ProtoRoundTripAndErrors) {

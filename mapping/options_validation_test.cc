@@ -211,6 +211,12 @@ TEST(OptionsValidationTest, MotionFilterAndPoseExtrapolator) {
              ->mutable_pose_extrapolator()
              ->set_max_odometry_gap_s(0.);
        }},
+      {"trajectory_builder.pose_extrapolator.max_extrapolation_s",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_pose_extrapolator()
+             ->set_max_extrapolation_s(-1.);
+       }},
   });
 }
 

@@ -24,6 +24,13 @@ absl::Status ValidatePoseExtrapolatorOptions(
         "seconds > 0, got ",
         options.max_odometry_gap_s()));
   }
+  if (!(options.max_extrapolation_s() > 0.) ||
+      !std::isfinite(options.max_extrapolation_s())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "pose_extrapolator.max_extrapolation_s: expected a finite number of "
+        "seconds > 0, got ",
+        options.max_extrapolation_s()));
+  }
   return absl::OkStatus();
 }
 
@@ -124,7 +131,8 @@ common::Rigid2d PoseExtrapolator2D::ExtrapolatePose(
     const common::Time time) const {
   CHECK(!poses_.empty());
   const TimedPose& last = poses_.back();
-  const double dt = common::ToSeconds(time - last.time);
+  const double dt = std::min(common::ToSeconds(time - last.time),
+                             options_.max_extrapolation_s());
   Eigen::Vector2d velocity = linear_velocity_in_laser_;
   double rotation = angular_velocity_ * dt;
   if (options_.use_odometry() && odometry_.size() >= 2) {

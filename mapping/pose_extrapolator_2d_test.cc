@@ -1,5 +1,6 @@
 #include "mapping/pose_extrapolator_2d.h"
 
+#include <limits>
 #include <string>
 
 #include "gtest/gtest.h"
@@ -14,6 +15,7 @@ proto::PoseExtrapolatorOptions Options(bool use_imu, bool use_odometry) {
   options.set_use_imu_yaw_rate(use_imu);
   options.set_use_odometry(use_odometry);
   options.set_max_odometry_gap_s(0.5);
+  options.set_max_extrapolation_s(2.);
   return options;
 }
 
@@ -97,10 +99,23 @@ TEST(PoseExtrapolator2DTest, FreshOdometryGivesVelocity) {
   EXPECT_NEAR(predicted.translation().x(), 0.1, 1e-9);
 }
 
+TEST(PoseExtrapolator2DTest, VelocityStopsAtTheExtrapolationLimit) {
+  PoseExtrapolator2D extrapolator(Options(false, false));
+  extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  extrapolator.AddPose(T(0.1), common::Rigid2d({0.1, 0.}, 0.01));
+  // 1 m/s and 0.1 rad/s, carried for 2 s at most.
+  const common::Rigid2d near = extrapolator.ExtrapolatePose(T(1.1));
+  EXPECT_NEAR(near.translation().norm(), 1.1, 1e-3);
+  const common::Rigid2d far = extrapolator.ExtrapolatePose(T(4.295e9));
+  EXPECT_NEAR(far.translation().norm(), 0.1 + 2., 1e-2);
+  EXPECT_NEAR(far.rotation().angle(), 0.01 + 0.2, 1e-9);
+}
+
 TEST(PoseExtrapolator2DTest, ValidatesOptions) {
   proto::PoseExtrapolatorOptions options;
   options.set_pose_queue_duration_s(0.5);
   options.set_max_odometry_gap_s(0.5);
+  options.set_max_extrapolation_s(10.);
   EXPECT_TRUE(ValidatePoseExtrapolatorOptions(options).ok());
   options.set_pose_queue_duration_s(-1.);
   EXPECT_NE(ValidatePoseExtrapolatorOptions(options).message().find(
@@ -110,6 +125,11 @@ TEST(PoseExtrapolator2DTest, ValidatesOptions) {
   options.set_max_odometry_gap_s(0.);
   EXPECT_NE(ValidatePoseExtrapolatorOptions(options).message().find(
                 "pose_extrapolator.max_odometry_gap_s"),
+            std::string::npos);
+  options.set_max_odometry_gap_s(0.5);
+  options.set_max_extrapolation_s(std::numeric_limits<double>::infinity());
+  EXPECT_NE(ValidatePoseExtrapolatorOptions(options).message().find(
+                "pose_extrapolator.max_extrapolation_s"),
             std::string::npos);
 }
 
