@@ -33,6 +33,21 @@ options.trajectory_builder.use_per_beam_motion_compensation = false
 -- No thermal camera.
 options.thermal.enabled = false
 
+-- Local SLAM along featureless corridors (SICK LMS, 0.5-1 degree beams, walls
+-- ~1 m away, the end wall 8-10 m ahead): with Cartographer's 0.55/0.49 the
+-- few, distant end-wall hits stay near 0.5 and the correlative search picks
+-- the cell behind the prediction scan after scan (the score is flat along
+-- the corridor and a 1e-1 delta cost barely separates candidates), so the
+-- estimate lags and comes to a stop (MIT CSAIL at 115 s and 222 s: 0.45 m of
+-- true motion per 0.4 s matched as 0.0). Stronger hits and a delta cost that
+-- prefers the prediction by ~1 % per cell keep the motion. MIT CSAIL
+-- relations 0.0401 m / 0.354 deg -> 0.0280 m / 0.338 deg, and over eight
+-- perturbed configurations (voxel size, motion filter, adaptive filter
+-- length, min_score) 0.028-0.038 m instead of 0.038-0.216 m.
+options.trajectory_builder.submaps.range_data_inserter.hit_probability = 0.62
+options.trajectory_builder.submaps.range_data_inserter.miss_probability = 0.48
+options.trajectory_builder.real_time_correlative_scan_matcher.translation_delta_cost_weight = 3.
+
 -- Loop closures: a higher min_score prunes the branch-and-bound earlier and
 -- rejects ambiguous corridor matches; the Huber knees (huber_scale /
 -- loop_closure_translation_weight = 0.67 m, rotation_huber_scale /
