@@ -136,7 +136,10 @@ common::Rigid2d PoseExtrapolator2D::ExtrapolatePose(
   Eigen::Vector2d velocity = linear_velocity_in_laser_;
   double rotation = angular_velocity_ * dt;
   if (options_.use_odometry() && odometry_.size() >= 2) {
-    const TimedPose& a = odometry_[odometry_.size() - 2];
+    // Over the whole queue (the readings of the last pose_queue_duration_s),
+    // not the last pair: a pair whose stamps the log got wrong (the CARMEN
+    // clock then spaces them 1 ms apart) gave velocities of 100 m/s and more.
+    const TimedPose& a = odometry_.front();
     const TimedPose& b = odometry_.back();
     const double odometry_dt = common::ToSeconds(b.time - a.time);
     if (odometry_dt > 0. && odometry_dt <= options_.max_odometry_gap_s() &&

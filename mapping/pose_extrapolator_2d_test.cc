@@ -99,6 +99,18 @@ TEST(PoseExtrapolator2DTest, FreshOdometryGivesVelocity) {
   EXPECT_NEAR(predicted.translation().x(), 0.1, 1e-9);
 }
 
+TEST(PoseExtrapolator2DTest, OdometryPairWithWrongStampsDoesNotSetTheVelocity) {
+  PoseExtrapolator2D extrapolator(Options(false, true));
+  extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  // 1 m/s, but the last reading's stamp was garbage and got the previous
+  // stamp + 1 ms (intel-corrected.log's ODOM lines): 200 m/s from that pair.
+  extrapolator.AddOdometry(T(-0.4), common::Rigid2d({0., 0.}, 0.));
+  extrapolator.AddOdometry(T(-0.2), common::Rigid2d({0.2, 0.}, 0.));
+  extrapolator.AddOdometry(T(-0.199), common::Rigid2d({0.4, 0.}, 0.));
+  const common::Rigid2d predicted = extrapolator.ExtrapolatePose(T(0.2));
+  EXPECT_NEAR(predicted.translation().x(), 0.2 * 0.4 / 0.201, 1e-6);
+}
+
 TEST(PoseExtrapolator2DTest, VelocityStopsAtTheExtrapolationLimit) {
   PoseExtrapolator2D extrapolator(Options(false, false));
   extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
