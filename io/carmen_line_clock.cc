@@ -14,7 +14,7 @@ CarmenLineClock::CarmenLineClock(const common::Duration step,
 
 void CarmenLineClock::StartFile() {
   anchor_raw_.reset();
-  stamps_in_file_ = 0;
+  file_has_stamps_ = false;
 }
 
 common::Time CarmenLineClock::Stamp(
@@ -30,7 +30,7 @@ common::Time CarmenLineClock::Stamp(
       // must also be a plausible step from them.
       if (!previous_.has_value() ||
           (raw > *previous_ &&
-           (stamps_in_file_ == 0 || raw - *previous_ <= max_jump_))) {
+           (!file_has_stamps_ || raw - *previous_ <= max_jump_))) {
         time = raw;
         *trusted = true;
       }
@@ -48,7 +48,7 @@ common::Time CarmenLineClock::Stamp(
     }
   }
   previous_ = time;
-  ++stamps_in_file_;
+  file_has_stamps_ = true;
   return common::FromNanoseconds(time);
 }
 

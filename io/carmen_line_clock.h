@@ -47,7 +47,7 @@ class CarmenLineClock {
   std::optional<int64_t> previous_;    // last stamp given
   std::optional<int64_t> anchor_raw_;  // last trusted raw stamp in this file
   int64_t anchor_time_ = 0;            // the stamp it was given
-  int64_t stamps_in_file_ = 0;         // stamps given since StartFile()
+  bool file_has_stamps_ = false;       // a stamp given since StartFile()
 };
 
 }  // namespace io

@@ -139,10 +139,17 @@ common::Rigid2d PoseExtrapolator2D::ExtrapolatePose(
     // Over the whole queue (the readings of the last pose_queue_duration_s),
     // not the last pair: a pair whose stamps the log got wrong (the CARMEN
     // clock then spaces them 1 ms apart) gave velocities of 100 m/s and more.
+    // Stale odometry is a gap between consecutive readings, as before.
     const TimedPose& a = odometry_.front();
     const TimedPose& b = odometry_.back();
     const double odometry_dt = common::ToSeconds(b.time - a.time);
-    if (odometry_dt > 0. && odometry_dt <= options_.max_odometry_gap_s() &&
+    double largest_gap = 0.;
+    for (size_t i = 1; i < odometry_.size(); ++i) {
+      largest_gap = std::max(
+          largest_gap,
+          common::ToSeconds(odometry_[i].time - odometry_[i - 1].time));
+    }
+    if (odometry_dt > 0. && largest_gap <= options_.max_odometry_gap_s() &&
         b.time >=
             last.time - common::FromSeconds(options_.max_odometry_gap_s())) {
       const common::Rigid2d delta = a.pose.inverse() * b.pose;

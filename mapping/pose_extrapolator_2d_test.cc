@@ -111,6 +111,20 @@ TEST(PoseExtrapolator2DTest, OdometryPairWithWrongStampsDoesNotSetTheVelocity) {
   EXPECT_NEAR(predicted.translation().x(), 0.2 * 0.4 / 0.201, 1e-6);
 }
 
+TEST(PoseExtrapolator2DTest, OdometryQueueLongerThanTheGapLimitIsUsed) {
+  // 10 Hz odometry at 1 m/s: the queue spans more than max_odometry_gap_s
+  // (0.5 s), but no two readings are farther apart than that.
+  PoseExtrapolator2D extrapolator(Options(false, true));
+  extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  for (int i = 0; i <= 7; ++i) {
+    extrapolator.AddOdometry(T(-0.6 + 0.1 * i),
+                             common::Rigid2d({0.1 * i, 0.}, 0.));
+  }
+  // The queue keeps -0.5 s .. 0.1 s: 0.6 s, in 0.1 s steps.
+  const common::Rigid2d predicted = extrapolator.ExtrapolatePose(T(0.2));
+  EXPECT_NEAR(predicted.translation().x(), 0.2, 1e-6);
+}
+
 TEST(PoseExtrapolator2DTest, VelocityStopsAtTheExtrapolationLimit) {
   PoseExtrapolator2D extrapolator(Options(false, false));
   extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
