@@ -7,6 +7,7 @@ include "sources.lua"
 include "trajectory_builder_2d.lua"
 include "pose_graph.lua"
 include "thermal.lua"
+include "map_output.lua"
 
 options = {
   robot_name = "hokuyo_bag",
@@ -15,6 +16,7 @@ options = {
   trajectory_builder = TRAJECTORY_BUILDER_2D,
   pose_graph = POSE_GRAPH,
   thermal = THERMAL,
+  map_output = MAP_OUTPUT,
 }
 
 options.source.type = "rosbag"

@@ -238,6 +238,8 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
     insertion->insertion_submaps =
         active_submaps_.InsertRangeData(result->range_data_in_local);
   }
+  statistics_.num_nodes_beyond_max_submap_side =
+      active_submaps_.num_range_data_beyond_max_side();
   if (static_return_filter_.has_value()) {
     static_return_filter_->Remember(local_pose.translation().cast<float>(),
                                     result->range_data_in_local.returns);

@@ -62,6 +62,9 @@ class LocalTrajectoryBuilder2D {
     int num_scans_without_imu = 0;     // taken as level
     int num_scans_too_few_points = 0;  // skipped
     int num_nodes = 0;
+    // Left out of an active submap whose grid would have grown beyond
+    // submaps.max_grid_side_length (a pose far off).
+    int num_nodes_beyond_max_submap_side = 0;
     // Static return filter: points offered / not confirmed (dropped).
     int64_t num_matching_points = 0;
     int64_t num_matching_points_unconfirmed = 0;

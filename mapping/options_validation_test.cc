@@ -96,6 +96,12 @@ TEST(OptionsValidationTest, Submaps) {
        [](auto* o) {
          o->mutable_trajectory_builder()->mutable_submaps()->set_resolution(0.);
        }},
+      {"trajectory_builder.submaps.max_grid_side_length",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_submaps()
+             ->set_max_grid_side_length(1.);
+       }},
       {"trajectory_builder.submaps.range_data_inserter.hit_probability",
        [](auto* o) {
          o->mutable_trajectory_builder()

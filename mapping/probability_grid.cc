@@ -69,20 +69,9 @@ Eigen::Array2i ProbabilityGrid::GrowLimits(const Eigen::Vector2f& point) {
   Eigen::Array2i total_offset = Eigen::Array2i::Zero();
   while (!limits_.Contains(limits_.GetCellIndex(point))) {
     const CellLimits& old_cell_limits = limits_.cell_limits();
-    const int old_num_x = std::max(old_cell_limits.num_x_cells, 1);
-    const int old_num_y = std::max(old_cell_limits.num_y_cells, 1);
-    // Double about the centre: old cell (i, j) becomes (i + num_x / 2, j +
-    // num_y / 2).
-    const Eigen::Array2i offset(old_num_x / 2, old_num_y / 2);
-    const CellLimits new_cell_limits{2 * old_num_x, 2 * old_num_y};
-    const double resolution = limits_.resolution();
-    const Eigen::Vector2d new_min =
-        limits_.min() - resolution * offset.cast<double>().matrix();
-    const MapLimits new_limits(
-        resolution,
-        new_min + resolution * Eigen::Vector2d(new_cell_limits.num_x_cells,
-                                               new_cell_limits.num_y_cells),
-        new_cell_limits);
+    Eigen::Array2i offset;
+    const MapLimits new_limits = DoubledAboutCentre(limits_, &offset);
+    const CellLimits& new_cell_limits = new_limits.cell_limits();
     std::vector<uint16_t> new_cells(
         static_cast<size_t>(new_cell_limits.num_x_cells) *
             new_cell_limits.num_y_cells,
@@ -108,6 +97,39 @@ Eigen::Array2i ProbabilityGrid::GrowLimits(const Eigen::Vector2f& point) {
     total_offset += offset;
   }
   return total_offset;
+}
+
+CellLimits ProbabilityGrid::GrownCellLimits(const Eigen::Vector2f& min,
+                                            const Eigen::Vector2f& max) const {
+  CHECK(min.allFinite() && max.allFinite())
+      << min.transpose() << " " << max.transpose();
+  MapLimits limits = limits_;
+  Eigen::Array2i unused_offset;
+  // The same doublings GrowLimits(min) then GrowLimits(max) make.
+  for (const Eigen::Vector2f* point : {&min, &max}) {
+    while (!limits.Contains(limits.GetCellIndex(*point))) {
+      limits = DoubledAboutCentre(limits, &unused_offset);
+    }
+  }
+  return limits.cell_limits();
+}
+
+MapLimits ProbabilityGrid::DoubledAboutCentre(const MapLimits& limits,
+                                              Eigen::Array2i* offset) {
+  const CellLimits& old_cell_limits = limits.cell_limits();
+  const int old_num_x = std::max(old_cell_limits.num_x_cells, 1);
+  const int old_num_y = std::max(old_cell_limits.num_y_cells, 1);
+  // Old cell (i, j) becomes (i + num_x / 2, j + num_y / 2).
+  *offset = Eigen::Array2i(old_num_x / 2, old_num_y / 2);
+  const CellLimits new_cell_limits{2 * old_num_x, 2 * old_num_y};
+  const double resolution = limits.resolution();
+  const Eigen::Vector2d new_min =
+      limits.min() - resolution * offset->cast<double>().matrix();
+  return MapLimits(
+      resolution,
+      new_min + resolution * Eigen::Vector2d(new_cell_limits.num_x_cells,
+                                             new_cell_limits.num_y_cells),
+      new_cell_limits);
 }
 
 void ProbabilityGrid::ComputeCroppedLimits(Eigen::Array2i* offset,

@@ -71,6 +71,11 @@ class ProbabilityGrid {
   // that 'point' falls inside; existing cells keep their values and positions.
   // Returns the offset added to every cell index (zero if nothing changed).
   Eigen::Array2i GrowLimits(const Eigen::Vector2f& point);
+  // The cell limits the grid would have after GrowLimits(min) and
+  // GrowLimits(max), without growing it: to refuse data that would make it
+  // too large.
+  CellLimits GrownCellLimits(const Eigen::Vector2f& min,
+                             const Eigen::Vector2f& max) const;
 
   // The smallest box holding every known cell: 'offset' is its lowest cell and
   // 'limits' its size (0 x 0 when no cell is known).
@@ -95,6 +100,11 @@ class ProbabilityGrid {
       const proto::ProbabilityGrid2D& proto);
 
  private:
+  // 'limits' doubled in each direction about its centre; '*offset' is added to
+  // every old cell index.
+  static MapLimits DoubledAboutCentre(const MapLimits& limits,
+                                      Eigen::Array2i* offset);
+
   void GrowKnownBox(const Eigen::Array2i& cell) {
     known_min_ = known_min_.min(cell);
     known_max_ = known_max_.max(cell);

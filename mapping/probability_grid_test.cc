@@ -1,5 +1,8 @@
 #include "mapping/probability_grid.h"
 
+#include <utility>
+#include <vector>
+
 #include "gtest/gtest.h"
 #include "mapping/probability_values.h"
 
@@ -100,6 +103,29 @@ TEST(ProbabilityGridTest, GrowsKeepingCellsInPlace) {
   EXPECT_TRUE((moved == Eigen::Array2i(1, 2) + offset).all());
   EXPECT_NEAR(grid.GetProbability(moved), 0.8f, 1e-4f);
   EXPECT_NEAR(grid.limits().resolution(), 0.1, 1e-12);
+}
+
+TEST(ProbabilityGridTest, GrownCellLimitsAreWhatGrowLimitsMakes) {
+  for (const auto& [min, max] :
+       std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>>{
+           {{0.1f, 0.1f}, {0.2f, 0.2f}},      // inside: unchanged
+           {{-3.f, 0.1f}, {0.2f, 4.5f}},      // both sides
+           {{0.1f, 0.1f}, {250.f, 0.2f}}}) {  // far in x only
+    ProbabilityGrid grid(SmallLimits());
+    const CellLimits predicted = grid.GrownCellLimits(min, max);
+    grid.GrowLimits(min);
+    grid.GrowLimits(max);
+    EXPECT_EQ(predicted.num_x_cells, grid.limits().cell_limits().num_x_cells)
+        << max.transpose();
+    EXPECT_EQ(predicted.num_y_cells, grid.limits().cell_limits().num_y_cells)
+        << max.transpose();
+  }
+  const ProbabilityGrid grid(SmallLimits());
+  EXPECT_EQ(grid.GrownCellLimits({0.1f, 0.1f}, {0.2f, 0.2f}).num_x_cells,
+            grid.limits().cell_limits().num_x_cells);
+  // A pose 1e6 m off asks for a grid far larger than memory, without
+  // allocating it.
+  EXPECT_GT(grid.GrownCellLimits({0.1f, 0.1f}, {1e6f, 0.2f}).num_x_cells, 1e7);
 }
 
 TEST(ProbabilityGridTest, SetProbabilityOutsideGrows) {

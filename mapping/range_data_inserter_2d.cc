@@ -33,6 +33,22 @@ void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
   grid->IncludeInKnownBox(last);
 }
 
+bool ComputeRangeDataBox(const sensor::RangeData& range_data,
+                         Eigen::Vector2f* min, Eigen::Vector2f* max) {
+  if (!IsFinite(range_data.origin)) return false;
+  *min = range_data.origin.head<2>();
+  *max = *min;
+  for (const sensor::PointCloud* cloud :
+       {&range_data.returns, &range_data.misses}) {
+    for (const Eigen::Vector3f& point : *cloud) {
+      if (!IsFinite(point)) continue;
+      *min = min->cwiseMin(point.head<2>());
+      *max = max->cwiseMax(point.head<2>());
+    }
+  }
+  return true;
+}
+
 absl::Status ValidateRangeDataInserterOptions(
     const proto::RangeDataInserterOptions2D& options) {
   if (!(options.hit_probability() > 0.5 && options.hit_probability() < 1.)) {
@@ -76,20 +92,12 @@ ProbabilityGridRangeDataInserter2D::ProbabilityGridRangeDataInserter2D(
 
 void ProbabilityGridRangeDataInserter2D::Insert(
     const sensor::RangeData& range_data, ProbabilityGrid* grid) const {
-  if (!IsFinite(range_data.origin)) {
+  // Grow once to the bounding box of everything inserted.
+  Eigen::Vector2f min;
+  Eigen::Vector2f max;
+  if (!ComputeRangeDataBox(range_data, &min, &max)) {
     LOG(WARNING) << "Skipping range data with a non-finite origin.";
     return;
-  }
-  // Grow once to the bounding box of everything inserted.
-  Eigen::Vector2f min = range_data.origin.head<2>();
-  Eigen::Vector2f max = min;
-  for (const sensor::PointCloud* cloud :
-       {&range_data.returns, &range_data.misses}) {
-    for (const Eigen::Vector3f& point : *cloud) {
-      if (!IsFinite(point)) continue;
-      min = min.cwiseMin(point.head<2>());
-      max = max.cwiseMax(point.head<2>());
-    }
   }
   grid->GrowLimits(min);
   grid->GrowLimits(max);

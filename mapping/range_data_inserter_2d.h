@@ -40,6 +40,12 @@ void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
                    bool include_end, const std::vector<uint16_t>& table,
                    ProbabilityGrid* grid);
 
+// The axis-aligned box (x, y) of the origin and every finite return and miss
+// of 'range_data': what Insert grows the grid to. False (and 'min', 'max'
+// unset) if the origin is not finite.
+bool ComputeRangeDataBox(const sensor::RangeData& range_data,
+                         Eigen::Vector2f* min, Eigen::Vector2f* max);
+
 class ProbabilityGridRangeDataInserter2D {
  public:
   explicit ProbabilityGridRangeDataInserter2D(

@@ -1,6 +1,8 @@
 #include "mapping/submap_2d.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -18,12 +20,23 @@ Submap2D::Submap2D(const Eigen::Vector2f& origin,
   CHECK(grid_ != nullptr);
 }
 
-void Submap2D::InsertRangeData(
+bool Submap2D::InsertRangeData(
     const sensor::RangeData& range_data_in_local,
-    const ProbabilityGridRangeDataInserter2D& inserter) {
+    const ProbabilityGridRangeDataInserter2D& inserter,
+    const int max_side_in_cells) {
   CHECK(!insertion_finished_);
-  inserter.Insert(range_data_in_local, grid_.get());
   ++num_range_data_;
+  Eigen::Vector2f min;
+  Eigen::Vector2f max;
+  if (ComputeRangeDataBox(range_data_in_local, &min, &max)) {
+    const CellLimits grown = grid_->GrownCellLimits(min, max);
+    if (grown.num_x_cells > max_side_in_cells ||
+        grown.num_y_cells > max_side_in_cells) {
+      return false;
+    }
+  }
+  inserter.Insert(range_data_in_local, grid_.get());
+  return true;
 }
 
 void Submap2D::Finish() {
@@ -90,6 +103,15 @@ absl::Status ValidateSubmapsOptions(const proto::SubmapsOptions& options) {
         absl::StrCat("submaps.initial_size_in_cells: expected >= 1, got ",
                      options.initial_size_in_cells()));
   }
+  if (!std::isfinite(options.max_grid_side_length()) ||
+      !(options.max_grid_side_length() >=
+        options.initial_size_in_cells() * options.resolution())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "submaps.max_grid_side_length: expected a finite number of metres of "
+        "at least initial_size_in_cells * resolution (",
+        options.initial_size_in_cells() * options.resolution(), "), got ",
+        options.max_grid_side_length()));
+  }
   const absl::Status inserter_status =
       ValidateRangeDataInserterOptions(options.range_data_inserter());
   if (!inserter_status.ok()) {
@@ -112,7 +134,10 @@ const proto::SubmapsOptions& CheckedOptions(
 
 ActiveSubmaps2D::ActiveSubmaps2D(const proto::SubmapsOptions& options)
     : options_(CheckedOptions(options)),
-      inserter_(options.range_data_inserter()) {}
+      inserter_(options.range_data_inserter()),
+      max_side_in_cells_(static_cast<int>(std::min<double>(
+          std::floor(options.max_grid_side_length() / options.resolution()),
+          std::numeric_limits<int>::max()))) {}
 
 std::vector<std::shared_ptr<const Submap2D>> ActiveSubmaps2D::InsertRangeData(
     const sensor::RangeData& range_data_in_local) {
@@ -120,8 +145,20 @@ std::vector<std::shared_ptr<const Submap2D>> ActiveSubmaps2D::InsertRangeData(
       submaps_.back()->num_range_data() == options_.num_range_data()) {
     AddSubmap(range_data_in_local.origin.head<2>());
   }
+  bool inserted_everywhere = true;
   for (const std::shared_ptr<Submap2D>& submap : submaps_) {
-    submap->InsertRangeData(range_data_in_local, inserter_);
+    inserted_everywhere &= submap->InsertRangeData(
+        range_data_in_local, inserter_, max_side_in_cells_);
+  }
+  if (!inserted_everywhere) {
+    ++num_range_data_beyond_max_side_;
+    LOG_FIRST_N(WARNING, 10)
+        << "Range data at (" << range_data_in_local.origin.x() << ", "
+        << range_data_in_local.origin.y()
+        << ") left out of a submap: its grid would grow beyond "
+           "submaps.max_grid_side_length = "
+        << options_.max_grid_side_length()
+        << " m (the pose is far from where the submap started).";
   }
   if (submaps_.front()->num_range_data() == 2 * options_.num_range_data()) {
     submaps_.front()->Finish();

@@ -31,8 +31,12 @@ class Submap2D {
   bool insertion_finished() const { return insertion_finished_; }
 
   // 'range_data_in_local' in the trajectory's local frame. Not after Finish().
-  void InsertRangeData(const sensor::RangeData& range_data_in_local,
-                       const ProbabilityGridRangeDataInserter2D& inserter);
+  // If the grid would have to grow beyond 'max_side_in_cells' cells in x or y,
+  // it is left unchanged and false is returned; the range data counts towards
+  // num_range_data() either way, so that the submap still finishes.
+  bool InsertRangeData(const sensor::RangeData& range_data_in_local,
+                       const ProbabilityGridRangeDataInserter2D& inserter,
+                       int max_side_in_cells);
   // Freezes the submap and crops its grid to the known cells.
   void Finish();
 
@@ -47,7 +51,8 @@ class Submap2D {
   bool insertion_finished_ = false;
 };
 
-// OK if num_range_data >= 1, resolution > 0, initial_size_in_cells >= 1 and the
+// OK if num_range_data >= 1, resolution > 0, initial_size_in_cells >= 1,
+// max_grid_side_length is finite and at least the initial grid's side, and the
 // inserter options are valid; otherwise an error naming the field.
 absl::Status ValidateSubmapsOptions(const proto::SubmapsOptions& options);
 
@@ -72,12 +77,21 @@ class ActiveSubmaps2D {
   // The active submaps, oldest first (0, 1 or 2).
   std::vector<std::shared_ptr<const Submap2D>> submaps() const;
 
+  // Range data left out of at least one submap because its grid would have
+  // grown beyond options.max_grid_side_length().
+  int num_range_data_beyond_max_side() const {
+    return num_range_data_beyond_max_side_;
+  }
+
  private:
   void AddSubmap(const Eigen::Vector2f& origin);
 
   const proto::SubmapsOptions options_;
   const ProbabilityGridRangeDataInserter2D inserter_;
+  // options.max_grid_side_length() in cells.
+  const int max_side_in_cells_;
   std::vector<std::shared_ptr<Submap2D>> submaps_;
+  int num_range_data_beyond_max_side_ = 0;
 };
 
 }  // namespace mapping

@@ -1,5 +1,8 @@
 #include "mapping/submap_2d.h"
 
+#include <limits>
+#include <vector>
+
 #include "common/lua_configuration.h"
 #include "gtest/gtest.h"
 
@@ -12,6 +15,7 @@ proto::SubmapsOptions Options(int num_range_data) {
   options.set_num_range_data(num_range_data);
   options.set_resolution(0.05);
   options.set_initial_size_in_cells(20);
+  options.set_max_grid_side_length(50.);
   options.mutable_range_data_inserter()->set_hit_probability(0.55);
   options.mutable_range_data_inserter()->set_miss_probability(0.49);
   options.mutable_range_data_inserter()->set_insert_free_space(true);
@@ -65,6 +69,40 @@ TEST(Submap2DTest, TwoActiveSubmapsLifeCycle) {
   EXPECT_EQ(all[3]->num_range_data(), 1);
   EXPECT_EQ(active_submaps.submaps().size(), 2u);
   EXPECT_EQ(active_submaps.submaps().front(), all[2]);
+}
+
+TEST(Submap2DTest, RangeDataBeyondTheMaxSideIsCountedNotInserted) {
+  // 50 m at 5 cm: grids of 20, 40, ..., 640 cells, not 1280.
+  ActiveSubmaps2D active_submaps(Options(3));
+  active_submaps.InsertRangeData(ScanAt(0.f));
+  active_submaps.InsertRangeData(ScanAt(10.f));  // 20 -> 640 cells: fits
+  EXPECT_EQ(active_submaps.num_range_data_beyond_max_side(), 0);
+  const std::shared_ptr<const Submap2D> first =
+      active_submaps.submaps().front();
+  EXPECT_EQ(first->grid().limits().cell_limits().num_x_cells, 640);
+  const std::vector<uint16_t> before =
+      first->grid().correspondence_cost_cells();
+  // 10 km off (a bad prior): the grid would need 2^19 cells a side.
+  active_submaps.InsertRangeData(ScanAt(1e4f));
+  EXPECT_EQ(active_submaps.num_range_data_beyond_max_side(), 1);
+  EXPECT_EQ(first->grid().correspondence_cost_cells(), before);
+  // It still counts: the second submap starts with the next scan, and the
+  // first one finishes after 6.
+  EXPECT_EQ(first->num_range_data(), 3);
+  for (int i = 0; i < 3; ++i) active_submaps.InsertRangeData(ScanAt(10.f));
+  EXPECT_TRUE(first->insertion_finished());
+  EXPECT_EQ(active_submaps.num_range_data_beyond_max_side(), 1);
+  // Far away again: the second submap (at 10 m) refuses, the third one starts
+  // at the far scan's origin and maps there.
+  active_submaps.InsertRangeData(ScanAt(1e4f));
+  active_submaps.InsertRangeData(ScanAt(1e4f));
+  EXPECT_EQ(active_submaps.num_range_data_beyond_max_side(), 3);
+  const std::shared_ptr<const Submap2D> far = active_submaps.submaps().back();
+  EXPECT_NEAR(far->local_pose().translation().x(), 1e4, 1e-3);
+  EXPECT_EQ(far->num_range_data(), 2);
+  EXPECT_GT(far->grid().GetProbability(far->grid().limits().GetCellIndex(
+                Eigen::Vector2f(1e4f + 2.f, 0.f))),
+            0.5f);
 }
 
 TEST(Submap2DTest, FinishedSubmapIsCroppedAndKeepsItsCells) {
@@ -121,6 +159,15 @@ TEST(Submap2DTest, ValidatesOptions) {
   EXPECT_NE(ValidateSubmapsOptions(options).message().find(
                 "submaps.range_data_inserter.hit_probability"),
             std::string::npos);
+  for (const double side : {0.5, std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN()}) {
+    options = Options(3);
+    options.set_max_grid_side_length(side);  // the initial grid is 1 m
+    EXPECT_NE(ValidateSubmapsOptions(options).message().find(
+                  "submaps.max_grid_side_length"),
+              std::string::npos)
+        << side;
+  }
 }
 
 TEST(Submap2DTest, ShippedDefaultsLoadAndAreValid) {

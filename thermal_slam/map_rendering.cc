@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "absl/strings/str_cat.h"
 #include "mapping/probability_grid.h"
 #include "mapping/range_data_inserter_2d.h"
 #include "opencv2/imgproc.hpp"
@@ -29,10 +31,20 @@ cv::Point OccupancyImage::ToPixel(const Eigen::Vector2d& point) const {
   return cv::Point(column, pixels.rows - 1 - row_from_bottom);
 }
 
+absl::Status ValidateMapOutputOptions(const proto::MapOutputOptions& options) {
+  if (options.max_side_in_pixels() < 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "map_output.max_side_in_pixels: expected >= 0 (0: no limit), got ",
+        options.max_side_in_pixels()));
+  }
+  return absl::OkStatus();
+}
+
 OccupancyImage RenderOccupancy(const std::vector<PlacedScan>& scans,
-                               const proto::SubmapsOptions& submaps_options) {
-  const double resolution = submaps_options.resolution();
-  // Bounding box of every point and origin, plus a margin of one cell.
+                               const proto::SubmapsOptions& submaps_options,
+                               const proto::MapOutputOptions& map_output) {
+  double resolution = submaps_options.resolution();
+  // Bounding box of every point and origin.
   Eigen::Vector2d min =
       Eigen::Vector2d::Constant(std::numeric_limits<double>::max());
   Eigen::Vector2d max = -min;
@@ -44,6 +56,7 @@ OccupancyImage RenderOccupancy(const std::vector<PlacedScan>& scans,
     placed.push_back(
         sensor::TransformRangeData(scan.range_data_in_local, correction));
     const auto extend = [&](const Eigen::Vector3f& p) {
+      if (!p.head<2>().allFinite()) return;  // the inserter skips them too
       min = min.cwiseMin(p.head<2>().cast<double>());
       max = max.cwiseMax(p.head<2>().cast<double>());
     };
@@ -56,6 +69,18 @@ OccupancyImage RenderOccupancy(const std::vector<PlacedScan>& scans,
     image.pixels = cv::Mat(1, 1, CV_8UC1, cv::Scalar(kUnknown));
     return image;
   }
+  // Cells a side with a margin of one cell, at 'resolution'.
+  const auto side_in_cells = [&](const double extent) {
+    return std::ceil(extent / resolution) + 2.;
+  };
+  const double max_side = map_output.max_side_in_pixels() > 0
+                              ? map_output.max_side_in_pixels()
+                              : std::numeric_limits<int>::max();
+  while (std::max(side_in_cells(max.x() - min.x()),
+                  side_in_cells(max.y() - min.y())) > max_side) {
+    resolution *= 2.;
+  }
+  image.resolution = resolution;
   min -= Eigen::Vector2d::Constant(resolution);
   max += Eigen::Vector2d::Constant(resolution);
   const mapping::CellLimits cell_limits{

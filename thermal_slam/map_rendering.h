@@ -4,8 +4,10 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "absl/status/status.h"
 #include "common/rigid_transform.h"
 #include "opencv2/core/mat.hpp"
+#include "proto/map_output_options.pb.h"
 #include "proto/submaps_options.pb.h"
 #include "sensor/range_data.h"
 
@@ -23,17 +25,22 @@ struct OccupancyImage {
   cv::Point ToPixel(const Eigen::Vector2d& point) const;
 };
 
+// OK if max_side_in_pixels >= 0; otherwise an error naming the field.
+absl::Status ValidateMapOutputOptions(const proto::MapOutputOptions& options);
+
 // Inserts every scan, placed with its global pose, into one probability grid
-// with the submaps' resolution and inserter, and turns it into an occupancy
-// image. 'scans_in_local' are the scans in the trajectory's local frame with
-// their local poses: a scan moves by global_pose * local_pose^-1.
+// with the submaps' resolution (doubled as often as needed to keep both sides
+// within map_output.max_side_in_pixels) and inserter, and turns it into an
+// occupancy image. 'scans_in_local' are the scans in the trajectory's local
+// frame with their local poses: a scan moves by global_pose * local_pose^-1.
 struct PlacedScan {
   common::Rigid3d local_pose;
   common::Rigid3d global_pose;
   sensor::RangeData range_data_in_local;
 };
 OccupancyImage RenderOccupancy(const std::vector<PlacedScan>& scans,
-                               const proto::SubmapsOptions& submaps_options);
+                               const proto::SubmapsOptions& submaps_options,
+                               const proto::MapOutputOptions& map_output);
 
 // A colour copy of the occupancy image with the trajectory drawn on it (blue
 // line), its start as a green dot and its end as a red dot.

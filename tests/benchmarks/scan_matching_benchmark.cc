@@ -7,6 +7,7 @@
 //   build/benchmarks/scan_matching_benchmark --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
 
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -139,7 +140,7 @@ struct World {
     for (int i = 0; i < 2 * submaps_options.num_range_data(); ++i) {
       submap->InsertRangeData(
           SimulateScan(segments, PathPose(i % 180), &rng).range_data_in_world,
-          inserter);
+          inserter, /*max_side_in_cells=*/std::numeric_limits<int>::max());
     }
     submap->Finish();
     true_pose = common::Rigid2d({11.3, 8.2}, 0.25);

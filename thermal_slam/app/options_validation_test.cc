@@ -46,6 +46,8 @@ TEST(OptionsValidationTest, LuaValuesOfEveryPartAreNamed) {
        "branch_and_bound_depth = 0",
        "pose_graph.constraint_builder.fast_correlative_scan_matcher."
        "branch_and_bound_depth: expected 1 to "},
+      {"options.map_output.max_side_in_pixels = -1",
+       "map_output.max_side_in_pixels: expected >= 0 (0: no limit), got -1"},
       {"options.sensors.laser.min_range = -1",
        "sensors.laser.min_range: expected a finite number >= 0, got -1"},
       {"options.thermal.map.reference_range = -math.huge",

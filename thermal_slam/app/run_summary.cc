@@ -31,6 +31,12 @@ std::string LocalSlamSummary(
                   CountAndPercent(statistics.num_scans_too_few_points,
                                   statistics.num_scans),
                   "\n");
+  absl::StrAppend(&out,
+                  "  nodes left out of a submap, grid beyond "
+                  "submaps.max_grid_side_length: ",
+                  CountAndPercent(statistics.num_nodes_beyond_max_submap_side,
+                                  statistics.num_nodes),
+                  "\n");
   if (statistics.num_matching_points == 0 &&
       statistics.num_inserted_returns == 0) {
     absl::StrAppend(&out, "  static return filter: off\n");

@@ -12,10 +12,13 @@ TEST(RunSummaryTest, LocalSlamWithoutStaticReturnFilter) {
   statistics.num_scans_without_imu = 3;
   statistics.num_scans_too_few_points = 1;
   statistics.num_nodes = 50;
+  statistics.num_nodes_beyond_max_submap_side = 2;
   EXPECT_EQ(LocalSlamSummary(statistics),
             "local SLAM: 200 scans, 50 nodes\n"
             "  scans without an IMU reading (taken as level): 3 (1.5%)\n"
             "  scans skipped, too few points: 1 (0.5%)\n"
+            "  nodes left out of a submap, grid beyond "
+            "submaps.max_grid_side_length: 2 (4.0%)\n"
             "  static return filter: off\n");
 }
 
@@ -31,6 +34,8 @@ TEST(RunSummaryTest, LocalSlamWithStaticReturnFilter) {
             "local SLAM: 10 scans, 4 nodes\n"
             "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
             "  scans skipped, too few points: 0 (0.0%)\n"
+            "  nodes left out of a submap, grid beyond "
+            "submaps.max_grid_side_length: 0 (0.0%)\n"
             "  static return filter, unconfirmed (dropped): matching points "
             "250 (25.0%) of 1000, inserted returns 40 (10.0%) of 400\n");
 }
@@ -45,6 +50,8 @@ TEST(RunSummaryTest, StaticReturnFilterForMatchingOnly) {
             "local SLAM: 10 scans, 4 nodes\n"
             "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
             "  scans skipped, too few points: 0 (0.0%)\n"
+            "  nodes left out of a submap, grid beyond "
+            "submaps.max_grid_side_length: 0 (0.0%)\n"
             "  static return filter, unconfirmed (dropped): matching points "
             "5 (0.5%) of 1000\n");
 }
@@ -54,6 +61,8 @@ TEST(RunSummaryTest, NoScans) {
             "local SLAM: 0 scans, 0 nodes\n"
             "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
             "  scans skipped, too few points: 0 (0.0%)\n"
+            "  nodes left out of a submap, grid beyond "
+            "submaps.max_grid_side_length: 0 (0.0%)\n"
             "  static return filter: off\n");
 }
 

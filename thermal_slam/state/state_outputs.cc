@@ -144,7 +144,8 @@ absl::Status WriteStateOutputs(const SavedState& state,
     path.push_back(pose.pose.translation().head<2>());
   }
   const OccupancyImage map =
-      RenderOccupancy(placed, state.options.trajectory_builder().submaps());
+      RenderOccupancy(placed, state.options.trajectory_builder().submaps(),
+                      state.options.map_output());
   status = io::WritePng((out / "map.png").string(), DrawTrajectory(map, path));
   if (!status.ok()) return status;
   status = io::WriteRosMap((out / "map").string(), map.pixels, map.resolution,
