@@ -337,13 +337,17 @@ void CarmenLogSource::ProcessLaserLine(
                             too_close);
   report_.CountDroppedBeams(laser_sensor_id_, "at or beyond the max range",
                             too_far);
-  report_.CountMessage(laser_sensor_id_);
-  pending_.push_back(sensor::SensorMessage{laser_sensor_id_, std::move(scan)});
+  // The line's odometry first: with the same stamp, the collator keeps this
+  // order, so the scan's pose prediction already has the odometry measured
+  // with it (with sparse scans, the last reading before it is a whole step
+  // old).
   if (odometry_source_ == OdometrySource::kLaserLines) {
     report_.CountMessage(odometry_sensor_id_);
     pending_.push_back(sensor::SensorMessage{
         odometry_sensor_id_, MakeOdometry(*time, line.robot_pose)});
   }
+  report_.CountMessage(laser_sensor_id_);
+  pending_.push_back(sensor::SensorMessage{laser_sensor_id_, std::move(scan)});
 }
 
 void CarmenLogSource::ProcessOdometryLine(

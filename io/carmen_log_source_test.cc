@@ -356,8 +356,10 @@ TEST(CarmenLogSourceTest, RobotLaserGeometryRangeLimitAndIntensities) {
   const ReadResult result = ReadAll(source.get());
   ASSERT_TRUE(result.end.ok()) << result.end;
   ASSERT_EQ(result.messages.size(), 2u);
-  EXPECT_EQ(result.messages[0].sensor_id, "/scan");
-  const auto& scan = std::get<sensor::LaserScan>(result.messages[0].data);
+  // The line's odometry first, so that the scan's prediction has it.
+  EXPECT_EQ(result.messages[0].sensor_id, "ROBOTLASER1/odometry");
+  EXPECT_EQ(result.messages[1].sensor_id, "/scan");
+  const auto& scan = std::get<sensor::LaserScan>(result.messages[1].data);
   EXPECT_EQ(scan.frame_id, "ROBOTLASER1");
   EXPECT_TRUE(scan.has_intensities);
   ASSERT_EQ(scan.beams.size(), 3u);
@@ -367,8 +369,8 @@ TEST(CarmenLogSourceTest, RobotLaserGeometryRangeLimitAndIntensities) {
   }
   EXPECT_EQ(common::ToNanoseconds(scan.time), int64_t{42000001000});
   const auto& odometry =
-      std::get<sensor::OdometryData>(result.messages[1].data);
-  EXPECT_EQ(result.messages[1].sensor_id, "ROBOTLASER1/odometry");
+      std::get<sensor::OdometryData>(result.messages[0].data);
+  EXPECT_EQ(odometry.time, scan.time);
   EXPECT_NEAR(odometry.pose.translation().x(), 1.0, 1e-12);
   EXPECT_NEAR(odometry.pose.yaw(), 0.3, 1e-12);
   EXPECT_EQ(source->report().topics.at("/scan").dropped_beams.at(

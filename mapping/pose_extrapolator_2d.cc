@@ -1,5 +1,6 @@
 #include "mapping/pose_extrapolator_2d.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
@@ -127,41 +128,75 @@ std::optional<double> PoseExtrapolator2D::IntegrateYawRate(
   return angle;
 }
 
+std::optional<common::Rigid2d> PoseExtrapolator2D::OdometryMotion(
+    const common::Time from, const common::Time to) const {
+  if (!options_.use_odometry() || odometry_.size() < 2) return std::nullopt;
+  const TimedPose& front = odometry_.front();
+  const TimedPose& back = odometry_.back();
+  const double max_gap = options_.max_odometry_gap_s();
+  if (front.time > from || back.time < from - common::FromSeconds(max_gap)) {
+    return std::nullopt;
+  }
+  for (size_t i = 1; i < odometry_.size(); ++i) {
+    if (common::ToSeconds(odometry_[i].time - odometry_[i - 1].time) >
+        max_gap) {
+      return std::nullopt;
+    }
+  }
+  // Past the newest reading, the motion over the whole queue continues at
+  // its mean rate in the robot's frame. Over the whole queue, not the last
+  // pair: a pair whose stamps the log got wrong (the CARMEN clock then spaces
+  // them 1 ms apart) gave velocities of 100 m/s and more.
+  const common::Rigid2d queue_motion = front.pose.inverse() * back.pose;
+  const double queue_duration = common::ToSeconds(back.time - front.time);
+  if (!(queue_duration > 0.)) return std::nullopt;
+  // A fraction of a motion: translation and angle scaled alike.
+  const auto scaled = [](const common::Rigid2d& motion, const double f) {
+    return common::Rigid2d(f * motion.translation(),
+                           f * motion.normalized_angle());
+  };
+  const auto odometry_at = [&](const common::Time t) {
+    if (t >= back.time) {
+      const double beyond = std::min(common::ToSeconds(t - back.time),
+                                     options_.max_extrapolation_s());
+      return back.pose * scaled(queue_motion, beyond / queue_duration);
+    }
+    // Linear between the readings around 't' (front.time <= t here).
+    size_t i = 1;
+    while (odometry_[i].time < t) ++i;
+    const TimedPose& before = odometry_[i - 1];
+    const TimedPose& after = odometry_[i];
+    const double f = common::ToSeconds(t - before.time) /
+                     common::ToSeconds(after.time - before.time);
+    return before.pose * scaled(before.pose.inverse() * after.pose, f);
+  };
+  return odometry_at(from).inverse() * odometry_at(to);
+}
+
 common::Rigid2d PoseExtrapolator2D::ExtrapolatePose(
     const common::Time time) const {
   CHECK(!poses_.empty());
   const TimedPose& last = poses_.back();
+  std::optional<double> imu_rotation;
+  if (options_.use_imu_yaw_rate()) {
+    imu_rotation = IntegrateYawRate(last.time, time);
+  }
+  // Odometry's own motion between the last pose and 'time' where it covers
+  // the interval (readings at or before both ends, or a queue to continue):
+  // with sparse scans (the Radish logs: 1 m and 30 degrees apart) a constant
+  // velocity between readings misses every turn.
+  const std::optional<common::Rigid2d> odometry_motion =
+      OdometryMotion(last.time, time);
+  if (odometry_motion.has_value()) {
+    return last.pose *
+           common::Rigid2d(
+               odometry_motion->translation(),
+               imu_rotation.value_or(odometry_motion->normalized_angle()));
+  }
   const double dt = std::min(common::ToSeconds(time - last.time),
                              options_.max_extrapolation_s());
-  Eigen::Vector2d velocity = linear_velocity_in_laser_;
-  double rotation = angular_velocity_ * dt;
-  if (options_.use_odometry() && odometry_.size() >= 2) {
-    // Over the whole queue (the readings of the last pose_queue_duration_s),
-    // not the last pair: a pair whose stamps the log got wrong (the CARMEN
-    // clock then spaces them 1 ms apart) gave velocities of 100 m/s and more.
-    // Stale odometry is a gap between consecutive readings, as before.
-    const TimedPose& a = odometry_.front();
-    const TimedPose& b = odometry_.back();
-    const double odometry_dt = common::ToSeconds(b.time - a.time);
-    double largest_gap = 0.;
-    for (size_t i = 1; i < odometry_.size(); ++i) {
-      largest_gap = std::max(
-          largest_gap,
-          common::ToSeconds(odometry_[i].time - odometry_[i - 1].time));
-    }
-    if (odometry_dt > 0. && largest_gap <= options_.max_odometry_gap_s() &&
-        b.time >=
-            last.time - common::FromSeconds(options_.max_odometry_gap_s())) {
-      const common::Rigid2d delta = a.pose.inverse() * b.pose;
-      velocity = delta.translation() / odometry_dt;
-      rotation = delta.normalized_angle() / odometry_dt * dt;
-    }
-  }
-  if (options_.use_imu_yaw_rate()) {
-    const std::optional<double> imu_rotation =
-        IntegrateYawRate(last.time, time);
-    if (imu_rotation.has_value()) rotation = *imu_rotation;
-  }
+  const Eigen::Vector2d velocity = linear_velocity_in_laser_;
+  const double rotation = imu_rotation.value_or(angular_velocity_ * dt);
   // Move along the arc at the mean heading of the interval.
   const Eigen::Vector2d translation_in_laser =
       Eigen::Rotation2Dd(rotation / 2.) * (velocity * dt);

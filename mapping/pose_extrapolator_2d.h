@@ -51,6 +51,13 @@ class PoseExtrapolator2D {
   // std::nullopt when there are none covering the interval.
   std::optional<double> IntegrateYawRate(common::Time from,
                                          common::Time to) const;
+  // The odometry's motion from 'from' to 'to' (in the robot's frame at
+  // 'from'): interpolated between readings, continued past the newest one at
+  // the queue's mean rate. std::nullopt without odometry, when the queue
+  // starts after 'from', its newest reading is more than max_odometry_gap_s
+  // before 'from', or two readings are farther apart than that.
+  std::optional<common::Rigid2d> OdometryMotion(common::Time from,
+                                                common::Time to) const;
   void TrimQueues();
 
   const proto::PoseExtrapolatorOptions options_;

@@ -3,6 +3,7 @@
 #include <limits>
 #include <string>
 
+#include "common/math.h"
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -123,6 +124,56 @@ TEST(PoseExtrapolator2DTest, OdometryQueueLongerThanTheGapLimitIsUsed) {
   // The queue keeps -0.5 s .. 0.1 s: 0.6 s, in 0.1 s steps.
   const common::Rigid2d predicted = extrapolator.ExtrapolatePose(T(0.2));
   EXPECT_NEAR(predicted.translation().x(), 0.2, 1e-6);
+}
+
+TEST(PoseExtrapolator2DTest, SparseOdometryTurnIsFollowedExactly) {
+  // Scans 2 s apart with a reading at each (Radish logs): the robot drove
+  // 1 m and turned 30 degrees since the last scan. A constant velocity from
+  // the readings before would predict the previous step again.
+  proto::PoseExtrapolatorOptions options = Options(false, true);
+  options.set_max_odometry_gap_s(3.);  // readings 2 s apart are fresh here
+  PoseExtrapolator2D extrapolator(options);
+  const common::Rigid2d o0({5., 5.}, 1.);
+  const common::Rigid2d o1 = o0 * common::Rigid2d({0.1, 0.}, -0.5);
+  const common::Rigid2d step({0.9, 0.2}, common::DegToRad(30.));
+  const common::Rigid2d o2 = o1 * step;
+  const common::Rigid2d pose({-1., 2.}, 0.3);
+  extrapolator.AddOdometry(T(-2.), o0);
+  extrapolator.AddPose(T(-2.), pose * o1.inverse() * o0);
+  extrapolator.AddOdometry(T(0.), o1);
+  extrapolator.AddPose(T(0.), pose);
+  extrapolator.AddOdometry(T(2.), o2);
+  const common::Rigid2d predicted = extrapolator.ExtrapolatePose(T(2.));
+  const common::Rigid2d expected = pose * step;
+  EXPECT_NEAR(predicted.translation().x(), expected.translation().x(), 1e-9);
+  EXPECT_NEAR(predicted.translation().y(), expected.translation().y(), 1e-9);
+  EXPECT_NEAR(predicted.rotation().angle(), expected.rotation().angle(), 1e-9);
+}
+
+TEST(PoseExtrapolator2DTest, OdometryIsInterpolatedBetweenReadings) {
+  PoseExtrapolator2D extrapolator(Options(false, true));
+  extrapolator.AddOdometry(T(0.), common::Rigid2d({0., 0.}, 0.));
+  extrapolator.AddOdometry(T(0.4), common::Rigid2d({0.4, 0.}, 0.8));
+  extrapolator.AddPose(T(0.1), common::Rigid2d({0., 0.}, 0.));
+  const common::Rigid2d predicted = extrapolator.ExtrapolatePose(T(0.3));
+  // From 1/4 to 3/4 of the way: half the rotation, and the translation
+  // between the two interpolated poses, seen from the first one.
+  const common::Rigid2d at_quarter({0.1, 0.}, 0.2);
+  const common::Rigid2d at_three_quarters({0.3, 0.}, 0.6);
+  const common::Rigid2d expected = at_quarter.inverse() * at_three_quarters;
+  EXPECT_NEAR(predicted.translation().x(), expected.translation().x(), 1e-9);
+  EXPECT_NEAR(predicted.translation().y(), expected.translation().y(), 1e-9);
+  EXPECT_NEAR(predicted.rotation().angle(), 0.4, 1e-9);
+}
+
+TEST(PoseExtrapolator2DTest, OdometryContinuesAtMostTheExtrapolationLimit) {
+  PoseExtrapolator2D extrapolator(Options(false, true));  // limit 2 s
+  extrapolator.AddOdometry(T(-0.2), common::Rigid2d({0., 0.}, 0.));
+  extrapolator.AddOdometry(T(0.), common::Rigid2d({0.2, 0.}, 0.));
+  extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  // 1 m/s for 2 s, not 100 s.
+  EXPECT_NEAR(extrapolator.ExtrapolatePose(T(100.)).translation().x(), 2.,
+              1e-9);
 }
 
 TEST(PoseExtrapolator2DTest, VelocityStopsAtTheExtrapolationLimit) {
