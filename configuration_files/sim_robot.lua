@@ -87,5 +87,15 @@ options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_searc
 -- searches whole submaps and does not use this window.
 options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window = math.rad(5.)
 options.pose_graph.constraint_builder.min_translation_curvature = 10.
+-- And accept only good matches: at pose_graph.lua's 0.55 the closures that
+-- pass include ambiguous ones (more closures made it worse: sampling 0.6 gave
+-- seed 1 0.032 m), and they bend the rooms' one-way traverse (seed 2: 0.10 m
+-- off at x 25 m). Full 360 s, thermal off, ATE RMSE (max), 0.55 -> 0.7:
+-- seed 1 0.0177 (0.086) -> 0.0085 (0.031) m, seed 2 0.0241 (0.101) -> 0.0115
+-- (0.041), seed 3 0.0196 (0.091) -> 0.0106 (0.076), seed 4 0.0133 (0.057) ->
+-- 0.0068 (0.035); over six perturbed settings (voxel filter, motion filter,
+-- adaptive voxel filter) seeds 1 and 2 0.011-0.028 m -> 0.006-0.019 m.
+-- 0.6-0.75 all do about as well.
+options.pose_graph.constraint_builder.min_score = 0.7
 
 return options

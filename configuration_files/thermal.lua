@@ -67,7 +67,13 @@ THERMAL = {
     max_correspondence_distance = 0.5,
     normal_weight = 10.,
     tangential_weight = 2.,
-    temperature_weight = 1.,
+    -- With loop closures at min_score 0.7 (sim_robot.lua) a weight of 1 made
+    -- site_floor worse: ATE RMSE with the residuals / without them, seeds 1-4,
+    -- 0.0084/0.0085, 0.0151/0.0115, 0.0105/0.0106, 0.0079/0.0068 m (+12 % on
+    -- average); at 0.1: 0.0081, 0.0119, 0.0103, 0.0072 m (+0.3 %). The
+    -- temperature term moved seed 2 (0 gives 0.0117), the geometric ones
+    -- seed 4 (0.0072 without the temperature term too).
+    temperature_weight = 0.1,
     huber_scale = 1.,
     gradient_neighbours = 8,
     -- Periodic optimisations keep a pair's correspondences while it moves
