@@ -52,7 +52,11 @@ THERMAL = {
     min_views = 3,
   },
   residuals = {
-    use_in_periodic_optimization = true,
+    -- Final optimisation only: in every periodic one too they cost ~12 s of
+    -- CPU on site_floor (solving 2.1 -> 13.9 s) for no gain (ATE RMSE, only
+    -- final / both, seeds 1-4: 0.0082/0.0081, 0.0119/0.0119, 0.0103/0.0103,
+    -- 0.0068/0.0072 m).
+    use_in_periodic_optimization = false,
     use_in_final_optimization = true,
     max_node_distance = 4.,
     min_node_index_separation = 3,
