@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/testing/scratch_directory.h"
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -61,8 +62,7 @@ TEST(AtomicFileTest, FailureLeavesOldFile) {
 
 TEST(AtomicFileTest, StreamingWriterCommitsOrLeavesNothing) {
   const std::filesystem::path directory =
-      std::filesystem::path(::testing::TempDir()) /
-      ("atomic_file_test_streaming_" + std::to_string(::getpid()));
+      common::testing::ScratchDirectory("atomic_file_test") / "streaming";
   std::filesystem::remove_all(directory);
   std::filesystem::create_directories(directory);
   const std::string path = (directory / "data.bin").string();

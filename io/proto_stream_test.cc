@@ -16,6 +16,7 @@
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "common/testing/scratch_directory.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proto/state.pb.h"
@@ -28,8 +29,7 @@ using ::testing::HasSubstr;
 
 std::filesystem::path TestFolder(const std::string& name) {
   const std::filesystem::path folder =
-      std::filesystem::path(::testing::TempDir()) /
-      ("proto_stream_test_" + std::to_string(::getpid())) / name;
+      common::testing::ScratchDirectory("proto_stream_test") / name;
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;

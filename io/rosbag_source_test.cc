@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "common/testing/scratch_directory.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/rosbag_file.h"
@@ -30,10 +31,7 @@ const std::string kScripts =
 // One folder per test process: CTest runs the tests of this binary in parallel
 // processes, and they reuse file names ("counts.txt", "truncated.bag").
 std::string TempDir() {
-  const std::string dir = ::testing::TempDir() + "rosbag_source_test_" +
-                          std::to_string(::getpid()) + "/";
-  std::filesystem::create_directories(dir);
-  return dir;
+  return common::testing::ScratchDirectory("rosbag_source_test").string() + "/";
 }
 
 proto::ThermalSlamOptions Options() {

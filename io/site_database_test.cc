@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "common/testing/scratch_directory.h"
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -17,9 +18,7 @@ namespace {
 
 std::string TemporaryPath(const std::string& name) {
   const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() /
-      ("site_database_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(directory);
+      common::testing::ScratchDirectory("site_database_test");
   const std::filesystem::path path = directory / name;
   std::filesystem::remove(path);
   std::filesystem::remove(path.string() + "-journal");

@@ -8,6 +8,7 @@
 
 #include "common/lua_configuration.h"
 #include "common/math.h"
+#include "common/testing/scratch_directory.h"
 #include "gtest/gtest.h"
 #include "thermal_slam/monitor/wall_detection.h"
 
@@ -113,9 +114,7 @@ SessionInput MakeInput(std::vector<SurfacePoint> map_points,
 
 std::string TemporaryDatabase(const std::string& name) {
   const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() /
-      ("site_monitor_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(directory);
+      common::testing::ScratchDirectory("site_monitor_test");
   const std::filesystem::path path = directory / name;
   std::filesystem::remove(path);
   return path.string();

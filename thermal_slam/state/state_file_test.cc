@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/testing/scratch_directory.h"
 #include "common/version.h"
 #include "gtest/gtest.h"
 #include "io/proto_stream.h"
@@ -15,9 +16,7 @@ namespace {
 
 std::string TempPath(const std::string& name) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("state_file_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+      common::testing::ScratchDirectory("state_file_test");
   return (dir / name).string();
 }
 
