@@ -1,7 +1,5 @@
 #include "io/rosbag_source.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -1,6 +1,7 @@
 #include "mapping/range_data_inserter_2d.h"
 
 #include <cmath>
+#include <limits>
 
 #include "absl/strings/str_cat.h"
 #include "glog/logging.h"
@@ -12,6 +13,25 @@ namespace {
 
 bool IsFinite(const Eigen::Vector3f& point) {
   return std::isfinite(point.x()) && std::isfinite(point.y());
+}
+
+// The axis-aligned box (x, y) of the origin and every finite return and miss
+// of 'range_data': what Insert grows the grid to. False (and 'min', 'max'
+// unset) if the origin is not finite.
+bool ComputeRangeDataBox(const sensor::RangeData& range_data,
+                         Eigen::Vector2f* min, Eigen::Vector2f* max) {
+  if (!IsFinite(range_data.origin)) return false;
+  *min = range_data.origin.head<2>();
+  *max = *min;
+  for (const sensor::PointCloud* cloud :
+       {&range_data.returns, &range_data.misses}) {
+    for (const Eigen::Vector3f& point : *cloud) {
+      if (!IsFinite(point)) continue;
+      *min = min->cwiseMin(point.head<2>());
+      *max = max->cwiseMax(point.head<2>());
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -31,22 +51,6 @@ void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
   // The first cell CastRay visits is the one of 'begin'.
   grid->IncludeInKnownBox(limits.GetCellIndex(begin));
   grid->IncludeInKnownBox(last);
-}
-
-bool ComputeRangeDataBox(const sensor::RangeData& range_data,
-                         Eigen::Vector2f* min, Eigen::Vector2f* max) {
-  if (!IsFinite(range_data.origin)) return false;
-  *min = range_data.origin.head<2>();
-  *max = *min;
-  for (const sensor::PointCloud* cloud :
-       {&range_data.returns, &range_data.misses}) {
-    for (const Eigen::Vector3f& point : *cloud) {
-      if (!IsFinite(point)) continue;
-      *min = min->cwiseMin(point.head<2>());
-      *max = max->cwiseMax(point.head<2>());
-    }
-  }
-  return true;
 }
 
 absl::Status ValidateRangeDataInserterOptions(
@@ -92,12 +96,24 @@ ProbabilityGridRangeDataInserter2D::ProbabilityGridRangeDataInserter2D(
 
 void ProbabilityGridRangeDataInserter2D::Insert(
     const sensor::RangeData& range_data, ProbabilityGrid* grid) const {
+  Insert(range_data, /*max_side_in_cells=*/std::numeric_limits<int>::max(),
+         grid);
+}
+
+bool ProbabilityGridRangeDataInserter2D::Insert(
+    const sensor::RangeData& range_data, const int max_side_in_cells,
+    ProbabilityGrid* grid) const {
   // Grow once to the bounding box of everything inserted.
   Eigen::Vector2f min;
   Eigen::Vector2f max;
   if (!ComputeRangeDataBox(range_data, &min, &max)) {
     LOG(WARNING) << "Skipping range data with a non-finite origin.";
-    return;
+    return true;
+  }
+  const CellLimits grown = grid->GrownCellLimits(min, max);
+  if (grown.num_x_cells > max_side_in_cells ||
+      grown.num_y_cells > max_side_in_cells) {
+    return false;
   }
   grid->GrowLimits(min);
   grid->GrowLimits(max);
@@ -152,6 +168,7 @@ void ProbabilityGridRangeDataInserter2D::Insert(
     }
   }
   grid->FinishUpdate();
+  return true;
 }
 
 }  // namespace mapping

@@ -40,12 +40,6 @@ void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
                    bool include_end, const std::vector<uint16_t>& table,
                    ProbabilityGrid* grid);
 
-// The axis-aligned box (x, y) of the origin and every finite return and miss
-// of 'range_data': what Insert grows the grid to. False (and 'min', 'max'
-// unset) if the origin is not finite.
-bool ComputeRangeDataBox(const sensor::RangeData& range_data,
-                         Eigen::Vector2f* min, Eigen::Vector2f* max);
-
 class ProbabilityGridRangeDataInserter2D {
  public:
   explicit ProbabilityGridRangeDataInserter2D(
@@ -56,6 +50,12 @@ class ProbabilityGridRangeDataInserter2D {
   // when options.max_surface_gap() > 0. Grows 'grid' as needed; non-finite
   // points are skipped.
   void Insert(const sensor::RangeData& range_data, ProbabilityGrid* grid) const;
+  // The same, unless the grid would have to grow to more than
+  // 'max_side_in_cells' cells in x or y: then 'grid' is left unchanged and
+  // false is returned (true otherwise, also for range data skipped for a
+  // non-finite origin).
+  bool Insert(const sensor::RangeData& range_data, int max_side_in_cells,
+              ProbabilityGrid* grid) const;
 
  private:
   proto::RangeDataInserterOptions2D options_;

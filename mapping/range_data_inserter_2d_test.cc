@@ -4,6 +4,7 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "mapping/probability_grid.h"
@@ -177,6 +178,22 @@ TEST(RangeDataInserter2DTest, HitWinsOverFreeSpaceOfTheSameScan) {
                         Eigen::Vector3f(1.05f, 0.05f, 0.f)};
   inserter.Insert(range_data, &grid);
   EXPECT_NEAR(grid.GetProbability(grid.limits().GetCellIndex({0.55f, 0.05f})),
+              0.7f, 1e-3f);
+}
+
+TEST(RangeDataInserter2DTest, GridBeyondTheMaxSideIsLeftUnchanged) {
+  const ProbabilityGridRangeDataInserter2D inserter(Options());
+  ProbabilityGrid grid = MakeGrid();  // 20 x 20 cells
+  sensor::RangeData range_data;
+  range_data.origin = Eigen::Vector3f(0.05f, 0.05f, 0.f);
+  range_data.returns = {Eigen::Vector3f(3.05f, 0.05f, 0.f)};  // needs 80
+  const std::vector<uint16_t> before = grid.correspondence_cost_cells();
+  EXPECT_FALSE(inserter.Insert(range_data, /*max_side_in_cells=*/40, &grid));
+  EXPECT_EQ(grid.limits().cell_limits().num_x_cells, 20);
+  EXPECT_EQ(grid.correspondence_cost_cells(), before);
+  EXPECT_TRUE(inserter.Insert(range_data, /*max_side_in_cells=*/80, &grid));
+  EXPECT_EQ(grid.limits().cell_limits().num_x_cells, 80);
+  EXPECT_NEAR(grid.GetProbability(grid.limits().GetCellIndex({3.05f, 0.05f})),
               0.7f, 1e-3f);
 }
 

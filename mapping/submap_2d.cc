@@ -26,17 +26,7 @@ bool Submap2D::InsertRangeData(
     const int max_side_in_cells) {
   CHECK(!insertion_finished_);
   ++num_range_data_;
-  Eigen::Vector2f min;
-  Eigen::Vector2f max;
-  if (ComputeRangeDataBox(range_data_in_local, &min, &max)) {
-    const CellLimits grown = grid_->GrownCellLimits(min, max);
-    if (grown.num_x_cells > max_side_in_cells ||
-        grown.num_y_cells > max_side_in_cells) {
-      return false;
-    }
-  }
-  inserter.Insert(range_data_in_local, grid_.get());
-  return true;
+  return inserter.Insert(range_data_in_local, max_side_in_cells, grid_.get());
 }
 
 void Submap2D::Finish() {

@@ -1,7 +1,5 @@
 #include "thermal_slam/monitor/site_monitor.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <random>
