@@ -11,12 +11,19 @@ THERMAL = {
     vertical_spacing = 0.05,
     floor_ceiling_margin = 0.05,
     min_range = 0.3,
-    max_range = 12.,
+    max_range = 14.,
   },
   projection = {
     -- Half the period of an 8.7 Hz camera, plus slack.
     max_image_time_offset_s = 0.1,
-    max_viewing_range = 10.,
+    -- ~10 % of the walls site_floor's camera sees are seen only from 10-14 m.
+    -- Out there the laser plane meets the undulating floor, and those hits
+    -- become walls in free air unless map.drop_points_in_free_space removes
+    -- them. Seed 1, with that test: 10 m 82.67 % of what the camera saw
+    -- covered, 0.66 % of points off surface; 12 m 90.01 / 0.66 %; 14 m
+    -- 92.26 / 0.66 % (seed 2: 91.13 / 0.69 %). Without it, 12 m: 90.02 /
+    -- 5.26 %.
+    max_viewing_range = 14.,
     max_incidence_angle = math.rad(75.),
     border_pixels = 1.,
     occlusion_splat_size = 0.08,
@@ -50,6 +57,8 @@ THERMAL = {
     -- seed 1: points off every real surface 7.45 % -> 0.69 %, coverage of
     -- what the camera saw 83.96 % -> 82.65 %.
     min_views = 3,
+    -- The laser saw through the spot: not a wall (an extruded floor hit).
+    drop_points_in_free_space = true,
   },
   residuals = {
     -- Final optimisation only: in every periodic one too they cost ~12 s of

@@ -92,11 +92,12 @@ TEST_F(StateRoundTripTest, LoadingAndSavingGivesTheSameFile) {
   const mapping::PoseGraphState pose_graph = map_builder.SaveState();
   const auto clouds = state::ThermalCloudsOf(*saved);
   ASSERT_TRUE(clouds.ok());
-  const state::SavedState again = state::CollectState(
-      saved->options, saved->session, pose_graph, /*loaded_clouds=*/{}, *clouds,
-      state::FuseThermalMap(*clouds, pose_graph,
-                            saved->options.sensors().laser_height_above_floor(),
-                            saved->options.thermal()));
+  const auto thermal_map =
+      state::FuseThermalMap(*clouds, pose_graph, saved->options);
+  ASSERT_TRUE(thermal_map.ok()) << thermal_map.status();
+  const state::SavedState again =
+      state::CollectState(saved->options, saved->session, pose_graph,
+                          /*loaded_clouds=*/{}, *clouds, *thermal_map);
   const std::string copy =
       testing::MakeTemporaryDirectory("state_again") + "/state.pbstream";
   ASSERT_TRUE(state::WriteStateFile(again, copy).ok());

@@ -31,6 +31,19 @@ cv::Point OccupancyImage::ToPixel(const Eigen::Vector2d& point) const {
   return cv::Point(column, pixels.rows - 1 - row_from_bottom);
 }
 
+bool OccupancyImage::IsFree(const Eigen::Vector2d& point) const {
+  // In doubles first: a far point would overflow ToPixel's int cast.
+  const double column = std::floor((point.x() - origin.x()) / resolution);
+  const double row_from_bottom =
+      std::floor((point.y() - origin.y()) / resolution);
+  if (!(column >= 0. && column < pixels.cols && row_from_bottom >= 0. &&
+        row_from_bottom < pixels.rows)) {
+    return false;  // outside, or not finite
+  }
+  const int row = pixels.rows - 1 - static_cast<int>(row_from_bottom);
+  return pixels.at<uchar>(row, static_cast<int>(column)) == kFree;
+}
+
 absl::Status ValidateMapOutputOptions(const proto::MapOutputOptions& options) {
   if (options.max_side_in_pixels() < 0) {
     return absl::InvalidArgumentError(absl::StrCat(

@@ -23,6 +23,9 @@ struct OccupancyImage {
 
   // The pixel (column, row) of a world point.
   cv::Point ToPixel(const Eigen::Vector2d& point) const;
+  // True if the world point lies in a free pixel (the laser saw through it);
+  // false for occupied, uncertain and unknown pixels and outside the image.
+  bool IsFree(const Eigen::Vector2d& point) const;
 };
 
 // OK if max_side_in_pixels >= 0; otherwise an error naming the field.

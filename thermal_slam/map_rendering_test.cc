@@ -56,6 +56,17 @@ TEST(MapRenderingTest, WallsOccupiedInsideFreeAtTheSubmapResolution) {
   EXPECT_EQ(PixelAt(map, {1.5, -1.}), 254);  // inside: free
 }
 
+TEST(MapRenderingTest, IsFreeOnlyWhereTheLaserSawThrough) {
+  const OccupancyImage map =
+      RenderOccupancy(RingAt({1., -1.}, 10), Submaps(), MaxSide(8192));
+  EXPECT_TRUE(map.IsFree({1.5, -1.}));   // inside the ring
+  EXPECT_FALSE(map.IsFree({3., -1.}));   // on it: occupied
+  EXPECT_FALSE(map.IsFree({2.9, 0.9}));  // behind it (a corner): unknown
+  EXPECT_FALSE(map.IsFree({50., -1.}));  // outside the image
+  EXPECT_FALSE(map.IsFree({1e30, -1.}));
+  EXPECT_FALSE(map.IsFree({std::nan(""), -1.}));
+}
+
 TEST(MapRenderingTest, CoarsenedByPowersOfTwoToFitTheMaxSide) {
   // 4 m at 0.05 m is 83 pixels: 40 pixels needs 0.2 m cells.
   const OccupancyImage map =

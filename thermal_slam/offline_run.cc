@@ -22,9 +22,11 @@
 #include "mapping/pose_graph_state.h"
 #include "sensor/sensor_source.h"
 #include "thermal_slam/app/options_validation.h"
+#include "thermal_slam/map_rendering.h"
 #include "thermal_slam/state/state_builder.h"
 #include "thermal_slam/state/state_file.h"
 #include "thermal_slam/state/state_outputs.h"
+#include "thermal_slam/thermal/thermal_map.h"
 #include "thermal_slam/thermal/thermal_map_builder.h"
 #include "thermal_slam/thermal/thermal_plugin.h"
 #include "thermal_slam/thermal/thermal_state.h"
@@ -231,7 +233,15 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   std::map<mapping::NodeId, std::shared_ptr<const thermal::CompactThermalCloud>>
       new_clouds;
   std::vector<thermal::ThermalMapPoint> thermal_map;
+  // The occupancy map.png shows, made once for the thermal map's free-space
+  // test and the outputs, on a thread of its own while the clouds are fused.
+  std::optional<OccupancyImage> occupancy;
   if (thermal_plugin != nullptr) {
+    absl::StatusOr<std::optional<OccupancyImage>> free_space =
+        std::optional<OccupancyImage>();
+    std::thread renderer([&pose_graph, &options, &free_space] {
+      free_space = state::FreeSpaceForThermalMap(pose_graph.nodes, options);
+    });
     new_clouds = thermal_plugin->TakeCompactClouds();
     std::map<mapping::NodeId, common::Rigid3d> poses;
     for (const proto::NodeState& node : pose_graph.nodes) {
@@ -239,11 +249,21 @@ absl::StatusOr<OfflineRunResult> RunOffline(
           mapping::Rigid3dFromStateProto(node.global_pose(), "node");
       if (pose.ok()) poses[mapping::FromProto(node.id())] = *pose;
     }
-    thermal_map =
-        thermal::BuildThermalMap(new_clouds, poses,
-                                 options.sensors().laser_height_above_floor(),
-                                 options.thermal())
-            .points;
+    const common::Rigid3d lift = common::Rigid3d::Translation(
+        Eigen::Vector3d(0., 0., options.sensors().laser_height_above_floor()));
+    thermal::ThermalMap fused(options.thermal().map());
+    for (const auto& [id, cloud] : new_clouds) {
+      const auto pose = poses.find(id);
+      if (pose != poses.end())
+        fused.AddCloud(cloud->Decode(), lift * pose->second);
+    }
+    renderer.join();
+    if (!free_space.ok()) return free_space.status();
+    occupancy = std::move(*free_space);
+    thermal::ThermalMapBuildResult built = thermal::FinishThermalMap(
+        fused, options.thermal(),
+        occupancy.has_value() ? &*occupancy : nullptr);
+    thermal_map = std::move(built.points);
     const thermal::ThermalPlugin::Statistics stats =
         thermal_plugin->statistics();
     LOG(INFO) << "thermal plugin: " << stats.num_images << " images ("
@@ -259,7 +279,12 @@ absl::StatusOr<OfflineRunResult> RunOffline(
               << stats.num_pair_searches << " pair searches, "
               << stats.num_pair_reuses << " reuses, " << stats.residual_seconds
               << " s; thermal map: " << thermal_map.size() << " points from "
-              << new_clouds.size() << " clouds";
+              << new_clouds.size() << " clouds (" << built.num_fused
+              << " fused, " << built.num_dropped_in_free_space
+              << " in free space, "
+              << built.filter.num_dropped_by_consistency +
+                     built.filter.num_dropped_by_segment
+              << " by the non-wall filter)";
   }
   state::SavedState saved = state::CollectState(
       options,
@@ -315,9 +340,11 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   });
   absl::StatusOr<std::vector<io::TimedPose>> poses =
       state::ScanPosesInMap(saved, trajectory_id);
-  absl::Status status =
-      poses.ok() ? state::WriteStateOutputs(saved, run_options.output_dir)
-                 : poses.status();
+  absl::Status status = poses.ok()
+                            ? state::WriteStateOutputs(
+                                  saved, run_options.output_dir,
+                                  occupancy.has_value() ? &*occupancy : nullptr)
+                            : poses.status();
   state_writer.join();
   if (!state_status.ok()) return state_status;
   if (!status.ok()) return status;

@@ -9,7 +9,8 @@
 #
 # Variants: off (plugin off), no_residuals (no thermal residuals in the
 # optimisation), on (sim_robot.lua as shipped), no_nonwall_filter
-# (non_wall_filter off), no_filters (non_wall_filter and the column
+# (non_wall_filter off), no_free_space_test (map.drop_points_in_free_space
+# off), no_filters (non_wall_filter, the free-space test and the column
 # continuity cut off). VARIANTS="off on" picks some of them.
 #
 # Usage: [VARIANTS="..."] [KEEP=DIR] tests/benchmarks/thermal_overhead.sh BUILD_DIR [SCENARIO] [SEED] [REPEATS] [DURATION_S]
@@ -57,11 +58,13 @@ options.thermal.residuals.use_in_final_optimization = false
 LUA
 write_robot on </dev/null
 write_robot no_nonwall_filter <<<'options.thermal.non_wall_filter.enabled = false'
+write_robot no_free_space_test <<<'options.thermal.map.drop_points_in_free_space = false'
 write_robot no_filters <<'LUA'
 options.thermal.non_wall_filter.enabled = false
+options.thermal.map.drop_points_in_free_space = false
 options.thermal.projection.column_continuity.enabled = false
 LUA
-VARIANTS=${VARIANTS:-off no_residuals on no_nonwall_filter no_filters}
+VARIANTS=${VARIANTS:-off no_residuals on no_nonwall_filter no_free_space_test no_filters}
 for variant in $VARIANTS; do
   [[ -f "$WORK/$variant.lua" ]] || { echo "unknown variant '$variant'" >&2; exit 2; }
 done

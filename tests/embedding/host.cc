@@ -36,6 +36,7 @@
 #include "sensor/simulation/laser_model.h"
 #include "sensor/simulation/scenario.h"
 #include "sensor/simulation/simulator.h"
+#include "thermal_slam/map_rendering.h"
 #include "thermal_slam/state/state_builder.h"
 #include "thermal_slam/state/state_file.h"
 #include "thermal_slam/thermal/thermal_map.h"
@@ -45,6 +46,7 @@
 
 namespace {
 
+using thermal_slam::OccupancyImage;
 using thermal_slam::common::Rigid3d;
 namespace mapping = thermal_slam::mapping;
 namespace proto = thermal_slam::proto;
@@ -215,10 +217,14 @@ absl::Status Run(const std::string& output_dir, double duration_s) {
   }
 
   // The thermal map: the plugin's clouds fused at the optimised poses, heights
-  // above the floor.
+  // above the floor, without the points where the final occupancy map is free.
+  const mapping::PoseGraphState graph = builder.SaveState();
+  const absl::StatusOr<std::optional<OccupancyImage>> free_space =
+      state::FreeSpaceForThermalMap(graph.nodes, options);
+  if (!free_space.ok()) return free_space.status();
   const thermal::ThermalMapBuildResult map = thermal::BuildThermalMap(
       clouds, poses, options.sensors().laser_height_above_floor(),
-      options.thermal());
+      options.thermal(), free_space->has_value() ? &**free_space : nullptr);
   double min_t = INFINITY, max_t = -INFINITY;
   for (const thermal::ThermalMapPoint& point : map.points) {
     min_t = std::min<double>(min_t, point.temperature);
@@ -250,7 +256,6 @@ absl::Status Run(const std::string& output_dir, double duration_s) {
   session.set_robot_name(options.robot_name());
   *session.mutable_sensors() = options.sensors();
   session.add_inputs(absl::StrCat("simulated ", kScenario, " seed ", kSeed));
-  const mapping::PoseGraphState graph = builder.SaveState();
   const state::SavedState saved = state::CollectState(
       options, session, graph, /*loaded_clouds=*/{}, clouds, map.points);
   const std::string state_path =

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "mapping/pose_graph_state.h"
+#include "thermal_slam/state/state_outputs.h"
 #include "thermal_slam/thermal/thermal_map_builder.h"
 #include "thermal_slam/thermal/thermal_state.h"
 
@@ -38,20 +39,35 @@ ThermalCloudsOf(const SavedState& state) {
   return clouds;
 }
 
-std::vector<thermal::ThermalMapPoint> FuseThermalMap(
+absl::StatusOr<std::optional<OccupancyImage>> FreeSpaceForThermalMap(
+    const std::vector<proto::NodeState>& nodes,
+    const proto::ThermalSlamOptions& options) {
+  if (!options.thermal().map().drop_points_in_free_space()) {
+    return std::optional<OccupancyImage>();
+  }
+  absl::StatusOr<OccupancyImage> map = RenderNodesOccupancy(nodes, options);
+  if (!map.ok()) return map.status();
+  return std::optional<OccupancyImage>(std::move(*map));
+}
+
+absl::StatusOr<std::vector<thermal::ThermalMapPoint>> FuseThermalMap(
     const std::map<mapping::NodeId,
                    std::shared_ptr<const thermal::ThermalCloud>>& clouds,
     const mapping::PoseGraphState& pose_graph,
-    const double laser_height_above_floor,
-    const proto::ThermalOptions& options) {
+    const proto::ThermalSlamOptions& options) {
   std::map<mapping::NodeId, common::Rigid3d> poses;
   for (const proto::NodeState& node : pose_graph.nodes) {
     const absl::StatusOr<common::Rigid3d> pose =
         mapping::Rigid3dFromStateProto(node.global_pose(), "node");
     if (pose.ok()) poses[mapping::FromProto(node.id())] = *pose;
   }
-  return thermal::BuildThermalMap(clouds, poses, laser_height_above_floor,
-                                  options)
+  const absl::StatusOr<std::optional<OccupancyImage>> free_space =
+      FreeSpaceForThermalMap(pose_graph.nodes, options);
+  if (!free_space.ok()) return free_space.status();
+  return thermal::BuildThermalMap(
+             clouds, poses, options.sensors().laser_height_above_floor(),
+             options.thermal(),
+             free_space->has_value() ? &**free_space : nullptr)
       .points;
 }
 

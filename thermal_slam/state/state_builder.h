@@ -5,12 +5,15 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "mapping/id.h"
 #include "mapping/map_builder.h"
 #include "proto/state.pb.h"
+#include "thermal_slam/map_rendering.h"
 #include "thermal_slam/state/state_file.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_map.h"
@@ -30,14 +33,21 @@ absl::StatusOr<
     std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>>
 ThermalCloudsOf(const SavedState& state);
 
+// The occupancy map of 'nodes' (map.png's) if the thermal map drops points in
+// free space (thermal.map.drop_points_in_free_space), nothing otherwise.
+absl::StatusOr<std::optional<OccupancyImage>> FreeSpaceForThermalMap(
+    const std::vector<proto::NodeState>& nodes,
+    const proto::ThermalSlamOptions& options);
+
 // Fuses 'clouds' placed at the nodes' global poses in 'pose_graph' (heights
-// above the floor: 'laser_height_above_floor' added) into the thermal map
-// `run` writes (voxel fusion and the non-wall filter of 'options').
-std::vector<thermal::ThermalMapPoint> FuseThermalMap(
+// above the floor: sensors.laser_height_above_floor added) into the thermal
+// map `run` writes (voxel fusion, the free-space test and the non-wall filter
+// of options.thermal).
+absl::StatusOr<std::vector<thermal::ThermalMapPoint>> FuseThermalMap(
     const std::map<mapping::NodeId,
                    std::shared_ptr<const thermal::ThermalCloud>>& clouds,
-    const mapping::PoseGraphState& pose_graph, double laser_height_above_floor,
-    const proto::ThermalOptions& options);
+    const mapping::PoseGraphState& pose_graph,
+    const proto::ThermalSlamOptions& options);
 
 // Everything the session holds after its final optimisation. 'loaded_clouds'
 // (records as read, kept verbatim) and 'new_clouds' together hold at most one

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
 #include "io/image_writer.h"
@@ -99,8 +100,29 @@ absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
   return poses;
 }
 
+absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
+    const std::vector<proto::NodeState>& nodes,
+    const proto::ThermalSlamOptions& options) {
+  // Every node's returns as local SLAM inserted them into its submaps.
+  std::vector<PlacedScan> placed;
+  placed.reserve(nodes.size());
+  for (const proto::NodeState& proto : nodes) {
+    absl::StatusOr<mapping::NodeFromState> node = mapping::NodeFromProto(proto);
+    if (!node.ok()) return node.status();
+    const mapping::TrajectoryNode::Data& data = *node->node.constant_data;
+    sensor::RangeData returns;  // origin at the node, no misses
+    returns.returns = data.gravity_aligned_returns;
+    placed.push_back(PlacedScan{
+        data.local_pose, node->node.global_pose,
+        sensor::TransformRangeData(returns, data.local_pose.cast<float>())});
+  }
+  return RenderOccupancy(placed, options.trajectory_builder().submaps(),
+                         options.map_output());
+}
+
 absl::Status WriteStateOutputs(const SavedState& state,
-                               const std::string& output_dir) {
+                               const std::string& output_dir,
+                               const OccupancyImage* occupancy) {
   const std::filesystem::path out(output_dir);
   if (state.trajectories.empty()) {
     return absl::InvalidArgumentError("the state holds no trajectory");
@@ -123,29 +145,20 @@ absl::Status WriteStateOutputs(const SavedState& state,
       io::WriteTumTrajectory((out / "trajectory.tum").string(), newest_poses);
   if (!status.ok()) return status;
 
-  // Every node's returns as local SLAM inserted them into its submaps.
-  std::vector<PlacedScan> placed;
-  placed.reserve(state.nodes.size());
-  std::map<mapping::NodeId, common::Rigid3d> global_poses;
-  for (const proto::NodeState& proto : state.nodes) {
-    absl::StatusOr<mapping::NodeFromState> node = mapping::NodeFromProto(proto);
-    if (!node.ok()) return node.status();
-    const mapping::TrajectoryNode::Data& data = *node->node.constant_data;
-    global_poses[node->id] = node->node.global_pose;
-    sensor::RangeData returns;  // origin at the node, no misses
-    returns.returns = data.gravity_aligned_returns;
-    placed.push_back(PlacedScan{
-        data.local_pose, node->node.global_pose,
-        sensor::TransformRangeData(returns, data.local_pose.cast<float>())});
-  }
   std::vector<Eigen::Vector2d> path;
   path.reserve(newest_poses.size());
   for (const io::TimedPose& pose : newest_poses) {
     path.push_back(pose.pose.translation().head<2>());
   }
-  const OccupancyImage map =
-      RenderOccupancy(placed, state.options.trajectory_builder().submaps(),
-                      state.options.map_output());
+  std::optional<OccupancyImage> rendered;
+  if (occupancy == nullptr) {
+    absl::StatusOr<OccupancyImage> map =
+        RenderNodesOccupancy(state.nodes, state.options);
+    if (!map.ok()) return map.status();
+    rendered = std::move(*map);
+    occupancy = &*rendered;
+  }
+  const OccupancyImage& map = *occupancy;
   status = io::WritePng((out / "map.png").string(), DrawTrajectory(map, path));
   if (!status.ok()) return status;
   status = io::WriteRosMap((out / "map").string(), map.pixels, map.resolution,

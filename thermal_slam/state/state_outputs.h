@@ -11,6 +11,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "io/tum_trajectory.h"
+#include "thermal_slam/map_rendering.h"
 #include "thermal_slam/state/state_file.h"
 
 namespace thermal_slam {
@@ -21,6 +22,12 @@ namespace state {
 // of the node nearest in time moved by the local motion between them.
 absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
     const SavedState& state, int trajectory_id);
+
+// The occupancy map of map.png: every node's returns placed with its global
+// pose, as local SLAM inserted them into its submaps.
+absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
+    const std::vector<proto::NodeState>& nodes,
+    const proto::ThermalSlamOptions& options);
 
 // Writes into 'output_dir' (which must exist):
 //   trajectory.tum            the scan poses of the newest trajectory
@@ -33,8 +40,11 @@ absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
 //                             have the thermal plugin enabled; with
 //                             thermal.output.ground_truth_trajectory also
 //                             thermal_map_ground_truth_poses.ply
+// 'occupancy', if given, is RenderNodesOccupancy(state.nodes, state.options)
+// made earlier (the run's thermal map uses it); otherwise it is rendered here.
 absl::Status WriteStateOutputs(const SavedState& state,
-                               const std::string& output_dir);
+                               const std::string& output_dir,
+                               const OccupancyImage* occupancy = nullptr);
 
 }  // namespace state
 }  // namespace thermal_slam

@@ -1,24 +1,27 @@
 #include "thermal_slam/thermal/thermal_map_builder.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
-
-#include "glog/logging.h"
-#include "thermal_slam/thermal/thermal_map_export.h"
+#include <iterator>
 
 namespace thermal_slam {
 namespace thermal {
 
-namespace {
-
-// Extracts the fused points of 'map' and applies the non-wall filter.
 ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
-                                       const proto::ThermalOptions& options) {
+                                       const proto::ThermalOptions& options,
+                                       const OccupancyImage* const free_space) {
   ThermalMapBuildResult result;
   std::vector<ThermalMapPoint> points = map.ExtractPoints();
   result.num_fused = static_cast<int>(points.size());
+  if (free_space != nullptr) {
+    const auto end = std::remove_if(
+        points.begin(), points.end(), [free_space](const ThermalMapPoint& p) {
+          return free_space->IsFree(p.position.head<2>().cast<double>());
+        });
+    result.num_dropped_in_free_space =
+        static_cast<int>(std::distance(end, points.end()));
+    points.erase(end, points.end());
+  }
   if (options.non_wall_filter().enabled()) {
     result.filter = FilterNonWallPoints(points, options.map().voxel_size(),
                                         options.non_wall_filter());
@@ -30,40 +33,21 @@ ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
   return result;
 }
 
-common::Rigid3d Lift(const double z_offset) {
-  return common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
-}
-
-}  // namespace
-
 ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalOptions& options) {
+    const double z_offset, const proto::ThermalOptions& options,
+    const OccupancyImage* const free_space) {
   ThermalMap map(options.map());
-  const common::Rigid3d lift = Lift(z_offset);
+  const common::Rigid3d lift =
+      common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
   for (const auto& [id, cloud] : clouds) {
     const auto it = map_from_node.find(id);
     if (it == map_from_node.end()) continue;
     map.AddCloud(*cloud, lift * it->second);
   }
-  return FinishThermalMap(map, options);
-}
-
-ThermalMapBuildResult BuildThermalMap(
-    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
-        clouds,
-    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalOptions& options) {
-  ThermalMap map(options.map());
-  const common::Rigid3d lift = Lift(z_offset);
-  for (const auto& [id, cloud] : clouds) {
-    const auto it = map_from_node.find(id);
-    if (it == map_from_node.end()) continue;
-    map.AddCloud(cloud->Decode(), lift * it->second);
-  }
-  return FinishThermalMap(map, options);
+  return FinishThermalMap(map, options, free_space);
 }
 
 std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(
@@ -96,58 +80,6 @@ std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(
                         Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
   }
   return poses;
-}
-
-absl::Status WriteThermalRunOutputs(
-    const ThermalPlugin& plugin,
-    const std::map<mapping::NodeId, mapping::TrajectoryNode>& nodes,
-    const double laser_height_above_floor, const std::string& output_dir) {
-  const auto start = std::chrono::steady_clock::now();
-  const proto::ThermalOptions& options = plugin.options();
-  const auto clouds = plugin.clouds();
-  std::map<mapping::NodeId, common::Rigid3d> poses;
-  for (const auto& [id, node] : nodes) poses[id] = node.global_pose;
-  const ThermalMapBuildResult map =
-      BuildThermalMap(clouds, poses, laser_height_above_floor, options);
-  absl::Status status =
-      WriteThermalMapOutputs(output_dir, map.points, options.output());
-  if (!status.ok()) return status;
-  if (options.output().has_ground_truth_trajectory()) {
-    const absl::StatusOr<std::vector<io::TimedPose>> ground_truth =
-        io::ReadTumTrajectory(options.output().ground_truth_trajectory());
-    if (!ground_truth.ok()) return ground_truth.status();
-    const ThermalMapBuildResult truth_map =
-        BuildThermalMap(clouds, NodePosesFromGroundTruth(clouds, *ground_truth),
-                        /*z_offset=*/0., options);
-    status = WriteThermalMapPly((std::filesystem::path(output_dir) /
-                                 "thermal_map_ground_truth_poses.ply")
-                                    .string(),
-                                truth_map.points, options.output());
-    if (!status.ok()) return status;
-  }
-  const ThermalPlugin::Statistics stats = plugin.statistics();
-  LOG(INFO) << "thermal plugin: " << stats.num_images << " images ("
-            << stats.num_images_decoded << " decoded, "
-            << stats.num_decode_errors << " bad), " << stats.num_nodes
-            << " nodes (" << stats.num_nodes_without_image
-            << " without a frame), " << stats.num_points << " wall points in "
-            << stats.cloud_seconds
-            << " s; residuals: " << stats.num_residual_pairs << " pairs, "
-            << stats.num_correspondences << " correspondences (last), "
-            << stats.num_pair_searches << " pair searches, "
-            << stats.num_pair_reuses << " reuses, " << stats.residual_seconds
-            << " s; map: " << map.num_fused
-            << " voxels fused, non-wall filter tested " << map.filter.num_tested
-            << ", inconsistent " << map.filter.num_inconsistent << ", dropped "
-            << map.filter.num_dropped_by_consistency << " (consistency, "
-            << map.filter.num_dropped_columns << " columns) + "
-            << map.filter.num_dropped_by_segment << " (short segments), kept "
-            << map.points.size() << "; outputs in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                             start)
-                   .count()
-            << " s";
-  return absl::OkStatus();
 }
 
 }  // namespace thermal

@@ -3,45 +3,45 @@
 
 #include <map>
 #include <memory>
-#include <string>
 #include <vector>
 
-#include "absl/status/status.h"
 #include "common/rigid_transform.h"
 #include "io/tum_trajectory.h"
 #include "mapping/id.h"
-#include "mapping/trajectory_node.h"
 #include "proto/thermal_options.pb.h"
-#include "thermal_slam/thermal/compact_thermal_cloud.h"
+#include "thermal_slam/map_rendering.h"
 #include "thermal_slam/thermal/non_wall_filter.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_map.h"
-#include "thermal_slam/thermal/thermal_plugin.h"
 
 namespace thermal_slam {
 namespace thermal {
 
 struct ThermalMapBuildResult {
-  std::vector<ThermalMapPoint> points;  // after the non-wall filter
-  int num_fused = 0;                    // before it
-  NonWallFilterResult filter;           // counts ('kept' moved to 'points')
+  std::vector<ThermalMapPoint> points;  // after the filters
+  int num_fused = 0;                    // before them
+  int num_dropped_in_free_space = 0;
+  NonWallFilterResult filter;  // counts ('kept' moved to 'points')
 };
 
 // Fuses the clouds placed at 'map_from_node' (nodes without a pose are
-// skipped) with 'z_offset' added to every height, then applies the non-wall
-// filter if enabled.
+// skipped) with 'z_offset' added to every height. Then drops the points that
+// lie in free pixels of 'free_space' if it is given (the final occupancy map,
+// for map.drop_points_in_free_space), and applies the non-wall filter if
+// enabled.
 ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    double z_offset, const proto::ThermalOptions& options);
+    double z_offset, const proto::ThermalOptions& options,
+    const OccupancyImage* free_space = nullptr);
 
-// The same for the thermal plugin's compact clouds, decoding one at a time.
-ThermalMapBuildResult BuildThermalMap(
-    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
-        clouds,
-    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    double z_offset, const proto::ThermalOptions& options);
+// The last steps of BuildThermalMap, for a caller that fused the clouds into
+// 'map' itself: extracts the points, drops those in free pixels of
+// 'free_space' (if given) and applies the non-wall filter if enabled.
+ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
+                                       const proto::ThermalOptions& options,
+                                       const OccupancyImage* free_space);
 
 // The pose of each cloud's node frame (gravity-aligned laser frame) from a
 // ground-truth trajectory of the laser (world_from_laser): the laser's
@@ -51,16 +51,6 @@ std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::vector<io::TimedPose>& ground_truth);
-
-// After the final optimisation of `thermal_slam run`: fuses the plugin's
-// clouds with the optimised node poses (heights above the floor) and writes
-// thermal_map.ply/.pcd, thermal_top_view.png and thermal_wall_NN.png into
-// 'output_dir'; with output.ground_truth_trajectory set, also
-// thermal_map_ground_truth_poses.ply. Logs the plugin's statistics.
-absl::Status WriteThermalRunOutputs(
-    const ThermalPlugin& plugin,
-    const std::map<mapping::NodeId, mapping::TrajectoryNode>& nodes,
-    double laser_height_above_floor, const std::string& output_dir);
 
 }  // namespace thermal
 }  // namespace thermal_slam
