@@ -90,21 +90,13 @@ absl::Status ProtoStreamWriter::Append(const std::string& bytes) {
   return status;
 }
 
-absl::Status ProtoStreamWriter::WriteProto(
+absl::StatusOr<std::string> ProtoStreamWriter::EncodeRecord(
     const google::protobuf::Message& message) {
-  if (closed_) {
-    return absl::FailedPreconditionError(
-        absl::StrCat("cannot write a record to ", path_, ": already closed"));
-  }
-  if (!status_.ok()) return status_;
   const size_t message_size = message.ByteSizeLong();
   if (message_size > kMaxMessageBytes) {
-    status_ = absl::InvalidArgumentError(
-        absl::StrCat("cannot write record ", num_records_, " (",
-                     message.GetTypeName(), ") to ", path_, ": ", message_size,
+    return absl::InvalidArgumentError(
+        absl::StrCat(message.GetTypeName(), " of ", message_size,
                      " bytes, more than protobuf's ", kMaxMessageBytes));
-    file_.reset();
-    return status_;
   }
   std::string serialized;
   {
@@ -113,11 +105,8 @@ absl::Status ProtoStreamWriter::WriteProto(
     coded.SetSerializationDeterministic(true);
     message.SerializeWithCachedSizes(&coded);
     if (coded.HadError()) {
-      status_ = absl::InternalError(
-          absl::StrCat("cannot serialize record ", num_records_, " (",
-                       message.GetTypeName(), ") for ", path_));
-      file_.reset();
-      return status_;
+      return absl::InternalError(
+          absl::StrCat("cannot serialize ", message.GetTypeName()));
     }
   }
   uLongf compressed_size = compressBound(serialized.size());
@@ -128,20 +117,41 @@ absl::Status ProtoStreamWriter::WriteProto(
       body, &compressed_size, reinterpret_cast<const Bytef*>(serialized.data()),
       serialized.size(), kZlibLevel);
   if (result != Z_OK) {
-    status_ = absl::InternalError(absl::StrCat("cannot compress record ",
-                                               num_records_, " for ", path_,
-                                               ": zlib error ", result));
-    file_.reset();
-    return status_;
+    return absl::InternalError(absl::StrCat(
+        "cannot compress ", message.GetTypeName(), ": zlib error ", result));
   }
   frame.resize(kRecordHeaderBytes + compressed_size);
   std::string record_header;
   PutUint64(compressed_size, &record_header);
   PutUint32(Crc32(0, body, compressed_size), &record_header);
   std::memcpy(&frame[0], record_header.data(), kRecordHeaderBytes);
-  status_ = Append(frame);
+  return frame;
+}
+
+absl::Status ProtoStreamWriter::WriteEncodedRecord(
+    const absl::StatusOr<std::string>& frame) {
+  if (closed_) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("cannot write a record to ", path_, ": already closed"));
+  }
+  if (!status_.ok()) return status_;
+  if (!frame.ok()) {
+    status_ =
+        absl::Status(frame.status().code(),
+                     absl::StrCat("cannot write record ", num_records_, " to ",
+                                  path_, ": ", frame.status().message()));
+    file_.reset();
+    return status_;
+  }
+  status_ = Append(*frame);
   if (status_.ok()) ++num_records_;
   return status_;
+}
+
+absl::Status ProtoStreamWriter::WriteProto(
+    const google::protobuf::Message& message) {
+  if (closed_ || !status_.ok()) return WriteEncodedRecord(std::string());
+  return WriteEncodedRecord(EncodeRecord(message));
 }
 
 absl::Status ProtoStreamWriter::Close() {

@@ -59,6 +59,14 @@ class ProtoStreamWriter {
   // same bytes. After a failure every later call returns the first error.
   absl::Status WriteProto(const google::protobuf::Message& message);
 
+  // WriteProto in two steps, so that records can be encoded on several
+  // threads and written in order: EncodeRecord serializes and compresses a
+  // message into its record (no writer state, thread-safe);
+  // WriteEncodedRecord appends it, or fails with its error.
+  static absl::StatusOr<std::string> EncodeRecord(
+      const google::protobuf::Message& message);
+  absl::Status WriteEncodedRecord(const absl::StatusOr<std::string>& frame);
+
   // Writes the end marker, flushes, fsyncs, renames over 'path', fsyncs the
   // folder.
   absl::Status Close();

@@ -1,9 +1,13 @@
 #include "thermal_slam/state/state_file.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
+#include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "common/version.h"
@@ -14,6 +18,12 @@
 namespace thermal_slam {
 namespace state {
 namespace {
+
+// Thermal cloud records are encoded on this many threads (`run` writes its
+// other outputs beside the state file, which leaves a core mostly idle), in
+// batches of this many clouds.
+constexpr int kEncodingThreads = 2;
+constexpr size_t kCloudsPerBatch = 32;
 
 // The record kinds in the order a file holds them.
 enum class Stage {
@@ -295,10 +305,32 @@ absl::Status WriteStateFile(const SavedState& state, const std::string& path) {
     status = write(
         [&](proto::StateRecord* r) { *r->mutable_constraint() = constraint; });
   }
-  for (const proto::ThermalCloudState& cloud : state.thermal_clouds) {
-    if (!status.ok()) break;
-    status = write(
-        [&](proto::StateRecord* r) { *r->mutable_thermal_cloud() = cloud; });
+  // The thermal clouds are most of the bytes (compressing them took ~2 s of
+  // site_floor's end): encoded in batches, on kEncodingThreads threads, and
+  // written in order, so the bytes are the same.
+  const std::vector<proto::ThermalCloudState>& clouds = state.thermal_clouds;
+  std::vector<absl::StatusOr<std::string>> frames;
+  for (size_t begin = 0; status.ok() && begin < clouds.size();
+       begin += kCloudsPerBatch) {
+    const size_t end = std::min(clouds.size(), begin + kCloudsPerBatch);
+    frames.assign(end - begin, std::string());
+    const auto encode = [&clouds, &frames, begin, end](const size_t first) {
+      proto::StateRecord cloud_record;
+      for (size_t i = first; i < end; i += kEncodingThreads) {
+        *cloud_record.mutable_thermal_cloud() = clouds[i];
+        frames[i - begin] = io::ProtoStreamWriter::EncodeRecord(cloud_record);
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < kEncodingThreads; ++t) {
+      helpers.emplace_back(encode, begin + t);
+    }
+    encode(begin);
+    for (std::thread& helper : helpers) helper.join();
+    for (const absl::StatusOr<std::string>& frame : frames) {
+      status = writer.WriteEncodedRecord(frame);
+      if (!status.ok()) break;
+    }
   }
   if (status.ok()) {
     status = write([&](proto::StateRecord* r) {
