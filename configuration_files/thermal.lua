@@ -93,6 +93,8 @@ THERMAL = {
     -- less than 2 cm / 0.2 degrees (2 cm at 6 m); the final one searches anew.
     correspondence_reuse_max_translation = 0.02,
     correspondence_reuse_max_rotation = math.rad(0.2),
+    -- The final optimisation's search runs while nothing else does.
+    num_search_threads = 2,
   },
   output = {
     colour_scale_min = 10.,

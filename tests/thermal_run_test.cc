@@ -92,10 +92,12 @@ TEST(ThermalRunTest, ShortSiteFloorRunGivesAnAccurateThermalMap) {
   EXPECT_THAT(result.output, HasSubstr("coverage:"));
 }
 
-// Global SLAM on its own thread (the shipped queue) and the clouds made on
-// another while the feeding thread goes on: the periodic optimisations use the
-// clouds they would have seen inside AddNode, so trajectory and thermal map are
-// byte-identical to everything on the feeding thread.
+// Global SLAM on its own thread (the shipped queue), the clouds made on
+// another while the feeding thread goes on and the thermal correspondences
+// searched on two: the periodic optimisations use the clouds they would have
+// seen inside AddNode and the residuals go into the problem in the same order,
+// so trajectory and thermal map are byte-identical to everything on the
+// feeding thread.
 TEST(ThermalRunTest, BackgroundThreadsGiveTheSameOutputs) {
   const std::string data = testing::MakeTemporaryDirectory("thermal_queue_sim");
   auto result = testing::RunThermalSlam(
@@ -116,7 +118,8 @@ TEST(ThermalRunTest, BackgroundThreadsGiveTheSameOutputs) {
            << "options.pose_graph.optimize_every_n_nodes = 5\n";
       if (!background) {
         file << "options.pose_graph.max_queued_nodes = 0\n"
-             << "options.thermal.num_cloud_threads = 0\n";
+             << "options.thermal.num_cloud_threads = 0\n"
+             << "options.thermal.residuals.num_search_threads = 1\n";
       }
       file << "return options\n";
     }

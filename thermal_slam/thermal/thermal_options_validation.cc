@@ -142,7 +142,9 @@ absl::Status ValidateResiduals(const proto::ThermalResidualOptions& o) {
        CheckAtLeast("residuals.min_correspondences", o.min_correspondences(),
                     1),
        CheckAtLeast("residuals.gradient_neighbours", o.gradient_neighbours(),
-                    0)});
+                    0),
+       CheckAtLeast("residuals.num_search_threads", o.num_search_threads(),
+                    1)});
 }
 
 absl::Status ValidateOutput(const proto::ThermalOutputOptions& o) {

@@ -81,6 +81,8 @@ TEST(ThermalOptionsValidationTest, NamesTheKeyOfEveryGroup) {
              o->mutable_residuals()->set_correspondence_reuse_max_rotation(
                  -0.01);
            }},
+          {"thermal.residuals.num_search_threads",
+           [](auto* o) { o->mutable_residuals()->set_num_search_threads(0); }},
           {"thermal.output.colour_scale_max",
            [](auto* o) { o->mutable_output()->set_colour_scale_max(5.); }},
           {"thermal.output.top_view_resolution",

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "common/transform_proto.h"
@@ -432,6 +435,9 @@ void ThermalPlugin::AddResiduals(
     const Node* i;
     const Node* j;
     bool used = false;  // enough correspondences
+    // Searched: the pair's relative pose and correspondences.
+    common::Rigid2d j_from_i;
+    std::vector<ThermalCorrespondence> correspondences;
     std::vector<ceres::CostFunction*> costs;
     ceres::LossFunction* loss = nullptr;
   };
@@ -503,44 +509,66 @@ void ThermalPlugin::AddResiduals(
       by_j[pair.j].push_back(&pair);
     }
   }
-  for (const auto& [node_j, pairs_of_j] : by_j) {
-    const ThermalCloudIndex index(std::make_shared<const ThermalCloud>(
-                                      node_j->cloud->DecodeForMatching()),
-                                  options.temperature_scale(),
-                                  options.gradient_neighbours());
-    const common::Rigid2d pose_j = ToRigid2(node_j->pose);
+  // Whole partner clouds per thread; each pair's results stay in the pair, so
+  // the residuals go into the problem in the same order whatever the number
+  // of threads.
+  const std::vector<std::pair<const Node*, std::vector<Pair*>>> groups(
+      by_j.begin(), by_j.end());
+  const auto search_groups = [&](const size_t first, const size_t step) {
+    for (size_t g = first; g < groups.size(); g += step) {
+      const Node* node_j = groups[g].first;
+      const ThermalCloudIndex index(std::make_shared<const ThermalCloud>(
+                                        node_j->cloud->DecodeForMatching()),
+                                    options.temperature_scale(),
+                                    options.gradient_neighbours());
+      const common::Rigid2d pose_j = ToRigid2(node_j->pose);
+      for (Pair* pair : groups[g].second) {
+        const CompactThermalCloud& cloud_i = *pair->i->cloud;
+        const size_t stride = std::max<size_t>(
+            1, cloud_i.size() /
+                   std::max(1, options.max_correspondences_per_pair()));
+        pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
+        std::vector<ThermalCorrespondence>& correspondences =
+            pair->correspondences;
+        for (size_t k = stride / 2; k < cloud_i.size(); k += stride) {
+          const Eigen::Vector3f a_position = cloud_i.position(k);
+          const float a_temperature = cloud_i.temperature(k);
+          const Eigen::Vector2d a_in_j =
+              pair->j_from_i * a_position.head<2>().cast<double>();
+          const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a_position.z());
+          const std::optional<int> b = index.FindNearest(
+              query, a_temperature, options.max_correspondence_distance());
+          if (!b.has_value()) continue;
+          const ThermalPoint& pb = index.cloud().points[*b];
+          // Opposite faces of a thin wall are not the same surface.
+          const Eigen::Vector2d normal_a_in_j =
+              pair->j_from_i.rotation() * cloud_i.normal(k).cast<double>();
+          if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
+          correspondences.push_back(ThermalCorrespondence{
+              a_position.cast<double>(), a_temperature,
+              pb.position.cast<double>(), pb.normal.cast<double>(),
+              index.gradient(*b), pb.temperature});
+        }
+      }
+    }
+  };
+  const size_t num_threads = static_cast<size_t>(
+      std::max(1, std::min<int>(options.num_search_threads(),
+                                static_cast<int>(groups.size()))));
+  std::vector<std::thread> helpers;
+  for (size_t t = 1; t < num_threads; ++t) {
+    helpers.emplace_back(search_groups, t, num_threads);
+  }
+  search_groups(0, num_threads);
+  for (std::thread& helper : helpers) helper.join();
+  for (const auto& [node_j, pairs_of_j] : groups) {
     for (Pair* pair : pairs_of_j) {
-      const CompactThermalCloud& cloud_i = *pair->i->cloud;
-      const size_t stride = std::max<size_t>(
-          1,
-          cloud_i.size() / std::max(1, options.max_correspondences_per_pair()));
-      const common::Rigid2d j_from_i =
-          pose_j.inverse() * ToRigid2(pair->i->pose);
-      std::vector<ThermalCorrespondence> correspondences;
-      for (size_t k = stride / 2; k < cloud_i.size(); k += stride) {
-        const Eigen::Vector3f a_position = cloud_i.position(k);
-        const float a_temperature = cloud_i.temperature(k);
-        const Eigen::Vector2d a_in_j =
-            j_from_i * a_position.head<2>().cast<double>();
-        const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a_position.z());
-        const std::optional<int> b = index.FindNearest(
-            query, a_temperature, options.max_correspondence_distance());
-        if (!b.has_value()) continue;
-        const ThermalPoint& pb = index.cloud().points[*b];
-        // Opposite faces of a thin wall are not the same surface.
-        const Eigen::Vector2d normal_a_in_j =
-            j_from_i.rotation() * cloud_i.normal(k).cast<double>();
-        if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
-        correspondences.push_back(ThermalCorrespondence{
-            a_position.cast<double>(), a_temperature,
-            pb.position.cast<double>(), pb.normal.cast<double>(),
-            index.gradient(*b), pb.temperature});
-      }
       if (keep_correspondences) {
-        pair_cache_.Store({pair->i->id, pair->j->id}, j_from_i,
-                          correspondences);
+        pair_cache_.Store({pair->i->id, pair->j->id}, pair->j_from_i,
+                          pair->correspondences);
       }
-      create_costs(pair, correspondences);
+      create_costs(pair, pair->correspondences);
+      pair->correspondences = {};
     }
   }
   if (keep_correspondences) {
