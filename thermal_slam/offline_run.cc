@@ -12,6 +12,8 @@
 #include <set>
 #include <thread>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -33,6 +35,10 @@
 
 namespace thermal_slam {
 namespace {
+
+// The session's thermal clouds are decoded and converted for the state on
+// this many threads (nothing else runs then).
+constexpr size_t kConversionThreads = 2;
 
 // Prints "42.0 %  RTF 3.1x  ETA 12 s" lines: in place on a terminal, else every
 // tenth of the input.
@@ -294,8 +300,9 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   pose_graph = mapping::PoseGraphState();
   thermal_map = {};
   // This session's clouds, as CollectState would add them (nodes of the pose
-  // graph that have no loaded cloud), converted and freed one at a time so
-  // that the decoded clouds never exist all at once.
+  // graph that have no loaded cloud), converted on kConversionThreads threads
+  // and each freed once converted, so that the decoded clouds never exist all
+  // at once.
   std::set<mapping::NodeId> nodes;
   for (const proto::NodeState& node : saved.nodes) {
     nodes.insert(mapping::FromProto(node.id()));
@@ -305,13 +312,32 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     have_cloud.insert(mapping::FromProto(cloud.node_id()));
   }
   const bool append_only = have_cloud.empty();
+  std::vector<std::pair<mapping::NodeId,
+                        std::shared_ptr<const thermal::CompactThermalCloud>>>
+      to_convert;
   for (auto it = new_clouds.begin(); it != new_clouds.end();
        it = new_clouds.erase(it)) {
     if (nodes.count(it->first) == 0 || have_cloud.count(it->first) != 0) {
       continue;
     }
-    saved.thermal_clouds.push_back(
-        thermal::ThermalCloudToProto(it->first, it->second->Decode()));
+    to_convert.emplace_back(it->first, std::move(it->second));
+  }
+  const size_t first_new = saved.thermal_clouds.size();
+  saved.thermal_clouds.resize(first_new + to_convert.size());
+  const auto convert = [&saved, &to_convert, first_new](const size_t first) {
+    for (size_t i = first; i < to_convert.size(); i += kConversionThreads) {
+      saved.thermal_clouds[first_new + i] = thermal::ThermalCloudToProto(
+          to_convert[i].first, to_convert[i].second->Decode());
+      to_convert[i].second.reset();
+    }
+  };
+  {
+    std::vector<std::thread> helpers;
+    for (size_t t = 1; t < kConversionThreads; ++t) {
+      helpers.emplace_back(convert, t);
+    }
+    convert(0);
+    for (std::thread& helper : helpers) helper.join();
   }
   if (!append_only) {
     std::sort(saved.thermal_clouds.begin(), saved.thermal_clouds.end(),
