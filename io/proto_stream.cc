@@ -244,9 +244,14 @@ ProtoStreamReader::ProtoStreamReader(std::string path, std::FILE* file,
 ProtoStreamReader::~ProtoStreamReader() { std::fclose(file_); }
 
 absl::Status ProtoStreamReader::Error(const std::string& what) const {
-  return absl::DataLossError(absl::StrCat(path_, ": record ", num_records_,
-                                          " at byte ", record_offset_, ": ",
-                                          what));
+  return RecordError(num_records_, record_offset_, what);
+}
+
+absl::Status ProtoStreamReader::RecordError(const uint64_t index,
+                                            const uint64_t offset,
+                                            const std::string& what) const {
+  return absl::DataLossError(
+      absl::StrCat(path_, ": record ", index, " at byte ", offset, ": ", what));
 }
 
 absl::Status ProtoStreamReader::ReadExactly(void* data, uint64_t size) {
@@ -265,8 +270,8 @@ absl::Status ProtoStreamReader::ReadExactly(void* data, uint64_t size) {
   return absl::OkStatus();
 }
 
-absl::StatusOr<bool> ProtoStreamReader::ReadProto(
-    google::protobuf::Message* message) {
+absl::StatusOr<bool> ProtoStreamReader::ReadRecord(
+    ProtoStreamRecord* const record) {
   if (!status_.ok()) return status_;
   if (at_end_) return false;
   status_ = [&]() -> absl::Status {
@@ -338,7 +343,8 @@ absl::StatusOr<bool> ProtoStreamReader::ReadProto(
         !status.ok()) {
       return status;
     }
-    std::string compressed(size, '\0');
+    std::string& compressed = record->compressed;
+    if (compressed.size() < size) compressed.resize(size);
     if (absl::Status status = ReadExactly(compressed.data(), size);
         !status.ok()) {
       return status;
@@ -351,63 +357,88 @@ absl::StatusOr<bool> ProtoStreamReader::ReadProto(
           "record is damaged",
           stored_crc, computed_crc, size));
     }
-    // Inflate with a growing buffer, capped at what protobuf can parse.
-    std::string serialized;
-    z_stream stream;
-    std::memset(&stream, 0, sizeof(stream));
-    if (inflateInit(&stream) != Z_OK) return Error("cannot initialise zlib");
-    stream.next_in = reinterpret_cast<Bytef*>(compressed.data());
-    stream.avail_in = 0;
-    uint64_t input_left = size;
-    int result = Z_OK;
-    serialized.resize(std::min<uint64_t>(std::max<uint64_t>(4 * size, 256),
-                                         kMaxMessageBytes));
-    size_t produced = 0;
-    while (result != Z_STREAM_END) {
-      if (stream.avail_in == 0 && input_left > 0) {
-        stream.avail_in =
-            static_cast<uInt>(std::min<uint64_t>(input_left, UINT_MAX));
-        input_left -= stream.avail_in;
-      }
-      if (produced == serialized.size()) {
-        if (serialized.size() >= kMaxMessageBytes) {
-          inflateEnd(&stream);
-          return Error(absl::StrCat("decompresses to more than ",
-                                    kMaxMessageBytes, " bytes"));
-        }
-        serialized.resize(
-            std::min<uint64_t>(2 * serialized.size(), kMaxMessageBytes));
-      }
-      const size_t room =
-          std::min<size_t>(serialized.size() - produced, UINT_MAX);
-      stream.next_out = reinterpret_cast<Bytef*>(&serialized[produced]);
-      stream.avail_out = static_cast<uInt>(room);
-      result = inflate(&stream, Z_NO_FLUSH);
-      produced += room - stream.avail_out;
-      if (result == Z_STREAM_END) break;
-      if (result == Z_BUF_ERROR && stream.avail_in == 0 && input_left == 0) {
-        inflateEnd(&stream);
-        return Error("zlib stream ends early");
-      }
-      if (result != Z_OK && result != Z_BUF_ERROR) {
-        const std::string reason = stream.msg != nullptr ? stream.msg : "";
-        inflateEnd(&stream);
-        return Error(absl::StrCat("zlib error ", result, " (", reason, ")"));
-      }
-    }
-    const bool trailing = stream.avail_in != 0 || input_left != 0;
-    inflateEnd(&stream);
-    if (trailing) return Error("bytes after the end of the zlib stream");
-    serialized.resize(produced);
-    if (!message->ParseFromString(serialized)) {
-      return Error(absl::StrCat("cannot parse ", produced, " bytes as ",
-                                message->GetTypeName()));
-    }
+    record->index = num_records_;
+    record->offset = record_offset_;
+    record->size = size;
     ++num_records_;
     return absl::OkStatus();
   }();
   if (!status_.ok()) return status_;
   return !at_end_;
+}
+
+absl::Status ProtoStreamReader::DecodeRecord(
+    const ProtoStreamRecord& record, google::protobuf::Message* const message,
+    std::string* const scratch) const {
+  const auto error = [this, &record](const std::string& what) {
+    return RecordError(record.index, record.offset, what);
+  };
+  const uint64_t size = record.size;
+  // Inflate with a growing buffer, capped at what protobuf can parse.
+  std::string& serialized = *scratch;
+  z_stream stream;
+  std::memset(&stream, 0, sizeof(stream));
+  if (inflateInit(&stream) != Z_OK) return error("cannot initialise zlib");
+  // zlib only reads next_in (its type is not const without ZLIB_CONST).
+  stream.next_in =
+      reinterpret_cast<Bytef*>(const_cast<char*>(record.compressed.data()));
+  stream.avail_in = 0;
+  uint64_t input_left = size;
+  int result = Z_OK;
+  const uint64_t first_guess =
+      std::min<uint64_t>(std::max<uint64_t>(4 * size, 256), kMaxMessageBytes);
+  if (serialized.size() < first_guess) serialized.resize(first_guess);
+  size_t produced = 0;
+  while (result != Z_STREAM_END) {
+    if (stream.avail_in == 0 && input_left > 0) {
+      stream.avail_in =
+          static_cast<uInt>(std::min<uint64_t>(input_left, UINT_MAX));
+      input_left -= stream.avail_in;
+    }
+    if (produced == serialized.size()) {
+      if (serialized.size() >= kMaxMessageBytes) {
+        inflateEnd(&stream);
+        return error(absl::StrCat("decompresses to more than ",
+                                  kMaxMessageBytes, " bytes"));
+      }
+      serialized.resize(
+          std::min<uint64_t>(2 * serialized.size(), kMaxMessageBytes));
+    }
+    const size_t room =
+        std::min<size_t>(serialized.size() - produced, UINT_MAX);
+    stream.next_out = reinterpret_cast<Bytef*>(&serialized[produced]);
+    stream.avail_out = static_cast<uInt>(room);
+    result = inflate(&stream, Z_NO_FLUSH);
+    produced += room - stream.avail_out;
+    if (result == Z_STREAM_END) break;
+    if (result == Z_BUF_ERROR && stream.avail_in == 0 && input_left == 0) {
+      inflateEnd(&stream);
+      return error("zlib stream ends early");
+    }
+    if (result != Z_OK && result != Z_BUF_ERROR) {
+      const std::string reason = stream.msg != nullptr ? stream.msg : "";
+      inflateEnd(&stream);
+      return error(absl::StrCat("zlib error ", result, " (", reason, ")"));
+    }
+  }
+  const bool trailing = stream.avail_in != 0 || input_left != 0;
+  inflateEnd(&stream);
+  if (trailing) return error("bytes after the end of the zlib stream");
+  // produced <= kMaxMessageBytes (INT_MAX), the cap above.
+  if (!message->ParseFromArray(serialized.data(), static_cast<int>(produced))) {
+    return error(absl::StrCat("cannot parse ", produced, " bytes as ",
+                              message->GetTypeName()));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<bool> ProtoStreamReader::ReadProto(
+    google::protobuf::Message* const message) {
+  absl::StatusOr<bool> read = ReadRecord(&record_);
+  if (!read.ok() || !*read) return read;
+  status_ = DecodeRecord(record_, message, &serialized_);
+  if (!status_.ok()) return status_;
+  return true;
 }
 
 }  // namespace io

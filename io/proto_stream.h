@@ -82,6 +82,16 @@ class ProtoStreamWriter {
   bool closed_ = false;
 };
 
+// One record as ProtoStreamReader::ReadRecord read it: its index, where it
+// starts in the file and its compressed bytes (CRC checked; 'compressed' may
+// be longer than 'size', its buffer is reused).
+struct ProtoStreamRecord {
+  uint64_t index = 0;
+  uint64_t offset = 0;
+  uint64_t size = 0;
+  std::string compressed;
+};
+
 class ProtoStreamReader {
  public:
   // Checks the magic number and the format version (a newer version says which
@@ -104,10 +114,23 @@ class ProtoStreamReader {
   // marker, absurd length (no huge allocation from a flipped byte).
   absl::StatusOr<bool> ReadProto(google::protobuf::Message* message);
 
+  // ReadProto in two steps, so that records can be decoded on several
+  // threads: ReadRecord reads the next record and checks its CRC (true), or
+  // the end marker (false); DecodeRecord inflates and parses one record into
+  // 'message', with '*scratch' as its buffer (const: safe on several threads
+  // at once). Errors as ReadProto's; a DecodeRecord error does not stop
+  // ReadRecord, the caller decides.
+  absl::StatusOr<bool> ReadRecord(ProtoStreamRecord* record);
+  absl::Status DecodeRecord(const ProtoStreamRecord& record,
+                            google::protobuf::Message* message,
+                            std::string* scratch) const;
+
  private:
   ProtoStreamReader(std::string path, std::FILE* file, uint64_t file_size);
   absl::Status ReadExactly(void* data, uint64_t size);
   absl::Status Error(const std::string& what) const;
+  absl::Status RecordError(uint64_t index, uint64_t offset,
+                           const std::string& what) const;
 
   const std::string path_;
   std::FILE* file_;
@@ -119,6 +142,10 @@ class ProtoStreamReader {
   uint32_t format_version_ = 0;
   bool at_end_ = false;
   absl::Status status_;  // the first error; returned again on later calls
+  // Reused from record to record (only grown): a fresh, zero-filled buffer
+  // per record took a third of the time of reading site_floor's state.
+  ProtoStreamRecord record_;
+  std::string serialized_;
 };
 
 }  // namespace io

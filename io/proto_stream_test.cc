@@ -189,6 +189,51 @@ std::string Compress(const std::string& bytes) {
   return out;
 }
 
+TEST(ProtoStreamTest, RecordsReadFirstAndDecodedLaterAreTheSame) {
+  const std::string path =
+      (TestFolder("two_steps") / "state.pbstream").string();
+  const std::vector<proto::StateRecord> records = MakeRecords(500, 3);
+  ASSERT_TRUE(WriteRecords(path, records).ok());
+  // Via the frames: each encoded record is what WriteProto appends.
+  for (const proto::StateRecord& record : records) {
+    const absl::StatusOr<std::string> frame =
+        ProtoStreamWriter::EncodeRecord(record);
+    ASSERT_TRUE(frame.ok()) << frame.status();
+    EXPECT_TRUE(absl::StrContains(ReadBytes(path), *frame));
+  }
+  absl::StatusOr<std::unique_ptr<ProtoStreamReader>> reader =
+      ProtoStreamReader::Open(path);
+  ASSERT_TRUE(reader.ok()) << reader.status();
+  std::vector<ProtoStreamRecord> frames(records.size());
+  for (ProtoStreamRecord& frame : frames) {
+    const absl::StatusOr<bool> more = (*reader)->ReadRecord(&frame);
+    ASSERT_TRUE(more.ok() && *more) << more.status();
+  }
+  ProtoStreamRecord after_the_end;
+  const absl::StatusOr<bool> end = (*reader)->ReadRecord(&after_the_end);
+  ASSERT_TRUE(end.ok()) << end.status();
+  EXPECT_FALSE(*end);
+  // Decoded in reverse order, after the end marker.
+  std::string scratch;
+  for (size_t i = records.size(); i-- > 0;) {
+    EXPECT_EQ(frames[i].index, i);
+    proto::StateRecord decoded;
+    ASSERT_TRUE((*reader)->DecodeRecord(frames[i], &decoded, &scratch).ok());
+    EXPECT_EQ(decoded.SerializeAsString(), records[i].SerializeAsString())
+        << "record " << i;
+  }
+  // A damaged frame's error names the file and its own record and offset.
+  ProtoStreamRecord damaged = frames[2];
+  damaged.compressed[damaged.size / 2] ^= 0x5a;
+  proto::StateRecord decoded;
+  const absl::Status status =
+      (*reader)->DecodeRecord(damaged, &decoded, &scratch);
+  EXPECT_FALSE(status.ok());
+  EXPECT_THAT(
+      std::string(status.message()),
+      HasSubstr(absl::StrCat(path, ": record 2 at byte ", frames[2].offset)));
+}
+
 TEST(ProtoStreamTest, RoundTrip) {
   const std::string path =
       (TestFolder("round_trip") / "state.pbstream").string();

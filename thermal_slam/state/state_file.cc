@@ -21,9 +21,10 @@ namespace {
 
 // Thermal cloud records are encoded on this many threads (`run` writes its
 // other outputs beside the state file, which leaves a core mostly idle), in
-// batches of this many clouds.
+// batches of this many clouds; records are read back the same way.
 constexpr int kEncodingThreads = 2;
 constexpr size_t kCloudsPerBatch = 32;
+constexpr size_t kRecordsPerBatch = 32;
 
 // The record kinds in the order a file holds them.
 enum class Stage {
@@ -341,6 +342,73 @@ absl::Status WriteStateFile(const SavedState& state, const std::string& path) {
   return writer.Close();
 }
 
+namespace {
+
+// Reads records in batches and decodes them (inflate and parse, most of the
+// time of reading) on kEncodingThreads threads; hands them out in file order,
+// and a record's error only when its turn comes, so the first error in file
+// order is the one reported.
+class BatchedRecordReader {
+ public:
+  explicit BatchedRecordReader(io::ProtoStreamReader* reader)
+      : reader_(reader), scratch_(kEncodingThreads) {}
+
+  // The next record: true, false after the end marker, or the first error.
+  absl::StatusOr<bool> Next(proto::StateRecord* record) {
+    if (next_ == decoded_.size()) {
+      if (!read_status_.ok()) return read_status_;
+      if (at_end_) return false;
+      ReadBatch();
+      if (decoded_.empty()) return Next(record);
+    }
+    const size_t i = next_++;
+    if (!decode_status_[i].ok()) return decode_status_[i];
+    record->Swap(&decoded_[i]);
+    return true;
+  }
+
+ private:
+  void ReadBatch() {
+    frames_.resize(kRecordsPerBatch);
+    size_t n = 0;
+    for (; n < kRecordsPerBatch; ++n) {
+      absl::StatusOr<bool> more = reader_->ReadRecord(&frames_[n]);
+      if (!more.ok()) read_status_ = more.status();
+      if (!more.ok() || !*more) {
+        at_end_ = more.ok();
+        break;
+      }
+    }
+    decoded_.assign(n, proto::StateRecord());
+    decode_status_.assign(n, absl::OkStatus());
+    next_ = 0;
+    const auto decode = [this, n](const size_t first) {
+      for (size_t i = first; i < n; i += kEncodingThreads) {
+        decode_status_[i] =
+            reader_->DecodeRecord(frames_[i], &decoded_[i], &scratch_[first]);
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (size_t t = 1; t < static_cast<size_t>(kEncodingThreads) && t < n;
+         ++t) {
+      helpers.emplace_back(decode, t);
+    }
+    decode(0);
+    for (std::thread& helper : helpers) helper.join();
+  }
+
+  io::ProtoStreamReader* const reader_;
+  std::vector<io::ProtoStreamRecord> frames_;
+  std::vector<proto::StateRecord> decoded_;
+  std::vector<absl::Status> decode_status_;
+  std::vector<std::string> scratch_;  // one inflate buffer per thread
+  size_t next_ = 0;
+  absl::Status read_status_;
+  bool at_end_ = false;
+};
+
+}  // namespace
+
 absl::StatusOr<SavedState> ReadStateFile(const std::string& path) {
   absl::StatusOr<std::unique_ptr<io::ProtoStreamReader>> reader =
       io::ProtoStreamReader::Open(path);
@@ -356,9 +424,10 @@ absl::StatusOr<SavedState> ReadStateFile(const std::string& path) {
   // The trajectory whose submaps and nodes may follow; nodes after submaps.
   int current_trajectory = -1;
   bool in_nodes = false;
+  BatchedRecordReader records(reader->get());
   proto::StateRecord record;
   for (;; ++index) {
-    absl::StatusOr<bool> more = (*reader)->ReadProto(&record);
+    absl::StatusOr<bool> more = records.Next(&record);
     if (!more.ok()) return more.status();
     if (!*more) break;
     const proto::StateRecord::RecordCase kind = record.record_case();
