@@ -95,6 +95,9 @@ THERMAL = {
     correspondence_reuse_max_rotation = math.rad(0.2),
     -- The final optimisation's search runs while nothing else does.
     num_search_threads = 2,
+    -- The 10-14 m views are there for the map's coverage: in the pairs they
+    -- made site_floor seed 4 worse (ATE RMSE 0.0068 -> 0.0076 m).
+    max_point_range = 10.,
   },
   output = {
     colour_scale_min = 10.,

@@ -39,6 +39,8 @@ class CompactThermalCloud {
   Eigen::Vector3f position(size_t i) const;
   Eigen::Vector2f normal(size_t i) const;
   float temperature(size_t i) const { return temperature_[i]; }
+  // Camera centre at the image stamp, in the node frame.
+  const Eigen::Vector3f& camera_position() const { return camera_position_; }
 
   // The original cloud.
   ThermalCloud Decode() const;

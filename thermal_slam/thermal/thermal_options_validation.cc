@@ -127,7 +127,8 @@ absl::Status ValidateResiduals(const proto::ThermalResidualOptions& o) {
                     {"correspondence_reuse_max_translation",
                      o.correspondence_reuse_max_translation()},
                     {"correspondence_reuse_max_rotation",
-                     o.correspondence_reuse_max_rotation()}},
+                     o.correspondence_reuse_max_rotation()},
+                    {"max_point_range", o.max_point_range()}},
                    /*positive=*/false),
        CheckFinite(
            "residuals.",

@@ -81,6 +81,8 @@ TEST(ThermalOptionsValidationTest, NamesTheKeyOfEveryGroup) {
              o->mutable_residuals()->set_correspondence_reuse_max_rotation(
                  -0.01);
            }},
+          {"thermal.residuals.max_point_range",
+           [](auto* o) { o->mutable_residuals()->set_max_point_range(-1.); }},
           {"thermal.residuals.num_search_threads",
            [](auto* o) { o->mutable_residuals()->set_num_search_threads(0); }},
           {"thermal.output.colour_scale_max",

@@ -512,25 +512,46 @@ void ThermalPlugin::AddResiduals(
   // Whole partner clouds per thread; each pair's results stay in the pair, so
   // the residuals go into the problem in the same order whatever the number
   // of threads.
+  const float max_point_range = static_cast<float>(options.max_point_range());
   const std::vector<std::pair<const Node*, std::vector<Pair*>>> groups(
       by_j.begin(), by_j.end());
   const auto search_groups = [&](const size_t first, const size_t step) {
     for (size_t g = first; g < groups.size(); g += step) {
       const Node* node_j = groups[g].first;
-      const ThermalCloudIndex index(std::make_shared<const ThermalCloud>(
-                                        node_j->cloud->DecodeForMatching()),
-                                    options.temperature_scale(),
-                                    options.gradient_neighbours());
+      ThermalCloud cloud_j = node_j->cloud->DecodeForMatching();
+      if (max_point_range > 0.) {
+        const Eigen::Vector3f camera = cloud_j.camera_position;
+        cloud_j.points.erase(
+            std::remove_if(cloud_j.points.begin(), cloud_j.points.end(),
+                           [&](const ThermalPoint& p) {
+                             return (p.position - camera).norm() >
+                                    max_point_range;
+                           }),
+            cloud_j.points.end());
+      }
+      const ThermalCloudIndex index(
+          std::make_shared<const ThermalCloud>(std::move(cloud_j)),
+          options.temperature_scale(), options.gradient_neighbours());
       const common::Rigid2d pose_j = ToRigid2(node_j->pose);
       for (Pair* pair : groups[g].second) {
         const CompactThermalCloud& cloud_i = *pair->i->cloud;
+        std::vector<size_t> eligible;
+        eligible.reserve(cloud_i.size());
+        for (size_t k = 0; k < cloud_i.size(); ++k) {
+          if (max_point_range <= 0. ||
+              (cloud_i.position(k) - cloud_i.camera_position()).norm() <=
+                  max_point_range) {
+            eligible.push_back(k);
+          }
+        }
         const size_t stride = std::max<size_t>(
-            1, cloud_i.size() /
+            1, eligible.size() /
                    std::max(1, options.max_correspondences_per_pair()));
         pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
         std::vector<ThermalCorrespondence>& correspondences =
             pair->correspondences;
-        for (size_t k = stride / 2; k < cloud_i.size(); k += stride) {
+        for (size_t e = stride / 2; e < eligible.size(); e += stride) {
+          const size_t k = eligible[e];
           const Eigen::Vector3f a_position = cloud_i.position(k);
           const float a_temperature = cloud_i.temperature(k);
           const Eigen::Vector2d a_in_j =
