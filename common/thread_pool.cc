@@ -1,5 +1,7 @@
 #include "common/thread_pool.h"
 
+#include <algorithm>
+
 #include "glog/logging.h"
 
 namespace thermal_slam {
@@ -55,6 +57,22 @@ void ThreadPool::DoWork() {
     absl::MutexLock lock(&mutex_);
     --in_flight_;
   }
+}
+
+void ParallelForStrided(const int num_threads, const size_t n,
+                        const std::function<void(size_t i, int thread)>& work) {
+  CHECK_GE(num_threads, 1);
+  const int used = static_cast<int>(std::min<size_t>(
+      static_cast<size_t>(num_threads), std::max<size_t>(n, 1)));
+  const auto run = [&work, n, used](const int thread) {
+    for (size_t i = static_cast<size_t>(thread); i < n; i += used) {
+      work(i, thread);
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < used; ++t) helpers.emplace_back(run, t);
+  run(0);
+  for (std::thread& helper : helpers) helper.join();
 }
 
 }  // namespace common

@@ -38,6 +38,14 @@ class ThreadPool {
   std::vector<std::thread> workers_;
 };
 
+// Runs work(i, thread) for every i in [0, n) on 'num_threads' threads, the
+// calling one included (at most n of them): thread t takes i = t,
+// t + num_threads, ..., so which thread does what is fixed. Returns when all
+// are done. For short bursts (a batch of records, one optimisation's search)
+// where a pool would sit idle in between.
+void ParallelForStrided(int num_threads, size_t n,
+                        const std::function<void(size_t i, int thread)>& work);
+
 }  // namespace common
 }  // namespace thermal_slam
 

@@ -17,6 +17,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/thread_pool.h"
 #include "glog/logging.h"
 #include "io/builtin_sources.h"
 #include "io/tum_trajectory.h"
@@ -38,7 +39,7 @@ namespace {
 
 // The session's thermal clouds are decoded and converted for the state on
 // this many threads (nothing else runs then).
-constexpr size_t kConversionThreads = 2;
+constexpr int kConversionThreads = 2;
 
 // Prints "42.0 %  RTF 3.1x  ETA 12 s" lines: in place on a terminal, else every
 // tenth of the input.
@@ -249,20 +250,9 @@ absl::StatusOr<OfflineRunResult> RunOffline(
       free_space = state::FreeSpaceForThermalMap(pose_graph.nodes, options);
     });
     new_clouds = thermal_plugin->TakeCompactClouds();
-    std::map<mapping::NodeId, common::Rigid3d> poses;
-    for (const proto::NodeState& node : pose_graph.nodes) {
-      const absl::StatusOr<common::Rigid3d> pose =
-          mapping::Rigid3dFromStateProto(node.global_pose(), "node");
-      if (pose.ok()) poses[mapping::FromProto(node.id())] = *pose;
-    }
-    const common::Rigid3d lift = common::Rigid3d::Translation(
-        Eigen::Vector3d(0., 0., options.sensors().laser_height_above_floor()));
-    thermal::ThermalMap fused(options.thermal().map());
-    for (const auto& [id, cloud] : new_clouds) {
-      const auto pose = poses.find(id);
-      if (pose != poses.end())
-        fused.AddCloud(cloud->Decode(), lift * pose->second);
-    }
+    const thermal::ThermalMap fused = thermal::FuseThermalClouds(
+        new_clouds, state::NodeGlobalPoses(pose_graph.nodes),
+        options.sensors().laser_height_above_floor(), options.thermal().map());
     renderer.join();
     if (!free_space.ok()) return free_space.status();
     occupancy = std::move(*free_space);
@@ -324,21 +314,13 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   }
   const size_t first_new = saved.thermal_clouds.size();
   saved.thermal_clouds.resize(first_new + to_convert.size());
-  const auto convert = [&saved, &to_convert, first_new](const size_t first) {
-    for (size_t i = first; i < to_convert.size(); i += kConversionThreads) {
-      saved.thermal_clouds[first_new + i] = thermal::ThermalCloudToProto(
-          to_convert[i].first, to_convert[i].second->Decode());
-      to_convert[i].second.reset();
-    }
-  };
-  {
-    std::vector<std::thread> helpers;
-    for (size_t t = 1; t < kConversionThreads; ++t) {
-      helpers.emplace_back(convert, t);
-    }
-    convert(0);
-    for (std::thread& helper : helpers) helper.join();
-  }
+  common::ParallelForStrided(
+      kConversionThreads, to_convert.size(),
+      [&saved, &to_convert, first_new](const size_t i, int) {
+        saved.thermal_clouds[first_new + i] = thermal::ThermalCloudToProto(
+            to_convert[i].first, to_convert[i].second->Decode());
+        to_convert[i].second.reset();
+      });
   if (!append_only) {
     std::sort(saved.thermal_clouds.begin(), saved.thermal_clouds.end(),
               [](const proto::ThermalCloudState& a,

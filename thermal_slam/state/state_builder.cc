@@ -39,6 +39,17 @@ ThermalCloudsOf(const SavedState& state) {
   return clouds;
 }
 
+std::map<mapping::NodeId, common::Rigid3d> NodeGlobalPoses(
+    const std::vector<proto::NodeState>& nodes) {
+  std::map<mapping::NodeId, common::Rigid3d> poses;
+  for (const proto::NodeState& node : nodes) {
+    const absl::StatusOr<common::Rigid3d> pose =
+        mapping::Rigid3dFromStateProto(node.global_pose(), "node");
+    if (pose.ok()) poses[mapping::FromProto(node.id())] = *pose;
+  }
+  return poses;
+}
+
 absl::StatusOr<std::optional<OccupancyImage>> FreeSpaceForThermalMap(
     const std::vector<proto::NodeState>& nodes,
     const proto::ThermalSlamOptions& options) {
@@ -55,12 +66,8 @@ absl::StatusOr<std::vector<thermal::ThermalMapPoint>> FuseThermalMap(
                    std::shared_ptr<const thermal::ThermalCloud>>& clouds,
     const mapping::PoseGraphState& pose_graph,
     const proto::ThermalSlamOptions& options) {
-  std::map<mapping::NodeId, common::Rigid3d> poses;
-  for (const proto::NodeState& node : pose_graph.nodes) {
-    const absl::StatusOr<common::Rigid3d> pose =
-        mapping::Rigid3dFromStateProto(node.global_pose(), "node");
-    if (pose.ok()) poses[mapping::FromProto(node.id())] = *pose;
-  }
+  const std::map<mapping::NodeId, common::Rigid3d> poses =
+      NodeGlobalPoses(pose_graph.nodes);
   const absl::StatusOr<std::optional<OccupancyImage>> free_space =
       FreeSpaceForThermalMap(pose_graph.nodes, options);
   if (!free_space.ok()) return free_space.status();

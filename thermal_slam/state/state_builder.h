@@ -10,6 +10,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "common/rigid_transform.h"
 #include "mapping/id.h"
 #include "mapping/map_builder.h"
 #include "proto/state.pb.h"
@@ -32,6 +33,11 @@ absl::Status LoadIntoMapBuilder(const SavedState& state, bool freeze,
 absl::StatusOr<
     std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>>
 ThermalCloudsOf(const SavedState& state);
+
+// The global pose of every node whose pose decodes (the thermal map's
+// placement).
+std::map<mapping::NodeId, common::Rigid3d> NodeGlobalPoses(
+    const std::vector<proto::NodeState>& nodes);
 
 // The occupancy map of 'nodes' (map.png's) if the thermal map drops points in
 // free space (thermal.map.drop_points_in_free_space), nothing otherwise.

@@ -4,12 +4,12 @@
 #include <map>
 #include <set>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/thread_pool.h"
 #include "common/version.h"
 #include "io/proto_stream.h"
 #include "mapping/pose_graph_state.h"
@@ -315,19 +315,13 @@ absl::Status WriteStateFile(const SavedState& state, const std::string& path) {
        begin += kCloudsPerBatch) {
     const size_t end = std::min(clouds.size(), begin + kCloudsPerBatch);
     frames.assign(end - begin, std::string());
-    const auto encode = [&clouds, &frames, begin, end](const size_t first) {
-      proto::StateRecord cloud_record;
-      for (size_t i = first; i < end; i += kEncodingThreads) {
-        *cloud_record.mutable_thermal_cloud() = clouds[i];
-        frames[i - begin] = io::ProtoStreamWriter::EncodeRecord(cloud_record);
-      }
-    };
-    std::vector<std::thread> helpers;
-    for (int t = 1; t < kEncodingThreads; ++t) {
-      helpers.emplace_back(encode, begin + t);
-    }
-    encode(begin);
-    for (std::thread& helper : helpers) helper.join();
+    common::ParallelForStrided(
+        kEncodingThreads, end - begin,
+        [&clouds, &frames, begin](size_t i, int) {
+          proto::StateRecord cloud_record;
+          *cloud_record.mutable_thermal_cloud() = clouds[begin + i];
+          frames[i] = io::ProtoStreamWriter::EncodeRecord(cloud_record);
+        });
     for (const absl::StatusOr<std::string>& frame : frames) {
       status = writer.WriteEncodedRecord(frame);
       if (!status.ok()) break;
@@ -382,19 +376,11 @@ class BatchedRecordReader {
     decoded_.assign(n, proto::StateRecord());
     decode_status_.assign(n, absl::OkStatus());
     next_ = 0;
-    const auto decode = [this, n](const size_t first) {
-      for (size_t i = first; i < n; i += kEncodingThreads) {
-        decode_status_[i] =
-            reader_->DecodeRecord(frames_[i], &decoded_[i], &scratch_[first]);
-      }
-    };
-    std::vector<std::thread> helpers;
-    for (size_t t = 1; t < static_cast<size_t>(kEncodingThreads) && t < n;
-         ++t) {
-      helpers.emplace_back(decode, t);
-    }
-    decode(0);
-    for (std::thread& helper : helpers) helper.join();
+    common::ParallelForStrided(
+        kEncodingThreads, n, [this](const size_t i, const int thread) {
+          decode_status_[i] = reader_->DecodeRecord(frames_[i], &decoded_[i],
+                                                    &scratch_[thread]);
+        });
   }
 
   io::ProtoStreamReader* const reader_;

@@ -33,21 +33,55 @@ ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
   return result;
 }
 
+namespace {
+
+template <typename Cloud, typename Decode>
+ThermalMap Fuse(
+    const std::map<mapping::NodeId, std::shared_ptr<const Cloud>>& clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const double z_offset, const proto::ThermalMapOptions& options,
+    const Decode& decode) {
+  ThermalMap map(options);
+  const common::Rigid3d lift =
+      common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
+  for (const auto& [id, cloud] : clouds) {
+    const auto it = map_from_node.find(id);
+    if (it == map_from_node.end()) continue;
+    map.AddCloud(decode(*cloud), lift * it->second);
+  }
+  return map;
+}
+
+}  // namespace
+
+ThermalMap FuseThermalClouds(
+    const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const double z_offset, const proto::ThermalMapOptions& options) {
+  return Fuse(
+      clouds, map_from_node, z_offset, options,
+      [](const ThermalCloud& cloud) -> const ThermalCloud& { return cloud; });
+}
+
+ThermalMap FuseThermalClouds(
+    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const double z_offset, const proto::ThermalMapOptions& options) {
+  return Fuse(clouds, map_from_node, z_offset, options,
+              [](const CompactThermalCloud& cloud) { return cloud.Decode(); });
+}
+
 ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
     const double z_offset, const proto::ThermalOptions& options,
     const OccupancyImage* const free_space) {
-  ThermalMap map(options.map());
-  const common::Rigid3d lift =
-      common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
-  for (const auto& [id, cloud] : clouds) {
-    const auto it = map_from_node.find(id);
-    if (it == map_from_node.end()) continue;
-    map.AddCloud(*cloud, lift * it->second);
-  }
-  return FinishThermalMap(map, options, free_space);
+  return FinishThermalMap(
+      FuseThermalClouds(clouds, map_from_node, z_offset, options.map()),
+      options, free_space);
 }
 
 std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(

@@ -10,6 +10,7 @@
 #include "mapping/id.h"
 #include "proto/thermal_options.pb.h"
 #include "thermal_slam/map_rendering.h"
+#include "thermal_slam/thermal/compact_thermal_cloud.h"
 #include "thermal_slam/thermal/non_wall_filter.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_map.h"
@@ -36,9 +37,22 @@ ThermalMapBuildResult BuildThermalMap(
     double z_offset, const proto::ThermalOptions& options,
     const OccupancyImage* free_space = nullptr);
 
-// The last steps of BuildThermalMap, for a caller that fused the clouds into
-// 'map' itself: extracts the points, drops those in free pixels of
-// 'free_space' (if given) and applies the non-wall filter if enabled.
+// BuildThermalMap in two steps, for a caller with work to do in between:
+// FuseThermalClouds places the clouds at 'map_from_node' (nodes without a
+// pose are skipped) with 'z_offset' added to every height and fuses them (the
+// compact clouds decoded one at a time); FinishThermalMap extracts the points,
+// drops those in free pixels of 'free_space' (if given) and applies the
+// non-wall filter if enabled.
+ThermalMap FuseThermalClouds(
+    const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    double z_offset, const proto::ThermalMapOptions& options);
+ThermalMap FuseThermalClouds(
+    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    double z_offset, const proto::ThermalMapOptions& options);
 ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
                                        const proto::ThermalOptions& options,
                                        const OccupancyImage* free_space);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/thread_pool.h"
 #include "common/transform_proto.h"
 #include "glog/logging.h"
 #include "sensor/camera_model.h"
@@ -515,73 +515,64 @@ void ThermalPlugin::AddResiduals(
   const float max_point_range = static_cast<float>(options.max_point_range());
   const std::vector<std::pair<const Node*, std::vector<Pair*>>> groups(
       by_j.begin(), by_j.end());
-  const auto search_groups = [&](const size_t first, const size_t step) {
-    for (size_t g = first; g < groups.size(); g += step) {
-      const Node* node_j = groups[g].first;
-      ThermalCloud cloud_j = node_j->cloud->DecodeForMatching();
-      if (max_point_range > 0.) {
-        const Eigen::Vector3f camera = cloud_j.camera_position;
-        cloud_j.points.erase(
-            std::remove_if(cloud_j.points.begin(), cloud_j.points.end(),
-                           [&](const ThermalPoint& p) {
-                             return (p.position - camera).norm() >
-                                    max_point_range;
-                           }),
-            cloud_j.points.end());
+  const auto search_group = [&](const size_t g, int) {
+    const Node* node_j = groups[g].first;
+    ThermalCloud cloud_j = node_j->cloud->DecodeForMatching();
+    if (max_point_range > 0.) {
+      const Eigen::Vector3f camera = cloud_j.camera_position;
+      cloud_j.points.erase(
+          std::remove_if(cloud_j.points.begin(), cloud_j.points.end(),
+                         [&](const ThermalPoint& p) {
+                           return (p.position - camera).norm() >
+                                  max_point_range;
+                         }),
+          cloud_j.points.end());
+    }
+    const ThermalCloudIndex index(
+        std::make_shared<const ThermalCloud>(std::move(cloud_j)),
+        options.temperature_scale(), options.gradient_neighbours());
+    const common::Rigid2d pose_j = ToRigid2(node_j->pose);
+    for (Pair* pair : groups[g].second) {
+      const CompactThermalCloud& cloud_i = *pair->i->cloud;
+      std::vector<size_t> eligible;
+      eligible.reserve(cloud_i.size());
+      for (size_t k = 0; k < cloud_i.size(); ++k) {
+        if (max_point_range <= 0. ||
+            (cloud_i.position(k) - cloud_i.camera_position()).norm() <=
+                max_point_range) {
+          eligible.push_back(k);
+        }
       }
-      const ThermalCloudIndex index(
-          std::make_shared<const ThermalCloud>(std::move(cloud_j)),
-          options.temperature_scale(), options.gradient_neighbours());
-      const common::Rigid2d pose_j = ToRigid2(node_j->pose);
-      for (Pair* pair : groups[g].second) {
-        const CompactThermalCloud& cloud_i = *pair->i->cloud;
-        std::vector<size_t> eligible;
-        eligible.reserve(cloud_i.size());
-        for (size_t k = 0; k < cloud_i.size(); ++k) {
-          if (max_point_range <= 0. ||
-              (cloud_i.position(k) - cloud_i.camera_position()).norm() <=
-                  max_point_range) {
-            eligible.push_back(k);
-          }
-        }
-        const size_t stride = std::max<size_t>(
-            1, eligible.size() /
-                   std::max(1, options.max_correspondences_per_pair()));
-        pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
-        std::vector<ThermalCorrespondence>& correspondences =
-            pair->correspondences;
-        for (size_t e = stride / 2; e < eligible.size(); e += stride) {
-          const size_t k = eligible[e];
-          const Eigen::Vector3f a_position = cloud_i.position(k);
-          const float a_temperature = cloud_i.temperature(k);
-          const Eigen::Vector2d a_in_j =
-              pair->j_from_i * a_position.head<2>().cast<double>();
-          const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a_position.z());
-          const std::optional<int> b = index.FindNearest(
-              query, a_temperature, options.max_correspondence_distance());
-          if (!b.has_value()) continue;
-          const ThermalPoint& pb = index.cloud().points[*b];
-          // Opposite faces of a thin wall are not the same surface.
-          const Eigen::Vector2d normal_a_in_j =
-              pair->j_from_i.rotation() * cloud_i.normal(k).cast<double>();
-          if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
-          correspondences.push_back(ThermalCorrespondence{
-              a_position.cast<double>(), a_temperature,
-              pb.position.cast<double>(), pb.normal.cast<double>(),
-              index.gradient(*b), pb.temperature});
-        }
+      const size_t stride = std::max<size_t>(
+          1, eligible.size() /
+                 std::max(1, options.max_correspondences_per_pair()));
+      pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
+      std::vector<ThermalCorrespondence>& correspondences =
+          pair->correspondences;
+      for (size_t e = stride / 2; e < eligible.size(); e += stride) {
+        const size_t k = eligible[e];
+        const Eigen::Vector3f a_position = cloud_i.position(k);
+        const float a_temperature = cloud_i.temperature(k);
+        const Eigen::Vector2d a_in_j =
+            pair->j_from_i * a_position.head<2>().cast<double>();
+        const Eigen::Vector3d query(a_in_j.x(), a_in_j.y(), a_position.z());
+        const std::optional<int> b = index.FindNearest(
+            query, a_temperature, options.max_correspondence_distance());
+        if (!b.has_value()) continue;
+        const ThermalPoint& pb = index.cloud().points[*b];
+        // Opposite faces of a thin wall are not the same surface.
+        const Eigen::Vector2d normal_a_in_j =
+            pair->j_from_i.rotation() * cloud_i.normal(k).cast<double>();
+        if (normal_a_in_j.dot(pb.normal.cast<double>()) <= 0.) continue;
+        correspondences.push_back(ThermalCorrespondence{
+            a_position.cast<double>(), a_temperature,
+            pb.position.cast<double>(), pb.normal.cast<double>(),
+            index.gradient(*b), pb.temperature});
       }
     }
   };
-  const size_t num_threads = static_cast<size_t>(
-      std::max(1, std::min<int>(options.num_search_threads(),
-                                static_cast<int>(groups.size()))));
-  std::vector<std::thread> helpers;
-  for (size_t t = 1; t < num_threads; ++t) {
-    helpers.emplace_back(search_groups, t, num_threads);
-  }
-  search_groups(0, num_threads);
-  for (std::thread& helper : helpers) helper.join();
+  common::ParallelForStrided(options.num_search_threads(), groups.size(),
+                             search_group);
   for (const auto& [node_j, pairs_of_j] : groups) {
     for (Pair* pair : pairs_of_j) {
       if (keep_correspondences) {
