@@ -290,9 +290,12 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   pose_graph = mapping::PoseGraphState();
   thermal_map = {};
   // This session's clouds, as CollectState would add them (nodes of the pose
-  // graph that have no loaded cloud), converted on kConversionThreads threads
-  // and each freed once converted, so that the decoded clouds never exist all
-  // at once.
+  // graph that have no loaded cloud). Converted to protos only as the state
+  // file is written, a batch at a time, each compact cloud freed once
+  // converted, so that the decoded clouds never exist all at once; unless the
+  // outputs need them too (the ground-truth thermal map), or they must be
+  // sorted among the loaded ones: then converted here, on kConversionThreads
+  // threads.
   std::set<mapping::NodeId> nodes;
   for (const proto::NodeState& node : saved.nodes) {
     nodes.insert(mapping::FromProto(node.id()));
@@ -301,7 +304,6 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   for (const proto::ThermalCloudState& cloud : saved.thermal_clouds) {
     have_cloud.insert(mapping::FromProto(cloud.node_id()));
   }
-  const bool append_only = have_cloud.empty();
   std::vector<std::pair<mapping::NodeId,
                         std::shared_ptr<const thermal::CompactThermalCloud>>>
       to_convert;
@@ -312,16 +314,28 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     }
     to_convert.emplace_back(it->first, std::move(it->second));
   }
-  const size_t first_new = saved.thermal_clouds.size();
-  saved.thermal_clouds.resize(first_new + to_convert.size());
-  common::ParallelForStrided(
-      kConversionThreads, to_convert.size(),
-      [&saved, &to_convert, first_new](const size_t i, int) {
-        saved.thermal_clouds[first_new + i] = thermal::ThermalCloudToProto(
-            to_convert[i].first, to_convert[i].second->Decode());
-        to_convert[i].second.reset();
-      });
-  if (!append_only) {
+  const auto convert = [&to_convert](const size_t i) {
+    proto::ThermalCloudState cloud = thermal::ThermalCloudToProto(
+        to_convert[i].first, to_convert[i].second->Decode());
+    to_convert[i].second.reset();
+    return cloud;
+  };
+  const bool after_loaded_clouds =
+      have_cloud.empty() || to_convert.empty() ||
+      *have_cloud.rbegin() < to_convert.front().first;
+  state::DeferredThermalClouds deferred;
+  if (after_loaded_clouds &&
+      !options.thermal().output().has_ground_truth_trajectory()) {
+    deferred.size = to_convert.size();
+    deferred.make = convert;
+  } else {
+    const size_t first_new = saved.thermal_clouds.size();
+    saved.thermal_clouds.resize(first_new + to_convert.size());
+    common::ParallelForStrided(
+        kConversionThreads, to_convert.size(),
+        [&saved, &convert, first_new](const size_t i, int) {
+          saved.thermal_clouds[first_new + i] = convert(i);
+        });
     std::sort(saved.thermal_clouds.begin(), saved.thermal_clouds.end(),
               [](const proto::ThermalCloudState& a,
                  const proto::ThermalCloudState& b) {
@@ -338,14 +352,15 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   // The state file (compression, ~2 s for site_floor with the plugin) and the
   // other outputs both only read 'saved': write them side by side.
   absl::Status state_status;
-  std::thread state_writer([&saved, &state_path, &state_status, &result] {
-    const auto save_start = std::chrono::steady_clock::now();
-    state_status = state::WriteStateFile(saved, state_path);
-    result.state_save_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                      save_start)
-            .count();
-  });
+  std::thread state_writer(
+      [&saved, &state_path, &deferred, &state_status, &result] {
+        const auto save_start = std::chrono::steady_clock::now();
+        state_status = state::WriteStateFile(saved, state_path, deferred);
+        result.state_save_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                          save_start)
+                .count();
+      });
   absl::StatusOr<std::vector<io::TimedPose>> poses =
       state::ScanPosesInMap(saved, trajectory_id);
   absl::Status status = poses.ok()

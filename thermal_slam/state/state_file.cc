@@ -138,6 +138,47 @@ proto::SerializationHeader CurrentHeader() {
   return header;
 }
 
+namespace {
+
+// A thermal cloud record against the nodes' stamps ('nodes': id -> time_ns)
+// and the previous cloud's node, which it advances.
+absl::Status ValidateThermalCloud(const proto::ThermalCloudState& cloud,
+                                  const std::map<Key, int64_t>& nodes,
+                                  Key* const last_cloud) {
+  const Key node = KeyOf(cloud.node_id());
+  const std::string name =
+      absl::StrCat("thermal cloud of ", Name("node", node));
+  const auto it = nodes.find(node);
+  if (it == nodes.end()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(name, ": the file holds no such node"));
+  }
+  if (node <= *last_cloud) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(name, ": node ids must be ascending and unique"));
+  }
+  *last_cloud = node;
+  if (cloud.node_time_ns() != it->second) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(name, ": stamp ", cloud.node_time_ns(),
+                     " ns differs from the node's ", it->second, " ns"));
+  }
+  const auto converted = thermal::ThermalCloudFromProto(cloud);
+  if (!converted.ok()) return converted.status();
+  return absl::OkStatus();
+}
+
+// Node id -> stamp (ns) of every node of 'state'.
+std::map<Key, int64_t> NodeStamps(const SavedState& state) {
+  std::map<Key, int64_t> stamps;
+  for (const proto::NodeState& node : state.nodes) {
+    stamps.emplace(KeyOf(node.id()), node.time_ns());
+  }
+  return stamps;
+}
+
+}  // namespace
+
 absl::Status ValidateSavedState(const SavedState& state) {
   const uint32_t version = state.header.content_version();
   if (version == 0) {
@@ -229,33 +270,18 @@ absl::Status ValidateSavedState(const SavedState& state) {
   }
   Key last_cloud{-1, -1};
   for (const proto::ThermalCloudState& cloud : state.thermal_clouds) {
-    const Key node = KeyOf(cloud.node_id());
-    const std::string name =
-        absl::StrCat("thermal cloud of ", Name("node", node));
-    const auto it = nodes.find(node);
-    if (it == nodes.end()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(name, ": the file holds no such node"));
+    if (absl::Status status = ValidateThermalCloud(cloud, nodes, &last_cloud);
+        !status.ok()) {
+      return status;
     }
-    if (node <= last_cloud) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(name, ": node ids must be ascending and unique"));
-    }
-    last_cloud = node;
-    if (cloud.node_time_ns() != it->second) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(name, ": stamp ", cloud.node_time_ns(),
-                       " ns differs from the node's ", it->second, " ns"));
-    }
-    const auto converted = thermal::ThermalCloudFromProto(cloud);
-    if (!converted.ok()) return converted.status();
   }
   const auto map = thermal::ThermalMapFromProto(state.thermal_map);
   if (!map.ok()) return map.status();
   return absl::OkStatus();
 }
 
-absl::Status WriteStateFile(const SavedState& state, const std::string& path) {
+absl::Status WriteStateFile(const SavedState& state, const std::string& path,
+                            const DeferredThermalClouds& deferred) {
   if (absl::Status status = ValidateSavedState(state); !status.ok()) {
     return absl::InvalidArgumentError(
         absl::StrCat("not writing ", path,
@@ -308,23 +334,58 @@ absl::Status WriteStateFile(const SavedState& state, const std::string& path) {
   }
   // The thermal clouds are most of the bytes (compressing them took ~2 s of
   // site_floor's end): encoded in batches, on kEncodingThreads threads, and
-  // written in order, so the bytes are the same.
+  // written in order, so the bytes are the same. The deferred ones are made
+  // (and validated) batch by batch too, so only a batch of them exists as
+  // protos at a time.
   const std::vector<proto::ThermalCloudState>& clouds = state.thermal_clouds;
+  const size_t num_clouds = clouds.size() + deferred.size;
+  std::map<Key, int64_t> node_stamps;
+  Key last_cloud{-1, -1};
+  if (deferred.size > 0) {
+    node_stamps = NodeStamps(state);
+    if (!clouds.empty()) last_cloud = KeyOf(clouds.back().node_id());
+  }
   std::vector<absl::StatusOr<std::string>> frames;
-  for (size_t begin = 0; status.ok() && begin < clouds.size();
+  std::vector<absl::Status> made;
+  for (size_t begin = 0; status.ok() && begin < num_clouds;
        begin += kCloudsPerBatch) {
-    const size_t end = std::min(clouds.size(), begin + kCloudsPerBatch);
+    const size_t end = std::min(num_clouds, begin + kCloudsPerBatch);
     frames.assign(end - begin, std::string());
+    made.assign(end - begin, absl::OkStatus());
+    std::vector<Key> deferred_nodes(end - begin, Key{-1, -1});
     common::ParallelForStrided(
-        kEncodingThreads, end - begin,
-        [&clouds, &frames, begin](size_t i, int) {
+        kEncodingThreads, end - begin, [&](size_t i, int) {
+          const size_t index = begin + i;
           proto::StateRecord cloud_record;
-          *cloud_record.mutable_thermal_cloud() = clouds[begin + i];
+          if (index < clouds.size()) {
+            *cloud_record.mutable_thermal_cloud() = clouds[index];
+          } else {
+            *cloud_record.mutable_thermal_cloud() =
+                deferred.make(index - clouds.size());
+            Key previous{-1, -1};  // the order is checked below, in sequence
+            made[i] = ValidateThermalCloud(cloud_record.thermal_cloud(),
+                                           node_stamps, &previous);
+            deferred_nodes[i] = previous;
+          }
           frames[i] = io::ProtoStreamWriter::EncodeRecord(cloud_record);
         });
-    for (const absl::StatusOr<std::string>& frame : frames) {
-      status = writer.WriteEncodedRecord(frame);
-      if (!status.ok()) break;
+    for (size_t i = 0; status.ok() && i < frames.size(); ++i) {
+      status = made[i];
+      if (status.ok() && begin + i >= clouds.size()) {
+        if (deferred_nodes[i] <= last_cloud) {
+          status = absl::InvalidArgumentError(
+              absl::StrCat("thermal cloud of ", Name("node", deferred_nodes[i]),
+                           ": node ids must be ascending and unique"));
+        }
+        last_cloud = deferred_nodes[i];
+      }
+      if (!status.ok()) {
+        status = absl::InvalidArgumentError(
+            absl::StrCat("not writing ", path,
+                         ", the state is inconsistent: ", status.message()));
+        break;
+      }
+      status = writer.WriteEncodedRecord(frames[i]);
     }
   }
   if (status.ok()) {

@@ -6,6 +6,7 @@
 // prescribes.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,9 +49,22 @@ proto::SerializationHeader CurrentHeader();
 // ...").
 absl::Status ValidateSavedState(const SavedState& state);
 
+// Thermal clouds made into records only as they are written: `run` has this
+// session's clouds in their compact form, and site_floor's 12.7 million
+// points as protos at once take ~250 MB (20 bytes a point). The i-th cloud,
+// for i in [0, size), is make(i): called once per i, from several threads at
+// once. Its node ids ascend and follow those of SavedState::thermal_clouds.
+struct DeferredThermalClouds {
+  size_t size = 0;
+  std::function<proto::ThermalCloudState(size_t)> make;
+};
+
 // Validates, then writes the records atomically (the old file stays intact on
-// any failure).
-absl::Status WriteStateFile(const SavedState& state, const std::string& path);
+// any failure). The file holds state.thermal_clouds followed by 'deferred''s
+// clouds, byte for byte what it would hold with those appended to
+// state.thermal_clouds; each deferred cloud is validated as it is made.
+absl::Status WriteStateFile(const SavedState& state, const std::string& path,
+                            const DeferredThermalClouds& deferred = {});
 
 // Reads and validates a state file. Errors name the file, the record index
 // and what is wrong: damaged framing (the stream reader's message), records

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 #include "common/testing/scratch_directory.h"
 #include "common/version.h"
@@ -170,6 +172,76 @@ TEST(StateFileTest, InconsistentStateIsNotWrittenAndTheOldFileStays) {
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.message().find("not writing"), std::string::npos);
   EXPECT_EQ(ReadBytes(path), before);
+}
+
+// The state's clouds from 'first_deferred' on, moved into a
+// DeferredThermalClouds that records how often each one was made.
+DeferredThermalClouds Defer(SavedState* state, const size_t first_deferred,
+                            std::vector<int>* times_made) {
+  auto clouds = std::make_shared<std::vector<proto::ThermalCloudState>>(
+      state->thermal_clouds.begin() + first_deferred,
+      state->thermal_clouds.end());
+  state->thermal_clouds.resize(first_deferred);
+  times_made->assign(clouds->size(), 0);
+  DeferredThermalClouds deferred;
+  deferred.size = clouds->size();
+  deferred.make = [clouds, times_made](const size_t i) {
+    ++(*times_made)[i];  // each i on one thread only
+    return (*clouds)[i];
+  };
+  return deferred;
+}
+
+TEST(StateFileTest, DeferredCloudsWriteTheSameBytes) {
+  SavedState state = SmallState();
+  // A cloud for the first node too, so that one is written from the state
+  // and one made as it is written.
+  proto::ThermalCloudState first = state.thermal_clouds[0];
+  *first.mutable_node_id() = state.nodes[0].id();
+  first.set_node_time_ns(state.nodes[0].time_ns());
+  state.thermal_clouds.insert(state.thermal_clouds.begin(), first);
+  const std::string eager_path = TempPath("eager.pbstream");
+  ASSERT_TRUE(WriteStateFile(state, eager_path).ok());
+  for (const size_t first_deferred : {0, 1, 2}) {
+    SavedState split = state;
+    std::vector<int> times_made;
+    const DeferredThermalClouds deferred =
+        Defer(&split, first_deferred, &times_made);
+    const std::string path = TempPath("deferred.pbstream");
+    ASSERT_TRUE(WriteStateFile(split, path, deferred).ok()) << first_deferred;
+    EXPECT_EQ(ReadBytes(path), ReadBytes(eager_path)) << first_deferred;
+    EXPECT_EQ(times_made, std::vector<int>(2 - first_deferred, 1));
+  }
+}
+
+TEST(StateFileTest, BadDeferredCloudIsNotWrittenAndTheOldFileStays) {
+  const std::string path = TempPath("keep_deferred.pbstream");
+  ASSERT_TRUE(WriteStateFile(SmallState(), path).ok());
+  const std::string before = ReadBytes(path);
+  std::vector<int> times_made;
+  {
+    // The same node's cloud twice: once in the state, once deferred.
+    SavedState twice = SmallState();
+    twice.thermal_clouds.push_back(twice.thermal_clouds[0]);
+    const absl::Status status =
+        WriteStateFile(twice, path, Defer(&twice, 1, &times_made));
+    ASSERT_FALSE(status.ok());
+    EXPECT_NE(status.message().find("not writing " + path), std::string::npos)
+        << status;
+    EXPECT_NE(status.message().find("ascending and unique"), std::string::npos)
+        << status;
+    EXPECT_EQ(ReadBytes(path), before);
+  }
+  {
+    SavedState unknown_node = SmallState();
+    unknown_node.thermal_clouds[0].mutable_node_id()->set_node_index(7);
+    const absl::Status status = WriteStateFile(
+        unknown_node, path, Defer(&unknown_node, 0, &times_made));
+    ASSERT_FALSE(status.ok());
+    EXPECT_NE(status.message().find("no such node"), std::string::npos)
+        << status;
+    EXPECT_EQ(ReadBytes(path), before);
+  }
 }
 
 TEST(StateFileTest, MissingFileIsAnError) {
