@@ -140,8 +140,21 @@ proto::SerializationHeader CurrentHeader() {
 
 namespace {
 
+// 'node', a thermal cloud's, after the previous cloud's '*last_cloud', which
+// it advances: clouds are in ascending node order, one per node at most.
+absl::Status CheckCloudOrder(const Key& node, Key* const last_cloud) {
+  if (node <= *last_cloud) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("thermal cloud of ", Name("node", node),
+                     ": node ids must be ascending and unique"));
+  }
+  *last_cloud = node;
+  return absl::OkStatus();
+}
+
 // A thermal cloud record against the nodes' stamps ('nodes': id -> time_ns)
-// and the previous cloud's node, which it advances.
+// and, unless 'last_cloud' is null, after the previous cloud's node
+// (CheckCloudOrder).
 absl::Status ValidateThermalCloud(const proto::ThermalCloudState& cloud,
                                   const std::map<Key, int64_t>& nodes,
                                   Key* const last_cloud) {
@@ -153,11 +166,11 @@ absl::Status ValidateThermalCloud(const proto::ThermalCloudState& cloud,
     return absl::InvalidArgumentError(
         absl::StrCat(name, ": the file holds no such node"));
   }
-  if (node <= *last_cloud) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(name, ": node ids must be ascending and unique"));
+  if (last_cloud != nullptr) {
+    if (absl::Status status = CheckCloudOrder(node, last_cloud); !status.ok()) {
+      return status;
+    }
   }
-  *last_cloud = node;
   if (cloud.node_time_ns() != it->second) {
     return absl::InvalidArgumentError(
         absl::StrCat(name, ": stamp ", cloud.node_time_ns(),
@@ -166,6 +179,12 @@ absl::Status ValidateThermalCloud(const proto::ThermalCloudState& cloud,
   const auto converted = thermal::ThermalCloudFromProto(cloud);
   if (!converted.ok()) return converted.status();
   return absl::OkStatus();
+}
+
+// WriteStateFile's refusal of an inconsistent state.
+absl::Status NotWriting(const std::string& path, const absl::Status& status) {
+  return absl::InvalidArgumentError(absl::StrCat(
+      "not writing ", path, ", the state is inconsistent: ", status.message()));
 }
 
 // Node id -> stamp (ns) of every node of 'state'.
@@ -283,9 +302,7 @@ absl::Status ValidateSavedState(const SavedState& state) {
 absl::Status WriteStateFile(const SavedState& state, const std::string& path,
                             const DeferredThermalClouds& deferred) {
   if (absl::Status status = ValidateSavedState(state); !status.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("not writing ", path,
-                     ", the state is inconsistent: ", status.message()));
+    return NotWriting(path, status);
   }
   io::ProtoStreamWriter writer(path);
   proto::StateRecord record;
@@ -352,7 +369,7 @@ absl::Status WriteStateFile(const SavedState& state, const std::string& path,
     const size_t end = std::min(num_clouds, begin + kCloudsPerBatch);
     frames.assign(end - begin, std::string());
     made.assign(end - begin, absl::OkStatus());
-    std::vector<Key> deferred_nodes(end - begin, Key{-1, -1});
+    std::vector<Key> deferred_nodes(end - begin);
     common::ParallelForStrided(
         kEncodingThreads, end - begin, [&](size_t i, int) {
           const size_t index = begin + i;
@@ -362,28 +379,20 @@ absl::Status WriteStateFile(const SavedState& state, const std::string& path,
           } else {
             *cloud_record.mutable_thermal_cloud() =
                 deferred.make(index - clouds.size());
-            Key previous{-1, -1};  // the order is checked below, in sequence
+            // The order is checked below, in sequence.
             made[i] = ValidateThermalCloud(cloud_record.thermal_cloud(),
-                                           node_stamps, &previous);
-            deferred_nodes[i] = previous;
+                                           node_stamps, nullptr);
+            deferred_nodes[i] = KeyOf(cloud_record.thermal_cloud().node_id());
           }
           frames[i] = io::ProtoStreamWriter::EncodeRecord(cloud_record);
         });
     for (size_t i = 0; status.ok() && i < frames.size(); ++i) {
-      status = made[i];
-      if (status.ok() && begin + i >= clouds.size()) {
-        if (deferred_nodes[i] <= last_cloud) {
-          status = absl::InvalidArgumentError(
-              absl::StrCat("thermal cloud of ", Name("node", deferred_nodes[i]),
-                           ": node ids must be ascending and unique"));
+      if (begin + i >= clouds.size()) {
+        absl::Status consistent = made[i];
+        if (consistent.ok()) {
+          consistent = CheckCloudOrder(deferred_nodes[i], &last_cloud);
         }
-        last_cloud = deferred_nodes[i];
-      }
-      if (!status.ok()) {
-        status = absl::InvalidArgumentError(
-            absl::StrCat("not writing ", path,
-                         ", the state is inconsistent: ", status.message()));
-        break;
+        if (!consistent.ok()) return NotWriting(path, consistent);
       }
       status = writer.WriteEncodedRecord(frames[i]);
     }
