@@ -513,44 +513,64 @@ void ThermalPlugin::AddResiduals(
   // the residuals go into the problem in the same order whatever the number
   // of threads.
   const float max_point_range = static_cast<float>(options.max_point_range());
+  const auto within_point_range = [max_point_range](
+                                      const Eigen::Vector3f& position,
+                                      const Eigen::Vector3f& camera) {
+    return max_point_range <= 0. ||
+           (position - camera).norm() <= max_point_range;
+  };
   const std::vector<std::pair<const Node*, std::vector<Pair*>>> groups(
       by_j.begin(), by_j.end());
+  // The points of each node i that query its partners: every
+  // max_correspondences_per_pair-th one within range of i's camera. They
+  // depend only on i, so they are chosen once, not for each of i's pairs.
+  std::map<const Node*, std::vector<size_t>> queries;
+  for (const auto& [node_j, pairs_of_j] : groups) {
+    for (const Pair* pair : pairs_of_j) queries[pair->i];
+  }
+  std::vector<decltype(queries)::value_type*> query_slots;
+  query_slots.reserve(queries.size());
+  for (auto& slot : queries) query_slots.push_back(&slot);
+  common::ParallelForStrided(
+      options.num_search_threads(), query_slots.size(),
+      [&](const size_t q, int) {
+        const CompactThermalCloud& cloud_i = *query_slots[q]->first->cloud;
+        std::vector<size_t> eligible;
+        eligible.reserve(cloud_i.size());
+        for (size_t k = 0; k < cloud_i.size(); ++k) {
+          if (within_point_range(cloud_i.position(k),
+                                 cloud_i.camera_position())) {
+            eligible.push_back(k);
+          }
+        }
+        const size_t stride = std::max<size_t>(
+            1, eligible.size() /
+                   std::max(1, options.max_correspondences_per_pair()));
+        std::vector<size_t>& sampled = query_slots[q]->second;
+        for (size_t e = stride / 2; e < eligible.size(); e += stride) {
+          sampled.push_back(eligible[e]);
+        }
+      });
   const auto search_group = [&](const size_t g, int) {
     const Node* node_j = groups[g].first;
     ThermalCloud cloud_j = node_j->cloud->DecodeForMatching();
-    if (max_point_range > 0.) {
-      const Eigen::Vector3f camera = cloud_j.camera_position;
-      cloud_j.points.erase(
-          std::remove_if(cloud_j.points.begin(), cloud_j.points.end(),
-                         [&](const ThermalPoint& p) {
-                           return (p.position - camera).norm() >
-                                  max_point_range;
-                         }),
-          cloud_j.points.end());
-    }
+    const Eigen::Vector3f camera_j = cloud_j.camera_position;
+    cloud_j.points.erase(
+        std::remove_if(cloud_j.points.begin(), cloud_j.points.end(),
+                       [&](const ThermalPoint& p) {
+                         return !within_point_range(p.position, camera_j);
+                       }),
+        cloud_j.points.end());
     const ThermalCloudIndex index(
         std::make_shared<const ThermalCloud>(std::move(cloud_j)),
         options.temperature_scale(), options.gradient_neighbours());
     const common::Rigid2d pose_j = ToRigid2(node_j->pose);
     for (Pair* pair : groups[g].second) {
       const CompactThermalCloud& cloud_i = *pair->i->cloud;
-      std::vector<size_t> eligible;
-      eligible.reserve(cloud_i.size());
-      for (size_t k = 0; k < cloud_i.size(); ++k) {
-        if (max_point_range <= 0. ||
-            (cloud_i.position(k) - cloud_i.camera_position()).norm() <=
-                max_point_range) {
-          eligible.push_back(k);
-        }
-      }
-      const size_t stride = std::max<size_t>(
-          1, eligible.size() /
-                 std::max(1, options.max_correspondences_per_pair()));
       pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
       std::vector<ThermalCorrespondence>& correspondences =
           pair->correspondences;
-      for (size_t e = stride / 2; e < eligible.size(); e += stride) {
-        const size_t k = eligible[e];
+      for (const size_t k : queries.at(pair->i)) {
         const Eigen::Vector3f a_position = cloud_i.position(k);
         const float a_temperature = cloud_i.temperature(k);
         const Eigen::Vector2d a_in_j =
