@@ -108,7 +108,8 @@ common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
                                    const common::Rigid2d& matched,
                                    const Eigen::Matrix2d& cost_hessian,
                                    const double prediction_information,
-                                   const double degenerate_curvature) {
+                                   const double degenerate_curvature,
+                                   bool* const prediction_only) {
   // Per eigen-direction of the curvature: a weighted mean of the matched and
   // predicted translations. Negative curvature (not at a minimum) carries no
   // information.
@@ -116,10 +117,14 @@ common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
   const Eigen::Vector2d& t_matched = matched.translation();
   const Eigen::Vector2d& t_predicted = predicted.translation();
   Eigen::Vector2d fused = Eigen::Vector2d::Zero();
+  if (prediction_only != nullptr) *prediction_only = false;
   for (int i = 0; i < 2; ++i) {
     const Eigen::Vector2d direction = solver.eigenvectors().col(i);
     double information = std::max(0., solver.eigenvalues()(i));
-    if (information < degenerate_curvature) information = 0.;
+    if (information < degenerate_curvature) {
+      information = 0.;
+      if (prediction_only != nullptr) *prediction_only = true;
+    }
     fused += direction *
              (information * direction.dot(t_matched) +
               prediction_information * direction.dot(t_predicted)) /
@@ -131,8 +136,9 @@ common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
 }
 
 common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
-    const common::Rigid2d& predicted,
-    const sensor::PointCloud& point_cloud) const {
+    const common::Rigid2d& predicted, const sensor::PointCloud& point_cloud,
+    bool* const prediction_only) const {
+  *prediction_only = false;
   const std::vector<std::shared_ptr<const Submap2D>> submaps =
       active_submaps_.submaps();
   if (submaps.empty()) return predicted;
@@ -158,7 +164,21 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
           matched, point_cloud, grid,
           options_.prediction_fusion().hessian_step()),
       options_.prediction_fusion().prediction_information(),
-      options_.prediction_fusion().degenerate_curvature());
+      options_.prediction_fusion().degenerate_curvature(), prediction_only);
+}
+
+void LocalTrajectoryBuilder2D::CountFusedScan(const common::Time time,
+                                              const bool prediction_only) {
+  ++statistics_.num_scans_fused;
+  if (!prediction_only) {
+    prediction_only_since_.reset();
+    return;
+  }
+  ++statistics_.num_scans_prediction_only;
+  if (!prediction_only_since_.has_value()) prediction_only_since_ = time;
+  statistics_.longest_prediction_only_seconds =
+      std::max(statistics_.longest_prediction_only_seconds,
+               common::ToSeconds(time - *prediction_only_since_));
 }
 
 std::unique_ptr<LocalTrajectoryBuilder2D::MatchingResult>
@@ -208,7 +228,13 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   const sensor::PointCloud matching_cloud = sensor::AdaptiveVoxelFilter(
       *points_to_match, options_.adaptive_voxel_filter());
 
-  const common::Rigid2d local_pose = ScanMatch(predicted, matching_cloud);
+  bool prediction_only = false;
+  const common::Rigid2d local_pose =
+      ScanMatch(predicted, matching_cloud, &prediction_only);
+  if (options_.prediction_fusion().enabled() &&
+      !active_submaps_.submaps().empty()) {
+    CountFusedScan(scan.time, prediction_only);
+  }
   extrapolator_.AddPose(scan.time, local_pose);
 
   const common::Rigid3d local_pose_3d = common::Rigid3d::FromRigid2(local_pose);

@@ -30,12 +30,15 @@ namespace mapping {
 // PredictionFusionOptions): per eigenvector v of 'cost_hessian' with
 // eigenvalue h (negative ones count as 0), v.t = (h v.t_matched + p
 // v.t_predicted) / (h + p) with p = 'prediction_information' > 0. The rotation
-// is the matched one.
+// is the matched one. If 'prediction_only' is not null it is set to whether
+// some direction's curvature was below 'degenerate_curvature' (> 0), i.e. the
+// scan fixed nothing along it and the prediction alone set the translation.
 common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
                                    const common::Rigid2d& matched,
                                    const Eigen::Matrix2d& cost_hessian,
                                    double prediction_information,
-                                   double degenerate_curvature);
+                                   double degenerate_curvature,
+                                   bool* prediction_only = nullptr);
 
 // Local SLAM for one trajectory (Hess et al. 2016, Sec. IV): each scan is
 // gravity-compensated with the nearest IMU reading (projected on the level
@@ -70,6 +73,13 @@ class LocalTrajectoryBuilder2D {
     int64_t num_matching_points_unconfirmed = 0;
     int64_t num_inserted_returns = 0;
     int64_t num_inserted_returns_unconfirmed = 0;
+    // Prediction fusion (when enabled): scans fused, and those with a
+    // direction below prediction_fusion.degenerate_curvature, whose position
+    // along it came from the motion prediction alone (a corridor, two parallel
+    // walls); the longest run of such consecutive scans, in seconds of data.
+    int num_scans_fused = 0;
+    int num_scans_prediction_only = 0;
+    double longest_prediction_only_seconds = 0.;
   };
 
   LocalTrajectoryBuilder2D(const proto::TrajectoryBuilderOptions& options,
@@ -95,8 +105,12 @@ class LocalTrajectoryBuilder2D {
   sensor::PointCloud GravityAlignedPoints(const sensor::LaserScan& scan,
                                           const Eigen::Vector3d& up,
                                           std::vector<float>* heights) const;
+  // '*prediction_only': as FuseWithPrediction's; false without fusion.
   common::Rigid2d ScanMatch(const common::Rigid2d& predicted,
-                            const sensor::PointCloud& point_cloud) const;
+                            const sensor::PointCloud& point_cloud,
+                            bool* prediction_only) const;
+  // Counts a fused scan in statistics_ (prediction_only as from ScanMatch).
+  void CountFusedScan(common::Time time, bool prediction_only);
 
   const proto::TrajectoryBuilderOptions options_;
   const Eigen::Quaterniond laser_from_imu_rotation_;
@@ -113,6 +127,8 @@ class LocalTrajectoryBuilder2D {
   const double min_vertical_offset_;
   const double max_vertical_offset_;
   Statistics statistics_;
+  // Stamp of the first scan of the current run of prediction-only scans.
+  std::optional<common::Time> prediction_only_since_;
 };
 
 }  // namespace mapping

@@ -1,6 +1,16 @@
 #include "mapping/local_trajectory_builder_2d.h"
 
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "common/math.h"
+#include "common/time.h"
 #include "gtest/gtest.h"
+#include "mapping/pose_graph/pose_graph_options_for_testing.h"
+#include "mapping/testing/synthetic_room.h"
+#include "proto/sensor_options.pb.h"
+#include "proto/trajectory_builder_options.pb.h"
 
 namespace thermal_slam {
 namespace mapping {
@@ -51,6 +61,80 @@ TEST(FuseWithPredictionTest, WellConstrainedMatchBarelyMoves) {
   const common::Rigid2d fused = FuseWithPrediction(
       predicted, matched, Eigen::Matrix2d::Identity() * 200., 1., 8.);
   EXPECT_LT((fused.translation() - matched.translation()).norm(), 3e-4);
+}
+
+TEST(FuseWithPredictionTest, SaysWhenThePredictionAloneSetADirection) {
+  const common::Rigid2d predicted({1.0, 2.0}, 0.);
+  const common::Rigid2d matched({0.7, 2.03}, 0.);
+  Eigen::Matrix2d corridor;
+  corridor << 0.5, 0., 0., 400.;
+  bool prediction_only = false;
+  FuseWithPrediction(predicted, matched, corridor, 1., 8., &prediction_only);
+  EXPECT_TRUE(prediction_only);
+  FuseWithPrediction(predicted, matched, Eigen::Matrix2d::Identity() * 200., 1.,
+                     8., &prediction_only);
+  EXPECT_FALSE(prediction_only);
+  // A degenerate curvature of 0 (off) never remaps.
+  FuseWithPrediction(predicted, matched, corridor, 1., 0., &prediction_only);
+  EXPECT_FALSE(prediction_only);
+}
+
+// Local SLAM as sim_robot.lua sets it up (prediction fusion, static return
+// filter, joined surfaces), without its IMU, fed the simulator's kind of scans
+// (1081 beams over 270 degrees at 20 Hz, up to 30 m, 1 cm range noise) from a
+// robot driving along +x at 0.5 m/s.
+LocalTrajectoryBuilder2D::Statistics DriveThrough(
+    const std::vector<testing::Segment>& world, const Eigen::Vector2d& start,
+    const double duration_s) {
+  proto::TrajectoryBuilderOptions options;
+  testing::LoadShippedTable("sim_robot.lua", "options.trajectory_builder",
+                            &options);
+  options.mutable_imu_gravity()->set_use_imu(false);
+  options.mutable_pose_extrapolator()->set_use_imu_yaw_rate(false);
+  proto::SensorSetupOptions sensors;
+  testing::LoadShippedTable("sim_robot.lua", "options.sensors", &sensors);
+  LocalTrajectoryBuilder2D builder(options, sensors);
+  constexpr double kRate = 20.;
+  constexpr int kNumBeams = 1081;
+  constexpr double kMaxRange = 30.;
+  std::mt19937 random(42);
+  std::normal_distribution<double> range_noise(0., 0.01);
+  const double angle_min = common::DegToRad(-135.);
+  const double angle_increment = common::DegToRad(270.) / (kNumBeams - 1);
+  for (int i = 0; i < static_cast<int>(duration_s * kRate); ++i) {
+    const common::Rigid2d pose(start + Eigen::Vector2d(0.5 * i / kRate, 0.),
+                               0.);
+    sensor::LaserScan scan;
+    scan.time = common::TimeFromSeconds(1000. + i / kRate);
+    scan.frame_id = "laser";
+    for (int b = 0; b < kNumBeams; ++b) {
+      const double angle = angle_min + b * angle_increment;
+      const double range =
+          range_noise(random) +
+          testing::RayCast(world, pose.translation(),
+                           pose.rotation() * Eigen::Vector2d(std::cos(angle),
+                                                             std::sin(angle)));
+      if (!(range < kMaxRange)) continue;
+      scan.beams.push_back(sensor::LaserBeam{
+          static_cast<float>(angle), static_cast<float>(range), 0.f, 0.f});
+    }
+    builder.AddLaserScan(scan);
+  }
+  return builder.statistics();
+}
+
+// In a room with an obstacle every direction is seen: each scan after the
+// first is fused, none is counted as set by the prediction alone. (The
+// corridor's side is checked on the simulator's noisy scans, in
+// tests/corridor_run_test.cc: noise-free hits far along a uniform wall are
+// dots that repeat exactly from scan to scan, which the grid cost sees as
+// curvature along the wall.)
+TEST(LocalTrajectoryBuilder2DTest, CountsNoScanInARoom) {
+  const LocalTrajectoryBuilder2D::Statistics statistics =
+      DriveThrough(testing::RoomWithLShapedObstacle(), {2., 1.5}, 4.);
+  EXPECT_EQ(statistics.num_scans_fused, 79);
+  EXPECT_EQ(statistics.num_scans_prediction_only, 0);
+  EXPECT_EQ(statistics.longest_prediction_only_seconds, 0.);
 }
 
 }  // namespace

@@ -37,6 +37,19 @@ std::string LocalSlamSummary(
                   CountAndPercent(statistics.num_nodes_beyond_max_submap_side,
                                   statistics.num_nodes),
                   "\n");
+  if (statistics.num_scans_fused > 0) {
+    // Where this is large the map can be stretched or shrunk along corridors:
+    // nothing but the motion prediction said how far the robot went.
+    absl::StrAppend(
+        &out,
+        "  scans whose match fixed one direction only, the motion prediction "
+        "the other (prediction_fusion.degenerate_curvature): ",
+        CountAndPercent(statistics.num_scans_prediction_only,
+                        statistics.num_scans_fused),
+        " of ", statistics.num_scans_fused, " fused, longest run ",
+        absl::StrFormat("%.1f", statistics.longest_prediction_only_seconds),
+        " s\n");
+  }
   if (statistics.num_matching_points == 0 &&
       statistics.num_inserted_returns == 0) {
     absl::StrAppend(&out, "  static return filter: off\n");

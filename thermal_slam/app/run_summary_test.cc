@@ -56,6 +56,25 @@ TEST(RunSummaryTest, StaticReturnFilterForMatchingOnly) {
             "5 (0.5%) of 1000\n");
 }
 
+TEST(RunSummaryTest, PredictionOnlyScansWhenFusionIsOn) {
+  mapping::LocalTrajectoryBuilder2D::Statistics statistics;
+  statistics.num_scans = 400;
+  statistics.num_nodes = 100;
+  statistics.num_scans_fused = 399;
+  statistics.num_scans_prediction_only = 133;
+  statistics.longest_prediction_only_seconds = 61.24;
+  EXPECT_EQ(LocalSlamSummary(statistics),
+            "local SLAM: 400 scans, 100 nodes\n"
+            "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
+            "  scans skipped, too few points: 0 (0.0%)\n"
+            "  nodes left out of a submap, grid beyond "
+            "submaps.max_grid_side_length: 0 (0.0%)\n"
+            "  scans whose match fixed one direction only, the motion "
+            "prediction the other (prediction_fusion.degenerate_curvature): "
+            "133 (33.3%) of 399 fused, longest run 61.2 s\n"
+            "  static return filter: off\n");
+}
+
 TEST(RunSummaryTest, NoScans) {
   EXPECT_EQ(LocalSlamSummary({}),
             "local SLAM: 0 scans, 0 nodes\n"
