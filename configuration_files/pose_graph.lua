@@ -40,6 +40,9 @@ POSE_GRAPH = {
     rotation_weight = 400.,
     huber_scale = 0.75,
     rotation_huber_scale = 22.,
+    -- 1: local SLAM's constraints keep their weight along directions its
+    -- scans did not fix (README "Corridors").
+    unconstrained_direction_weight_scale = 1.,
     max_num_iterations = 50,
     num_threads = 1,
     -- Keep consecutive nodes where local SLAM put them: loop closures then move

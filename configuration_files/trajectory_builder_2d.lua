@@ -42,6 +42,9 @@ TRAJECTORY_BUILDER_2D = {
     prediction_information = 1.,
     hessian_step = 0.025,
     degenerate_curvature = 0.,
+    -- Off: nodes are never marked unconstrained (README "Corridors").
+    unconstrained_run_s = 0.,
+    unconstrained_run_gap_s = 0.,
   },
   motion_filter = {
     max_time_seconds = 5.,

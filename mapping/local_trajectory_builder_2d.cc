@@ -104,12 +104,11 @@ sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
   return points;
 }
 
-common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
-                                   const common::Rigid2d& matched,
-                                   const Eigen::Matrix2d& cost_hessian,
-                                   const double prediction_information,
-                                   const double degenerate_curvature,
-                                   bool* const prediction_only) {
+common::Rigid2d FuseWithPrediction(
+    const common::Rigid2d& predicted, const common::Rigid2d& matched,
+    const Eigen::Matrix2d& cost_hessian, const double prediction_information,
+    const double degenerate_curvature,
+    Eigen::Vector2d* const unconstrained_direction) {
   // Per eigen-direction of the curvature: a weighted mean of the matched and
   // predicted translations. Negative curvature (not at a minimum) carries no
   // information.
@@ -117,13 +116,18 @@ common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
   const Eigen::Vector2d& t_matched = matched.translation();
   const Eigen::Vector2d& t_predicted = predicted.translation();
   Eigen::Vector2d fused = Eigen::Vector2d::Zero();
-  if (prediction_only != nullptr) *prediction_only = false;
+  if (unconstrained_direction != nullptr) unconstrained_direction->setZero();
+  bool found_degenerate = false;
+  // Eigenvalues ascend: the first degenerate direction is the lowest.
   for (int i = 0; i < 2; ++i) {
     const Eigen::Vector2d direction = solver.eigenvectors().col(i);
     double information = std::max(0., solver.eigenvalues()(i));
     if (information < degenerate_curvature) {
       information = 0.;
-      if (prediction_only != nullptr) *prediction_only = true;
+      if (unconstrained_direction != nullptr && !found_degenerate) {
+        *unconstrained_direction = direction;
+      }
+      found_degenerate = true;
     }
     fused += direction *
              (information * direction.dot(t_matched) +
@@ -137,8 +141,8 @@ common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
 
 common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
     const common::Rigid2d& predicted, const sensor::PointCloud& point_cloud,
-    bool* const prediction_only) const {
-  *prediction_only = false;
+    Eigen::Vector2d* const unconstrained_direction) const {
+  unconstrained_direction->setZero();
   const std::vector<std::shared_ptr<const Submap2D>> submaps =
       active_submaps_.submaps();
   if (submaps.empty()) return predicted;
@@ -164,7 +168,8 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
           matched, point_cloud, grid,
           options_.prediction_fusion().hessian_step()),
       options_.prediction_fusion().prediction_information(),
-      options_.prediction_fusion().degenerate_curvature(), prediction_only);
+      options_.prediction_fusion().degenerate_curvature(),
+      unconstrained_direction);
 }
 
 void LocalTrajectoryBuilder2D::CountFusedScan(const common::Time time,
@@ -179,6 +184,38 @@ void LocalTrajectoryBuilder2D::CountFusedScan(const common::Time time,
   statistics_.longest_prediction_only_seconds =
       std::max(statistics_.longest_prediction_only_seconds,
                common::ToSeconds(time - *prediction_only_since_));
+}
+
+Eigen::Vector2d LocalTrajectoryBuilder2D::TrackUnconstrainedRun(
+    const common::Time time, const Eigen::Vector2d& direction) {
+  const proto::PredictionFusionOptions& options = options_.prediction_fusion();
+  if (!(options.unconstrained_run_s() > 0.)) return Eigen::Vector2d::Zero();
+  if (!direction.isZero()) {
+    if (!run_.since.has_value()) run_.since = time;
+    run_.last_prediction_only = time;
+    run_.direction = direction;
+    run_.constrained_since.reset();
+  } else if (run_.since.has_value()) {
+    if (!run_.constrained_since.has_value()) run_.constrained_since = time;
+    if (common::ToSeconds(time - *run_.constrained_since) >=
+        options.unconstrained_run_gap_s()) {
+      // The run is over: the scans that follow must not share a submap with
+      // its nodes.
+      if (common::ToSeconds(run_.last_prediction_only - *run_.since) >=
+          options.unconstrained_run_s()) {
+        active_submaps_.StartAfresh();
+      }
+      run_ = UnconstrainedRun();
+      return Eigen::Vector2d::Zero();
+    }
+  }
+  if (!run_.since.has_value() ||
+      common::ToSeconds(time - *run_.since) < options.unconstrained_run_s()) {
+    return Eigen::Vector2d::Zero();
+  }
+  // A constrained scan inside the run is placed well in a submap that is
+  // itself placed by the prediction: it keeps the run's direction.
+  return run_.direction;
 }
 
 std::unique_ptr<LocalTrajectoryBuilder2D::MatchingResult>
@@ -228,12 +265,14 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   const sensor::PointCloud matching_cloud = sensor::AdaptiveVoxelFilter(
       *points_to_match, options_.adaptive_voxel_filter());
 
-  bool prediction_only = false;
+  Eigen::Vector2d unconstrained_direction = Eigen::Vector2d::Zero();
   const common::Rigid2d local_pose =
-      ScanMatch(predicted, matching_cloud, &prediction_only);
+      ScanMatch(predicted, matching_cloud, &unconstrained_direction);
   if (options_.prediction_fusion().enabled() &&
       !active_submaps_.submaps().empty()) {
-    CountFusedScan(scan.time, prediction_only);
+    CountFusedScan(scan.time, !unconstrained_direction.isZero());
+    unconstrained_direction =
+        TrackUnconstrainedRun(scan.time, unconstrained_direction);
   }
   extrapolator_.AddPose(scan.time, local_pose);
 
@@ -276,6 +315,8 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   data->filtered_gravity_aligned_point_cloud = matching_cloud;
   data->gravity_aligned_returns = returns;
   data->local_pose = local_pose_3d;
+  data->unconstrained_direction =
+      local_pose.rotation().inverse() * unconstrained_direction;
   insertion->constant_data = std::move(data);
   result->insertion_result = std::move(insertion);
   ++statistics_.num_nodes;

@@ -30,15 +30,15 @@ namespace mapping {
 // PredictionFusionOptions): per eigenvector v of 'cost_hessian' with
 // eigenvalue h (negative ones count as 0), v.t = (h v.t_matched + p
 // v.t_predicted) / (h + p) with p = 'prediction_information' > 0. The rotation
-// is the matched one. If 'prediction_only' is not null it is set to whether
-// some direction's curvature was below 'degenerate_curvature' (> 0), i.e. the
-// scan fixed nothing along it and the prediction alone set the translation.
-common::Rigid2d FuseWithPrediction(const common::Rigid2d& predicted,
-                                   const common::Rigid2d& matched,
-                                   const Eigen::Matrix2d& cost_hessian,
-                                   double prediction_information,
-                                   double degenerate_curvature,
-                                   bool* prediction_only = nullptr);
+// is the matched one. If 'unconstrained_direction' is not null it is set to
+// the unit eigenvector whose curvature was lowest below 'degenerate_curvature'
+// (> 0), i.e. the direction along which the scan fixed nothing and the
+// prediction alone set the translation, or to zero if there is none.
+common::Rigid2d FuseWithPrediction(
+    const common::Rigid2d& predicted, const common::Rigid2d& matched,
+    const Eigen::Matrix2d& cost_hessian, double prediction_information,
+    double degenerate_curvature,
+    Eigen::Vector2d* unconstrained_direction = nullptr);
 
 // Local SLAM for one trajectory (Hess et al. 2016, Sec. IV): each scan is
 // gravity-compensated with the nearest IMU reading (projected on the level
@@ -105,12 +105,19 @@ class LocalTrajectoryBuilder2D {
   sensor::PointCloud GravityAlignedPoints(const sensor::LaserScan& scan,
                                           const Eigen::Vector3d& up,
                                           std::vector<float>* heights) const;
-  // '*prediction_only': as FuseWithPrediction's; false without fusion.
+  // '*unconstrained_direction': as FuseWithPrediction's (local frame); zero
+  // without fusion.
   common::Rigid2d ScanMatch(const common::Rigid2d& predicted,
                             const sensor::PointCloud& point_cloud,
-                            bool* prediction_only) const;
+                            Eigen::Vector2d* unconstrained_direction) const;
   // Counts a fused scan in statistics_ (prediction_only as from ScanMatch).
   void CountFusedScan(common::Time time, bool prediction_only);
+  // Follows runs of prediction-only scans ('direction' from ScanMatch, local
+  // frame) and returns the direction this scan's node is unconstrained along:
+  // zero unless the run has lasted unconstrained_run_s. Starts the submaps
+  // afresh when such a run ends.
+  Eigen::Vector2d TrackUnconstrainedRun(common::Time time,
+                                        const Eigen::Vector2d& direction);
 
   const proto::TrajectoryBuilderOptions options_;
   const Eigen::Quaterniond laser_from_imu_rotation_;
@@ -129,6 +136,17 @@ class LocalTrajectoryBuilder2D {
   Statistics statistics_;
   // Stamp of the first scan of the current run of prediction-only scans.
   std::optional<common::Time> prediction_only_since_;
+  // The current run of prediction-only scans for
+  // PredictionFusionOptions.unconstrained_run_s: its first and last such scan,
+  // the direction of the last one, and since when scans are constrained again
+  // (shorter than unconstrained_run_gap_s: still the same run).
+  struct UnconstrainedRun {
+    std::optional<common::Time> since;
+    common::Time last_prediction_only;
+    Eigen::Vector2d direction = Eigen::Vector2d::Zero();
+    std::optional<common::Time> constrained_since;
+  };
+  UnconstrainedRun run_;
 };
 
 }  // namespace mapping

@@ -68,15 +68,16 @@ TEST(FuseWithPredictionTest, SaysWhenThePredictionAloneSetADirection) {
   const common::Rigid2d matched({0.7, 2.03}, 0.);
   Eigen::Matrix2d corridor;
   corridor << 0.5, 0., 0., 400.;
-  bool prediction_only = false;
-  FuseWithPrediction(predicted, matched, corridor, 1., 8., &prediction_only);
-  EXPECT_TRUE(prediction_only);
+  Eigen::Vector2d direction;
+  FuseWithPrediction(predicted, matched, corridor, 1., 8., &direction);
+  EXPECT_NEAR(std::abs(direction.x()), 1., 1e-12);
+  EXPECT_NEAR(direction.y(), 0., 1e-12);
   FuseWithPrediction(predicted, matched, Eigen::Matrix2d::Identity() * 200., 1.,
-                     8., &prediction_only);
-  EXPECT_FALSE(prediction_only);
+                     8., &direction);
+  EXPECT_TRUE(direction.isZero());
   // A degenerate curvature of 0 (off) never remaps.
-  FuseWithPrediction(predicted, matched, corridor, 1., 0., &prediction_only);
-  EXPECT_FALSE(prediction_only);
+  FuseWithPrediction(predicted, matched, corridor, 1., 0., &direction);
+  EXPECT_TRUE(direction.isZero());
 }
 
 // Local SLAM as sim_robot.lua sets it up (prediction fusion, static return

@@ -100,9 +100,12 @@ absl::Status ValidatePredictionFusionOptions(
            {{"prediction_information", options.prediction_information()},
             {"hessian_step", options.hessian_step()}},
            /*positive=*/true),
-       CheckFinite("prediction_fusion.",
-                   {{"degenerate_curvature", options.degenerate_curvature()}},
-                   /*positive=*/false)});
+       CheckFinite(
+           "prediction_fusion.",
+           {{"degenerate_curvature", options.degenerate_curvature()},
+            {"unconstrained_run_s", options.unconstrained_run_s()},
+            {"unconstrained_run_gap_s", options.unconstrained_run_gap_s()}},
+           /*positive=*/false)});
 }
 
 absl::Status ValidateTrajectoryBuilderOptions(
@@ -171,7 +174,9 @@ absl::Status ValidateOptimizationOptions(
                 {"function_tolerance", options.function_tolerance()}},
                /*positive=*/false),
            CheckAtLeast("max_num_iterations", options.max_num_iterations(), 0),
-           CheckAtLeast("num_threads", options.num_threads(), 1)}));
+           CheckAtLeast("num_threads", options.num_threads(), 1),
+           CheckRatio("unconstrained_direction_weight_scale",
+                      options.unconstrained_direction_weight_scale())}));
 }
 
 absl::Status ValidatePoseGraphOptions(const proto::PoseGraphOptions& options) {

@@ -182,6 +182,7 @@ void PoseGraph2D::InsertQueuedNode(const QueuedNode& node) {
   spec.local_pose_2d = local_pose;
   spec.global_pose_2d = LocalToGlobal2D(trajectory_id) * local_pose;
   spec.gravity_alignment = constant_data->gravity_alignment;
+  spec.unconstrained_direction = constant_data->unconstrained_direction;
   optimization_problem_.InsertNode(node_id, spec);
   nodes_[node_id] = constant_data;
 

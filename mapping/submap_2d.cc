@@ -131,6 +131,13 @@ ActiveSubmaps2D::ActiveSubmaps2D(const proto::SubmapsOptions& options)
 
 std::vector<std::shared_ptr<const Submap2D>> ActiveSubmaps2D::InsertRangeData(
     const sensor::RangeData& range_data_in_local) {
+  if (start_afresh_) {
+    for (const std::shared_ptr<Submap2D>& submap : submaps_) {
+      if (!submap->insertion_finished()) submap->Finish();
+    }
+    submaps_.clear();
+    start_afresh_ = false;
+  }
   if (submaps_.empty() ||
       submaps_.back()->num_range_data() == options_.num_range_data()) {
     AddSubmap(range_data_in_local.origin.head<2>());

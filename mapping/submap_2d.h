@@ -74,6 +74,14 @@ class ActiveSubmaps2D {
   std::vector<std::shared_ptr<const Submap2D>> InsertRangeData(
       const sensor::RangeData& range_data_in_local);
 
+  // The next InsertRangeData finishes the active submaps without inserting
+  // into them and starts a new one at its origin; until then they stay
+  // active (for matching). The pose graph is not told that they finished, so
+  // they are no loop closure targets. Used where local SLAM's submaps hold
+  // poses it could not fix along a corridor: the scans that follow must not
+  // be tied rigidly to them.
+  void StartAfresh() { start_afresh_ = true; }
+
   // The active submaps, oldest first (0, 1 or 2).
   std::vector<std::shared_ptr<const Submap2D>> submaps() const;
 
@@ -92,6 +100,7 @@ class ActiveSubmaps2D {
   const int max_side_in_cells_;
   std::vector<std::shared_ptr<Submap2D>> submaps_;
   int num_range_data_beyond_max_side_ = 0;
+  bool start_afresh_ = false;
 };
 
 }  // namespace mapping

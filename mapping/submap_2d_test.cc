@@ -71,6 +71,31 @@ TEST(Submap2DTest, TwoActiveSubmapsLifeCycle) {
   EXPECT_EQ(active_submaps.submaps().front(), all[2]);
 }
 
+// StartAfresh: the active submaps stay for matching until the next insertion,
+// which finishes them without inserting and goes into one new submap.
+TEST(Submap2DTest, StartAfreshFinishesTheActiveSubmapsAtTheNextInsertion) {
+  ActiveSubmaps2D active_submaps(Options(/*num_range_data=*/3));
+  for (int i = 0; i < 4; ++i) active_submaps.InsertRangeData(ScanAt(0.1f * i));
+  const auto old_submaps = active_submaps.submaps();
+  ASSERT_EQ(old_submaps.size(), 2u);
+  active_submaps.StartAfresh();
+  EXPECT_EQ(active_submaps.submaps(), old_submaps);
+  const auto inserted = active_submaps.InsertRangeData(ScanAt(5.f));
+  ASSERT_EQ(inserted.size(), 1u);
+  EXPECT_EQ(inserted.front()->num_range_data(), 1);
+  EXPECT_NEAR(inserted.front()->local_pose().translation().x(), 5., 1e-6);
+  EXPECT_EQ(active_submaps.submaps(), inserted);
+  for (const auto& submap : old_submaps) {
+    EXPECT_TRUE(submap->insertion_finished());
+  }
+  EXPECT_EQ(old_submaps[0]->num_range_data(), 4);
+  EXPECT_EQ(old_submaps[1]->num_range_data(), 1);
+  // Then the usual life cycle again.
+  active_submaps.InsertRangeData(ScanAt(5.1f));
+  active_submaps.InsertRangeData(ScanAt(5.2f));
+  EXPECT_EQ(active_submaps.InsertRangeData(ScanAt(5.3f)).size(), 2u);
+}
+
 TEST(Submap2DTest, RangeDataBeyondTheMaxSideIsCountedNotInserted) {
   // 50 m at 5 cm: grids of 20, 40, ..., 640 cells, not 1280.
   ActiveSubmaps2D active_submaps(Options(3));

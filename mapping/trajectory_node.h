@@ -21,12 +21,17 @@ struct TrajectoryNode {
     // laser, projected on the horizontal plane (z = 0): what scan matching
     // uses.
     sensor::PointCloud filtered_gravity_aligned_point_cloud;
-    // The denser voxel-filtered returns (trajectory_builder.voxel_filter_size) in
-    // the same frame: what plugins (wall extrusion) use.
+    // The denser voxel-filtered returns (trajectory_builder.voxel_filter_size)
+    // in the same frame: what plugins (wall extrusion) use.
     sensor::PointCloud gravity_aligned_returns;
     // Pose of the gravity-aligned laser frame in the trajectory's local frame
     // (a planar pose: z = 0, rotation about z).
     common::Rigid3d local_pose;
+    // Unit direction (in this node's frame) along which the scan fixed nothing
+    // and local SLAM kept the motion prediction (trajectory_builder.
+    // prediction_fusion); zero if the scan constrained every direction. Not
+    // kept in state files: a loaded node counts as constrained.
+    Eigen::Vector2d unconstrained_direction = Eigen::Vector2d::Zero();
   };
 
   common::Time time() const { return constant_data->time; }

@@ -17,6 +17,8 @@ struct NodeSpec2D {
   common::Rigid2d global_pose_2d;
   // Laser frame to gravity-aligned frame (see TrajectoryNode::Data).
   Eigen::Quaterniond gravity_alignment = Eigen::Quaterniond::Identity();
+  // See TrajectoryNode::Data (node frame; zero if none).
+  Eigen::Vector2d unconstrained_direction = Eigen::Vector2d::Zero();
 };
 
 // What the optimisation knows about a submap.

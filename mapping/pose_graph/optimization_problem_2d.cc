@@ -62,6 +62,11 @@ ceres::Solver::Summary OptimizationProblem2D::Solve(
                          : submap_poses.begin()->second.data());
   }
 
+  // Local SLAM's translation weight along unconstrained directions.
+  const double weak_scale =
+      options_.unconstrained_direction_weight_scale() > 0.
+          ? options_.unconstrained_direction_weight_scale()
+          : 1.;
   // Submap-node constraints (eq. (SPA)); a Huber loss bounds the pull of a
   // wrong loop closure.
   for (const Constraint& constraint : constraints) {
@@ -91,9 +96,13 @@ ceres::Solver::Summary OptimizationProblem2D::Solve(
           submap_it->second.data(), node_it->second.data());
       continue;
     }
-    problem.AddResidualBlock(SpaCostFunction2D::Create(constraint.pose),
-                             nullptr, submap_it->second.data(),
-                             node_it->second.data());
+    // The node's unconstrained direction in the submap's frame.
+    const Eigen::Vector2d weak_direction =
+        constraint.pose.zbar_ij.ToRigid2().rotation() *
+        nodes_.at(constraint.node_id).unconstrained_direction;
+    problem.AddResidualBlock(
+        SpaCostFunction2D::Create(constraint.pose, weak_direction, weak_scale),
+        nullptr, submap_it->second.data(), node_it->second.data());
   }
 
   // Relative poses of consecutive nodes from local SLAM.
@@ -110,11 +119,18 @@ ceres::Solver::Summary OptimizationProblem2D::Solve(
       }
       const common::Rigid2d relative =
           previous->second.local_pose_2d.inverse() * it->second.local_pose_2d;
+      // Either node's unconstrained direction, in a's frame.
+      const Eigen::Vector2d weak_direction =
+          previous->second.unconstrained_direction.isZero()
+              ? Eigen::Vector2d(relative.rotation() *
+                                it->second.unconstrained_direction)
+              : previous->second.unconstrained_direction;
       problem.AddResidualBlock(
           SpaCostFunction2D::Create(
               Constraint::Pose{common::Rigid3d::FromRigid2(relative),
                                options_.local_slam_pose_translation_weight(),
-                               options_.local_slam_pose_rotation_weight()}),
+                               options_.local_slam_pose_rotation_weight()},
+              weak_direction, weak_scale),
           nullptr, node_poses.at(a).data(), node_poses.at(b).data());
     }
   }

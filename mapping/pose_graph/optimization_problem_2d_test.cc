@@ -323,6 +323,31 @@ TEST(SpaCostFunction2DTest, ZeroAtTheMeasuredRelativePose) {
   EXPECT_NEAR(residual[2], 0., 1e-9);
 }
 
+// Along the weak direction (here the submap's x axis, rotated by 30 degrees
+// in its frame) the translation residual is scaled by weak_scale; across it
+// it is not.
+TEST(SpaCostFunction2DTest, WeakDirectionScalesOnlyThatComponent) {
+  const Rigid2d submap({1., 2.}, 0.7);
+  const Rigid2d node({-3., 0.5}, -2.9);
+  const Constraint::Pose observed{
+      common::Rigid3d::FromRigid2(submap.inverse() * node), 2., 3.};
+  const Eigen::Vector2d weak =
+      Eigen::Rotation2Dd(0.5236) * Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d across(-weak.y(), weak.x());
+  const SpaCostFunction2D cost(observed, weak, 0.01);
+  const std::array<double, 3> a = ToPoseBlock(submap);
+  double residual[3];
+  for (const auto& [offset, expected] : {std::pair{0.5 * weak, 2. * 0.01 * 0.5},
+                                         std::pair{0.5 * across, 2. * 0.5}}) {
+    const std::array<double, 3> b =
+        ToPoseBlock(Rigid2d(node.translation() + submap.rotation() * offset,
+                            node.rotation().angle()));
+    cost(a.data(), b.data(), residual);
+    EXPECT_NEAR(std::hypot(residual[0], residual[1]), expected, 1e-9);
+    EXPECT_NEAR(residual[2], 0., 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace mapping
 }  // namespace thermal_slam

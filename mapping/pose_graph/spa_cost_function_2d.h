@@ -40,17 +40,30 @@ std::array<T, 3> RelativePose2D(const T* const start, const T* const end) {
 // eq. (3)-(5)): the difference between the measured relative pose zbar_ij and
 // the relative pose of node j in submap i's frame implied by the current
 // estimates, scaled by the translation and rotation weights.
+//
+// Optionally the translation error along one unit direction 'weak_direction'
+// (in the start frame) is scaled by 'weak_scale' on top: where local SLAM's
+// scan fixed nothing along a corridor, its relative pose should not hold the
+// node there against other evidence.
 class SpaCostFunction2D {
  public:
-  explicit SpaCostFunction2D(const Constraint::Pose& observed)
+  explicit SpaCostFunction2D(
+      const Constraint::Pose& observed,
+      const Eigen::Vector2d& weak_direction = Eigen::Vector2d::Zero(),
+      const double weak_scale = 1.)
       : observed_(ToPoseBlock(observed.zbar_ij.ToRigid2())),
         translation_weight_(observed.translation_weight),
-        rotation_weight_(observed.rotation_weight) {}
+        rotation_weight_(observed.rotation_weight),
+        weak_direction_(weak_direction),
+        weak_reduction_(1. - weak_scale) {}
 
   // A cost function over the parameter blocks (start pose, end pose).
-  static ceres::CostFunction* Create(const Constraint::Pose& observed) {
+  static ceres::CostFunction* Create(
+      const Constraint::Pose& observed,
+      const Eigen::Vector2d& weak_direction = Eigen::Vector2d::Zero(),
+      const double weak_scale = 1.) {
     return new ceres::AutoDiffCostFunction<SpaCostFunction2D, 3, 3, 3>(
-        new SpaCostFunction2D(observed));
+        new SpaCostFunction2D(observed, weak_direction, weak_scale));
   }
 
   // The translational (2) and the rotational (1) residuals alone, so that
@@ -63,8 +76,15 @@ class SpaCostFunction2D {
   bool operator()(const T* const start_pose, const T* const end_pose,
                   T* residual) const {
     const std::array<T, 3> relative = RelativePose2D(start_pose, end_pose);
-    residual[0] = translation_weight_ * (T(observed_[0]) - relative[0]);
-    residual[1] = translation_weight_ * (T(observed_[1]) - relative[1]);
+    T error[2] = {T(observed_[0]) - relative[0], T(observed_[1]) - relative[1]};
+    if (weak_reduction_ != 0.) {
+      const T along =
+          weak_direction_.x() * error[0] + weak_direction_.y() * error[1];
+      error[0] -= weak_reduction_ * along * weak_direction_.x();
+      error[1] -= weak_reduction_ * along * weak_direction_.y();
+    }
+    residual[0] = translation_weight_ * error[0];
+    residual[1] = translation_weight_ * error[1];
     residual[2] = rotation_weight_ * common::NormalizeAngleDifference(
                                          T(observed_[2]) - relative[2]);
     return true;
@@ -74,6 +94,8 @@ class SpaCostFunction2D {
   const std::array<double, 3> observed_;
   const double translation_weight_;
   const double rotation_weight_;
+  const Eigen::Vector2d weak_direction_;
+  const double weak_reduction_;  // 1 - weak_scale
 };
 
 // Residuals [kBegin, kBegin + kSize) of SpaCostFunction2D.
