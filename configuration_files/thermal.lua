@@ -98,6 +98,14 @@ THERMAL = {
     -- The 10-14 m views are there for the map's coverage: in the pairs they
     -- made site_floor seed 4 worse (ATE RMSE 0.0068 -> 0.0076 m).
     max_point_range = 10.,
+    -- Nodes whose scans fixed nothing along a corridor are paired with the
+    -- next node, searched for along it: off here, on in sim_robot.lua (proto
+    -- ThermalResidualOptions.unconstrained_search_window, README
+    -- "Corridors").
+    unconstrained_search_window = 0.,
+    unconstrained_search_step = 0.1,
+    unconstrained_search_points = 1000,
+    unconstrained_search_radius = 0.15,
   },
   output = {
     colour_scale_min = 10.,

@@ -118,18 +118,33 @@ absl::Status ValidateNonWallFilter(const proto::NonWallFilterOptions& o) {
 
 absl::Status ValidateResiduals(const proto::ThermalResidualOptions& o) {
   return FirstError(
-      {CheckFinite("residuals.",
-                   {{"max_node_distance", o.max_node_distance()},
-                    {"temperature_scale", o.temperature_scale()},
-                    {"normal_weight", o.normal_weight()},
-                    {"tangential_weight", o.tangential_weight()},
-                    {"temperature_weight", o.temperature_weight()},
-                    {"correspondence_reuse_max_translation",
-                     o.correspondence_reuse_max_translation()},
-                    {"correspondence_reuse_max_rotation",
-                     o.correspondence_reuse_max_rotation()},
-                    {"max_point_range", o.max_point_range()}},
-                   /*positive=*/false),
+      {CheckFinite(
+           "residuals.",
+           {{"max_node_distance", o.max_node_distance()},
+            {"temperature_scale", o.temperature_scale()},
+            {"normal_weight", o.normal_weight()},
+            {"tangential_weight", o.tangential_weight()},
+            {"temperature_weight", o.temperature_weight()},
+            {"correspondence_reuse_max_translation",
+             o.correspondence_reuse_max_translation()},
+            {"correspondence_reuse_max_rotation",
+             o.correspondence_reuse_max_rotation()},
+            {"max_point_range", o.max_point_range()},
+            {"unconstrained_search_window", o.unconstrained_search_window()}},
+           /*positive=*/false),
+       // The search's step and points matter only when it is on.
+       o.unconstrained_search_window() > 0.
+           ? CheckFinite(
+                 "residuals.",
+                 {{"unconstrained_search_step", o.unconstrained_search_step()},
+                  {"unconstrained_search_radius",
+                   o.unconstrained_search_radius()}},
+                 /*positive=*/true)
+           : absl::OkStatus(),
+       o.unconstrained_search_window() > 0.
+           ? CheckAtLeast("residuals.unconstrained_search_points",
+                          o.unconstrained_search_points(), 1)
+           : absl::OkStatus(),
        CheckFinite(
            "residuals.",
            {{"max_correspondence_distance", o.max_correspondence_distance()},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -414,6 +415,8 @@ void ThermalPlugin::AddResiduals(
     mapping::NodeId id;
     double* pose;
     std::shared_ptr<const CompactThermalCloud> cloud;
+    // Zero if the node's scan constrained every direction.
+    Eigen::Vector2d unconstrained_direction;
   };
   // Nodes with a cloud and a pose block, per trajectory (within one session
   // only: concrete temperatures change between sessions).
@@ -423,7 +426,11 @@ void ThermalPlugin::AddResiduals(
     if (context.IsTrajectoryFrozen(id.trajectory_id)) continue;
     double* pose = context.node_pose(id);
     if (pose == nullptr) continue;
-    by_trajectory[id.trajectory_id].push_back(Node{id, pose, cloud});
+    const auto spec = context.nodes().find(id);
+    by_trajectory[id.trajectory_id].push_back(Node{
+        id, pose, cloud,
+        spec == context.nodes().end() ? Eigen::Vector2d::Zero()
+                                      : spec->second.unconstrained_direction});
   }
   // The pairs (i, j) in the order their residuals go into the problem: per
   // node i the nearest later nodes j far enough apart in the sequence.
@@ -434,6 +441,9 @@ void ThermalPlugin::AddResiduals(
   struct Pair {
     const Node* i;
     const Node* j;
+    // j follows i and one of them has an unconstrained direction: j's cloud
+    // is first searched for along it.
+    bool along_unconstrained = false;
     bool used = false;  // enough correspondences
     // Searched: the pair's relative pose and correspondences.
     common::Rigid2d j_from_i;
@@ -442,14 +452,28 @@ void ThermalPlugin::AddResiduals(
     ceres::LossFunction* loss = nullptr;
   };
   std::vector<Pair> pairs;
+  const bool search_along_unconstrained =
+      options.unconstrained_search_window() > 0.;
+  const auto unconstrained = [&](const Node& node) {
+    return search_along_unconstrained && !node.unconstrained_direction.isZero();
+  };
   for (const auto& [trajectory_id, nodes] : by_trajectory) {
     for (size_t i = 0; i < nodes.size(); ++i) {
       const Node& node_i = nodes[i];
       const common::Rigid2d pose_i = ToRigid2(node_i.pose);
+      if (i + 1 < nodes.size() &&
+          (unconstrained(node_i) || unconstrained(nodes[i + 1]))) {
+        Pair& pair = pairs.emplace_back();
+        pair.i = &node_i;
+        pair.j = &nodes[i + 1];
+        pair.along_unconstrained = true;
+      }
+      if (unconstrained(node_i)) continue;
       std::vector<std::pair<double, size_t>> partners;
       for (size_t j = i + 1; j < nodes.size(); ++j) {
         if (nodes[j].id.node_index - node_i.id.node_index <
-            options.min_node_index_separation()) {
+                options.min_node_index_separation() ||
+            unconstrained(nodes[j])) {
           continue;
         }
         const double distance =
@@ -494,7 +518,13 @@ void ThermalPlugin::AddResiduals(
                                       scale * options.tangential_weight(),
                                       scale * options.temperature_weight()));
         }
-        pair->loss = new ceres::HuberLoss(scale * options.huber_scale());
+        // An along pair's correspondences come from the 1-D search over the
+        // whole window, metres from the current poses: quadratic, so that
+        // the solver is pulled in proportion rather than at a Huber loss's
+        // constant rate.
+        pair->loss = pair->along_unconstrained
+                         ? nullptr
+                         : new ceres::HuberLoss(scale * options.huber_scale());
       };
   std::map<const Node*, std::vector<Pair*>> by_j;
   int num_reused_pairs = 0;
@@ -568,9 +598,42 @@ void ThermalPlugin::AddResiduals(
     for (Pair* pair : groups[g].second) {
       const CompactThermalCloud& cloud_i = *pair->i->cloud;
       pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
+      // The points of i that query j: the pair's own sample, when j is first
+      // searched for along an unconstrained direction.
+      const std::vector<size_t>* pair_queries = &queries.at(pair->i);
+      std::vector<size_t> along_points;
+      if (pair->along_unconstrained) {
+        const Eigen::Vector2d direction =
+            pair->i->unconstrained_direction.isZero()
+                ? Eigen::Vector2d(node_j->unconstrained_direction)
+                : Eigen::Vector2d(pair->j_from_i.rotation() *
+                                  pair->i->unconstrained_direction);
+        const size_t stride = std::max<size_t>(
+            1, cloud_i.size() /
+                   std::max(1, options.unconstrained_search_points()));
+        std::vector<ThermalPoint> search_points;
+        for (size_t k = stride / 2; k < cloud_i.size(); k += stride) {
+          if (within_point_range(cloud_i.position(k),
+                                 cloud_i.camera_position())) {
+            along_points.push_back(k);
+            ThermalPoint& point = search_points.emplace_back();
+            point.position = cloud_i.position(k);
+            point.temperature = cloud_i.temperature(k);
+          }
+        }
+        const double offset = FindOffsetAlong(
+            search_points, pair->j_from_i, direction, index,
+            OffsetSearchOptions{options.unconstrained_search_window(),
+                                options.unconstrained_search_step(),
+                                options.unconstrained_search_radius(),
+                                options.min_correspondences()});
+        pair->j_from_i =
+            common::Rigid2d(offset * direction, 0.) * pair->j_from_i;
+        pair_queries = &along_points;
+      }
       std::vector<ThermalCorrespondence>& correspondences =
           pair->correspondences;
-      for (const size_t k : queries.at(pair->i)) {
+      for (const size_t k : *pair_queries) {
         const Eigen::Vector3f a_position = cloud_i.position(k);
         const float a_temperature = cloud_i.temperature(k);
         const Eigen::Vector2d a_in_j =
@@ -588,6 +651,19 @@ void ThermalPlugin::AddResiduals(
             a_position.cast<double>(), a_temperature,
             pb.position.cast<double>(), pb.normal.cast<double>(),
             index.gradient(*b), pb.temperature});
+      }
+      // An along pair keeps max_correspondences_per_pair of what it found,
+      // drawn evenly.
+      const size_t max_kept = static_cast<size_t>(
+          std::max(1, options.max_correspondences_per_pair()));
+      if (pair->along_unconstrained && correspondences.size() > max_kept) {
+        std::vector<ThermalCorrespondence> kept;
+        kept.reserve(max_kept);
+        for (size_t n = 0; n < max_kept; ++n) {
+          kept.push_back(
+              correspondences[n * correspondences.size() / max_kept]);
+        }
+        correspondences = std::move(kept);
       }
     }
   };

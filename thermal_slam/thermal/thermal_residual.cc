@@ -1,8 +1,10 @@
 #include "thermal_slam/thermal/thermal_residual.h"
 
 #include <cmath>
+#include <limits>
 
 #include "Eigen/Dense"
+#include "glog/logging.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -75,19 +77,12 @@ const Eigen::Vector3d& ThermalCloudIndex::gradient(const int i) const {
 Eigen::Vector3d ThermalCloudIndex::FitGradient(const int i) const {
   if (gradient_neighbours_ < 3) return Eigen::Vector3d::Zero();
   const std::vector<ThermalPoint>& points = cloud_->points;
-  if (position_tree_ == nullptr) {
-    position_adaptor_ =
-        std::make_unique<PositionAdaptor>(PositionAdaptor{cloud_.get()});
-    position_tree_ = std::make_unique<PositionTree>(
-        3, *position_adaptor_,
-        nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));
-  }
   const size_t k =
       std::min(points.size(), static_cast<size_t>(gradient_neighbours_) + 1);
   std::vector<uint32_t> indices(k);
   std::vector<float> distances(k);
   const ThermalPoint& b = points[i];
-  const size_t found = position_tree_->knnSearch(
+  const size_t found = position_tree().knnSearch(
       b.position.data(), k, indices.data(), distances.data());
   const Eigen::Vector3d tangent(-b.normal.y(), b.normal.x(), 0.);
   Eigen::Matrix2d normal_matrix = Eigen::Matrix2d::Zero();
@@ -110,6 +105,32 @@ Eigen::Vector3d ThermalCloudIndex::FitGradient(const int i) const {
 
 ThermalCloudIndex::~ThermalCloudIndex() = default;
 
+const ThermalCloudIndex::PositionTree& ThermalCloudIndex::position_tree()
+    const {
+  if (position_tree_ == nullptr) {
+    position_adaptor_ =
+        std::make_unique<PositionAdaptor>(PositionAdaptor{cloud_.get()});
+    position_tree_ = std::make_unique<PositionTree>(
+        3, *position_adaptor_,
+        nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));
+  }
+  return *position_tree_;
+}
+
+std::optional<int> ThermalCloudIndex::FindNearestPosition(
+    const Eigen::Vector3d& p, const double max_distance) const {
+  if (cloud_->points.empty()) return std::nullopt;
+  const Eigen::Vector3f query = p.cast<float>();
+  uint32_t index = 0;
+  float distance_squared = 0.f;
+  if (position_tree().knnSearch(query.data(), 1, &index, &distance_squared) !=
+      1) {
+    return std::nullopt;
+  }
+  if (distance_squared > max_distance * max_distance) return std::nullopt;
+  return static_cast<int>(index);
+}
+
 std::optional<int> ThermalCloudIndex::FindNearest(
     const Eigen::Vector3d& p, const double temperature,
     const double max_distance) const {
@@ -125,6 +146,42 @@ std::optional<int> ThermalCloudIndex::FindNearest(
   }
   if (distance_squared > max_distance * max_distance) return std::nullopt;
   return static_cast<int>(index);
+}
+
+double FindOffsetAlong(const std::vector<ThermalPoint>& points,
+                       const common::Rigid2d& j_from_i,
+                       const Eigen::Vector2d& direction,
+                       const ThermalCloudIndex& index,
+                       const OffsetSearchOptions& options) {
+  CHECK_GT(options.step, 0.);
+  const int num_steps =
+      static_cast<int>(std::floor(options.window / options.step + 0.5));
+  double best_offset = 0.;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int s = 0; s <= 2 * num_steps; ++s) {
+    // 0, +step, -step, +2 step, ...: ties keep the smaller offset.
+    const int k = (s + 1) / 2 * (s % 2 == 1 ? 1 : -1);
+    const double offset = k * options.step;
+    double sum = 0.;
+    int num_partners = 0;
+    for (const ThermalPoint& a : points) {
+      const Eigen::Vector2d a_in_j =
+          j_from_i * a.position.head<2>().cast<double>() + offset * direction;
+      const std::optional<int> b = index.FindNearestPosition(
+          Eigen::Vector3d(a_in_j.x(), a_in_j.y(), a.position.z()),
+          options.radius);
+      if (!b.has_value()) continue;
+      sum += std::abs(index.cloud().points[*b].temperature - a.temperature);
+      ++num_partners;
+    }
+    if (num_partners < options.min_partners) continue;
+    const double score = sum / num_partners;
+    if (score < best_score) {
+      best_score = score;
+      best_offset = offset;
+    }
+  }
+  return best_offset;
 }
 
 }  // namespace thermal

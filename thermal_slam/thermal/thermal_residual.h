@@ -7,6 +7,7 @@
 
 #include "Eigen/Core"
 #include "ceres/ceres.h"
+#include "common/rigid_transform.h"
 #include "nanoflann.hpp"
 #include "proto/thermal_options.pb.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
@@ -107,6 +108,10 @@ class ThermalCloudIndex {
   std::optional<int> FindNearest(const Eigen::Vector3d& p, double temperature,
                                  double max_distance) const;
 
+  // The point nearest to 'p' by position alone, if within 'max_distance'.
+  std::optional<int> FindNearestPosition(const Eigen::Vector3d& p,
+                                         double max_distance) const;
+
   const ThermalCloud& cloud() const { return *cloud_; }
   const Eigen::Vector3d& gradient(int i) const;
 
@@ -119,6 +124,8 @@ class ThermalCloudIndex {
       nanoflann::L2_Simple_Adaptor<float, PositionAdaptor>, PositionAdaptor, 3>;
 
   Eigen::Vector3d FitGradient(int i) const;
+  // Builds position_tree_ on first use.
+  const PositionTree& position_tree() const;
 
   std::shared_ptr<const ThermalCloud> cloud_;
   const double temperature_scale_;
@@ -132,6 +139,30 @@ class ThermalCloudIndex {
   mutable std::vector<Eigen::Vector3d> gradients_;
   mutable std::vector<bool> has_gradient_;
 };
+
+// Options of FindOffsetAlong (proto ThermalResidualOptions.unconstrained_*).
+struct OffsetSearchOptions {
+  double window;     // m: offsets in [-window, window]
+  double step;       // m, > 0
+  double radius;     // m: a point's partner is the nearest by position within
+  int min_partners;  // an offset needs this many points with a partner
+};
+
+// A 1-D search for where node j's cloud (behind 'index') lies along a
+// corridor relative to node i, whose scans fixed nothing along it: the offset
+// along 'direction' (unit, j's frame) that best aligns the temperatures of
+// 'points' (of node i, its frame) once moved into j's frame by 'j_from_i' and
+// the offset. Each point is compared with its partner, the point of j nearest
+// by position within options.radius; the score is the mean absolute
+// temperature difference over the points with a partner, at least
+// options.min_partners of them (consecutive corridor nodes can share only a
+// few metres of wall). The smallest offset of equal scores wins; 0 if no
+// offset has enough partners.
+double FindOffsetAlong(const std::vector<ThermalPoint>& points,
+                       const common::Rigid2d& j_from_i,
+                       const Eigen::Vector2d& direction,
+                       const ThermalCloudIndex& index,
+                       const OffsetSearchOptions& options);
 
 }  // namespace thermal
 }  // namespace thermal_slam

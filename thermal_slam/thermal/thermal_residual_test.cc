@@ -116,6 +116,59 @@ TEST(ThermalResidualTest, TemperatureTermSlidesAlongATexturedWall) {
   EXPECT_NEAR(pose_j[2], 0., 0.01);
 }
 
+// Two nodes 2.3 m apart along a corridor wall with a random-looking thermal
+// texture, placed at the same pose: the 1-D search finds the 2.3 m, though
+// the clouds share only 3.7 of their 6 m of wall.
+TEST(FindOffsetAlongTest, FindsTheShiftBetweenTwoViewsOfATexturedWall) {
+  const auto temperature = [](double x, double z) {
+    return 22. + 2. * std::sin(2.7 * x) + 1.5 * std::sin(1.3 * x + 2. * z) +
+           std::cos(5.1 * x - z);
+  };
+  constexpr double kShift = 2.3;
+  // The wall y = 1.2, x 1-7 m ahead, seen from a node at x = 'at'.
+  const auto wall = [&](double at) {
+    std::vector<ThermalPoint> points;
+    for (double x = 1.; x <= 7.; x += 0.05) {
+      for (double z = -0.3; z <= 2.5; z += 0.1) {
+        ThermalPoint p{};
+        p.position =
+            Eigen::Vector3f(static_cast<float>(x), 1.2f, static_cast<float>(z));
+        p.normal = Eigen::Vector2f(0.f, -1.f);
+        p.temperature = static_cast<float>(temperature(x + at, z));
+        points.push_back(p);
+      }
+    }
+    return points;
+  };
+  auto cloud_j = std::make_shared<ThermalCloud>();
+  cloud_j->points = wall(kShift);
+  const ThermalCloudIndex index_j(cloud_j, 0.1, 8);
+  std::vector<ThermalPoint> points_i;
+  const std::vector<ThermalPoint> all_i = wall(0.);
+  for (size_t k = 0; k < all_i.size(); k += 7) points_i.push_back(all_i[k]);
+  const OffsetSearchOptions options{/*window=*/4., /*step=*/0.1,
+                                    /*radius=*/0.15, /*min_partners=*/10};
+  // j is 2.3 m ahead: a point of i lies 2.3 m further back in j's frame,
+  // i.e. +2.3 along the direction -x.
+  EXPECT_NEAR(FindOffsetAlong(points_i, common::Rigid2d::Identity(),
+                              -Eigen::Vector2d::UnitX(), index_j, options),
+              kShift, 1e-9);
+  EXPECT_NEAR(FindOffsetAlong(points_i, common::Rigid2d::Identity(),
+                              Eigen::Vector2d::UnitX(), index_j, options),
+              -kShift, 1e-9);
+  // Beyond the window: some offset within it, not the truth.
+  const OffsetSearchOptions narrow{1., 0.1, 0.15, 10};
+  EXPECT_LE(
+      std::abs(FindOffsetAlong(points_i, common::Rigid2d::Identity(),
+                               -Eigen::Vector2d::UnitX(), index_j, narrow)),
+      1. + 1e-9);
+  // Too few partners anywhere: 0.
+  const OffsetSearchOptions strict{4., 0.1, 0.15, 100000};
+  EXPECT_EQ(FindOffsetAlong(points_i, common::Rigid2d::Identity(),
+                            -Eigen::Vector2d::UnitX(), index_j, strict),
+            0.);
+}
+
 }  // namespace
 }  // namespace thermal
 }  // namespace thermal_slam
