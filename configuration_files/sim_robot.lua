@@ -98,4 +98,21 @@ options.pose_graph.constraint_builder.min_translation_curvature = 10.
 -- 0.6-0.75 all do about as well.
 options.pose_graph.constraint_builder.min_score = 0.7
 
+-- Corridors (the built-in `corridor`: 64 m of two parallel walls, the far end
+-- beyond the laser's 30 m): local SLAM keeps the prediction along the walls
+-- for up to 100 s and the robot seems to stand still (ATE RMSE 15 m). After
+-- 10 s of such scans (interrupted for less than 2 s) the nodes are marked as
+-- unconstrained along the walls; when the run ends the submaps start afresh,
+-- so the scans that see the end wall are not tied rigidly to the corridor's
+-- nodes; local SLAM's constraints along the walls weigh 1e-4 of their weight;
+-- and the thermal plugin places each marked node against the next one by a
+-- 1-D search of its wall temperatures within 4 m (README "Corridors").
+-- Corridor ATE RMSE with the thermal residuals / without them, seed 1: 3.33 /
+-- 14.90 m, seed 2: 4.04 / 16.78 m. site_floor's runs last at most 4.7 s
+-- (seeds 1-4): its outputs are byte-identical.
+options.trajectory_builder.prediction_fusion.unconstrained_run_s = 10.
+options.trajectory_builder.prediction_fusion.unconstrained_run_gap_s = 2.
+options.pose_graph.optimization.unconstrained_direction_weight_scale = 1e-4
+options.thermal.residuals.unconstrained_search_window = 4.
+
 return options

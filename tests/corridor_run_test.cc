@@ -1,14 +1,16 @@
-// Local SLAM says where the laser alone cannot fix the position: on the
-// simulated corridor (two parallel walls, the far end beyond the laser's
-// range) `thermal_slam run`'s summary counts most scans as matched along one
-// direction only, and on site_floor few.
+// The simulated corridor (two parallel walls, the far end beyond the laser's
+// range): `thermal_slam run`'s summary counts most scans as matched along one
+// direction only (and site_floor few), and with sim_robot.lua the thermal
+// residuals place the robot along the corridor where geometry cannot.
 
 #include <fstream>
 #include <regex>
 #include <string>
 
 #include "gtest/gtest.h"
+#include "io/tum_trajectory.h"
 #include "tests/testing/run_program.h"
+#include "thermal_slam/evaluation/trajectory_metrics.h"
 
 namespace thermal_slam {
 namespace {
@@ -32,28 +34,52 @@ PredictionOnlyLine ParsePredictionOnlyLine(const std::string& output) {
   return line;
 }
 
-testing::ProgramResult SimulateAndRun(const std::string& scenario,
-                                      const std::string& name) {
-  const std::string data = testing::MakeTemporaryDirectory(name + "_sim");
-  const std::string out = testing::MakeTemporaryDirectory(name + "_out");
-  testing::ProgramResult result =
-      testing::RunThermalSlam("simulate --scenario=" + scenario +
-                              " --seed=2 --duration_s=30 --output_dir=" + data);
-  if (result.exit_code != 0) return result;
+struct SimulatedRun {
+  testing::ProgramResult result;  // of the last command run
+  std::string data;               // the simulated site
+  std::string out;                // run's outputs
+};
+
+// Simulates 'scenario' (seed 2, 'duration_s') and runs it with sim_robot.lua
+// plus 'overrides' (Lua lines).
+SimulatedRun SimulateAndRun(
+    const std::string& scenario, const std::string& name,
+    const std::string& duration_s = "30",
+    const std::string& overrides = "options.thermal.enabled = false\n") {
+  SimulatedRun run;
+  run.data = testing::MakeTemporaryDirectory(name + "_sim");
+  run.out = testing::MakeTemporaryDirectory(name + "_out");
+  run.result = testing::RunThermalSlam("simulate --scenario=" + scenario +
+                                       " --seed=2 --duration_s=" + duration_s +
+                                       " --output_dir=" + run.data);
+  if (run.result.exit_code != 0) return run;
   const std::string config = testing::MakeTemporaryDirectory(name + "_config");
   {
     std::ofstream file(config + "/robot.lua");
-    file << "include \"sim_robot.lua\"\n"
-         << "options.thermal.enabled = false\nreturn options\n";
+    file << "include \"sim_robot.lua\"\n" << overrides << "return options\n";
   }
-  return testing::RunThermalSlam(
+  run.result = testing::RunThermalSlam(
       "run --configuration_directory=" + config +
-      " --configuration_basename=robot.lua --progress=false --input=" + data +
-      "/" + scenario + ".bag --output_dir=" + out);
+      " --configuration_basename=robot.lua --progress=false --input=" +
+      run.data + "/" + scenario + ".bag --output_dir=" + run.out);
+  return run;
+}
+
+// ATE RMSE of the run's trajectory.tum against the simulator's truth; -1 if
+// either cannot be read.
+double AteRmse(const SimulatedRun& run) {
+  const auto estimate = io::ReadTumTrajectory(run.out + "/trajectory.tum");
+  const auto ground_truth =
+      io::ReadTumTrajectory(run.data + "/ground_truth.tum");
+  if (!estimate.ok() || !ground_truth.ok()) return -1.;
+  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
+      *estimate, *ground_truth, /*max_interpolation_gap_s=*/0.1);
+  return ate.ok() ? ate->translation.rmse : -1.;
 }
 
 TEST(CorridorRunTest, SummaryCountsScansTheLaserCannotPlaceAlongTheCorridor) {
-  const testing::ProgramResult result = SimulateAndRun("corridor", "corridor");
+  const testing::ProgramResult result =
+      SimulateAndRun("corridor", "corridor").result;
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const PredictionOnlyLine line = ParsePredictionOnlyLine(result.output);
   // Seeds 1-4 gave 85-88 % and runs of 14-24 s.
@@ -63,13 +89,32 @@ TEST(CorridorRunTest, SummaryCountsScansTheLaserCannotPlaceAlongTheCorridor) {
 
 TEST(CorridorRunTest, SummaryCountsFewOnSiteFloor) {
   const testing::ProgramResult result =
-      SimulateAndRun("site_floor", "site_floor_summary");
+      SimulateAndRun("site_floor", "site_floor_summary").result;
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const PredictionOnlyLine line = ParsePredictionOnlyLine(result.output);
   // Only past the handrail, where two parallel lines are all the laser sees.
   ASSERT_GE(line.percent, 0.) << result.output;
   EXPECT_LE(line.percent, 25.) << result.output;
   EXPECT_LE(line.longest_run_s, 6.) << result.output;
+}
+
+// Issue 5's corridor criterion on the full 240 s run: with the thermal
+// residuals the ATE is at least 3x lower than the same run without them.
+// Seed 2: 4.04 vs 16.78 m (seed 1: 3.33 vs 14.90 m).
+TEST(CorridorRunTest, ThermalResidualsPlaceTheRobotAlongTheCorridor) {
+  const SimulatedRun thermal =
+      SimulateAndRun("corridor", "corridor_thermal", "240", "");
+  ASSERT_EQ(thermal.result.exit_code, 0) << thermal.result.output;
+  const SimulatedRun geometry = SimulateAndRun(
+      "corridor", "corridor_geometry", "240",
+      "options.thermal.residuals.use_in_final_optimization = false\n");
+  ASSERT_EQ(geometry.result.exit_code, 0) << geometry.result.output;
+  const double with_residuals = AteRmse(thermal);
+  const double geometry_only = AteRmse(geometry);
+  ASSERT_GT(with_residuals, 0.);
+  EXPECT_LT(with_residuals, 6.);
+  EXPECT_GT(geometry_only, 3. * with_residuals)
+      << "with " << with_residuals << " m, without " << geometry_only << " m";
 }
 
 }  // namespace
