@@ -554,9 +554,12 @@ void ThermalPlugin::AddResiduals(
   // The points of each node i that query its partners: every
   // max_correspondences_per_pair-th one within range of i's camera. They
   // depend only on i, so they are chosen once, not for each of i's pairs.
+  // Along pairs draw their own sample below.
   std::map<const Node*, std::vector<size_t>> queries;
   for (const auto& [node_j, pairs_of_j] : groups) {
-    for (const Pair* pair : pairs_of_j) queries[pair->i];
+    for (const Pair* pair : pairs_of_j) {
+      if (!pair->along_unconstrained) queries[pair->i];
+    }
   }
   std::vector<decltype(queries)::value_type*> query_slots;
   query_slots.reserve(queries.size());
@@ -600,9 +603,11 @@ void ThermalPlugin::AddResiduals(
       pair->j_from_i = pose_j.inverse() * ToRigid2(pair->i->pose);
       // The points of i that query j: the pair's own sample, when j is first
       // searched for along an unconstrained direction.
-      const std::vector<size_t>* pair_queries = &queries.at(pair->i);
+      const std::vector<size_t>* pair_queries = nullptr;
       std::vector<size_t> along_points;
-      if (pair->along_unconstrained) {
+      if (!pair->along_unconstrained) {
+        pair_queries = &queries.at(pair->i);
+      } else {
         const Eigen::Vector2d direction =
             pair->i->unconstrained_direction.isZero()
                 ? Eigen::Vector2d(node_j->unconstrained_direction)
