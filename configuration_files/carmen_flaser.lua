@@ -49,6 +49,7 @@ options.thermal.enabled = false
 options.trajectory_builder.submaps.range_data_inserter.hit_probability = 0.62
 options.trajectory_builder.submaps.range_data_inserter.miss_probability = 0.48
 options.trajectory_builder.real_time_correlative_scan_matcher.translation_delta_cost_weight = 3.
+options.trajectory_builder.scan_to_scans_matcher.num_reference_scans = 3
 
 -- Loop closures: a higher min_score prunes the branch-and-bound earlier and
 -- rejects ambiguous corridor matches; the Huber knees (huber_scale /

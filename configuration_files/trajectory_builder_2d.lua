@@ -46,6 +46,22 @@ TRAJECTORY_BUILDER_2D = {
     unconstrained_run_s = 0.,
     unconstrained_run_gap_s = 0.,
   },
+  -- Wide search against the last scans when the match fits them poorly (off:
+  -- for logs whose scans are far apart, see carmen_flaser.lua).
+  scan_to_scans_matcher = {
+    num_reference_scans = 0,
+    resolution = 0.05,
+    likelihood_sigma = 0.1,
+    linear_search_window = 2.,
+    angular_search_window = math.rad(90.),
+    linear_search_step = 0.1,
+    angular_search_step = math.rad(1.),
+    num_refined_candidates = 30,
+    min_refinement_step = 0.005,
+    trigger_score = 0.8,
+    min_score_gain = 0.05,
+    max_range = 50.,
+  },
   motion_filter = {
     max_time_seconds = 5.,
     max_distance_meters = 0.2,

@@ -37,6 +37,9 @@ LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
   if (options_.static_return_filter().enabled()) {
     static_return_filter_.emplace(options_.static_return_filter());
   }
+  if (options_.scan_to_scans_matcher().num_reference_scans() > 0) {
+    scan_to_scans_matcher_.emplace(options_.scan_to_scans_matcher());
+  }
 }
 
 void LocalTrajectoryBuilder2D::AddImuData(const sensor::ImuData& imu_data) {
@@ -172,6 +175,30 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
       unconstrained_direction);
 }
 
+common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
+    const sensor::PointCloud& point_cloud, const common::Rigid2d& matched,
+    Eigen::Vector2d* const unconstrained_direction) {
+  if (!scan_to_scans_matcher_.has_value() ||
+      !scan_to_scans_matcher_->HasReference()) {
+    return matched;
+  }
+  const proto::ScanToScansMatcherOptions2D& options =
+      options_.scan_to_scans_matcher();
+  const double matched_score =
+      scan_to_scans_matcher_->Score(matched, point_cloud);
+  if (matched_score >= options.trigger_score()) return matched;
+  ++statistics_.num_scan_to_scans_searches;
+  common::Rigid2d found;
+  const double found_score = scan_to_scans_matcher_->Match(point_cloud, &found);
+  VLOG(1) << "scan to scans: matched " << matched_score << " found "
+          << found_score;
+  if (!(found_score >= matched_score + options.min_score_gain())) {
+    return matched;
+  }
+  ++statistics_.num_scan_to_scans_corrections;
+  return ScanMatch(found, point_cloud, unconstrained_direction);
+}
+
 void LocalTrajectoryBuilder2D::CountFusedScan(const common::Time time,
                                               const bool prediction_only) {
   ++statistics_.num_scans_fused;
@@ -266,8 +293,10 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
       *points_to_match, options_.adaptive_voxel_filter());
 
   Eigen::Vector2d unconstrained_direction = Eigen::Vector2d::Zero();
-  const common::Rigid2d local_pose =
-      ScanMatch(predicted, matching_cloud, &unconstrained_direction);
+  const common::Rigid2d local_pose = SearchRecentScans(
+      matching_cloud,
+      ScanMatch(predicted, matching_cloud, &unconstrained_direction),
+      &unconstrained_direction);
   if (options_.prediction_fusion().enabled() &&
       !active_submaps_.submaps().empty()) {
     CountFusedScan(scan.time, !unconstrained_direction.isZero());
@@ -305,6 +334,10 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   }
   statistics_.num_nodes_beyond_max_submap_side =
       active_submaps_.num_range_data_beyond_max_side();
+  if (scan_to_scans_matcher_.has_value()) {
+    scan_to_scans_matcher_->AddReferenceScan(
+        local_pose, result->range_data_in_local.returns);
+  }
   if (static_return_filter_.has_value()) {
     static_return_filter_->Remember(local_pose.translation().cast<float>(),
                                     result->range_data_in_local.returns);

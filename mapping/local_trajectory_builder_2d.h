@@ -12,6 +12,7 @@
 #include "mapping/pose_extrapolator_2d.h"
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
 #include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
+#include "mapping/scan_matching/scan_to_scans_matcher_2d.h"
 #include "mapping/static_return_filter_2d.h"
 #include "mapping/submap_2d.h"
 #include "mapping/trajectory_node.h"
@@ -80,6 +81,10 @@ class LocalTrajectoryBuilder2D {
     int num_scans_fused = 0;
     int num_scans_prediction_only = 0;
     double longest_prediction_only_seconds = 0.;
+    // Scan-to-scans matcher (when enabled): scans whose match scored below
+    // its trigger_score, and those whose pose its wide search replaced.
+    int num_scan_to_scans_searches = 0;
+    int num_scan_to_scans_corrections = 0;
   };
 
   LocalTrajectoryBuilder2D(const proto::TrajectoryBuilderOptions& options,
@@ -110,6 +115,12 @@ class LocalTrajectoryBuilder2D {
   common::Rigid2d ScanMatch(const common::Rigid2d& predicted,
                             const sensor::PointCloud& point_cloud,
                             Eigen::Vector2d* unconstrained_direction) const;
+  // When the scan-to-scans matcher is on: 'matched' (ScanMatch's pose) if it
+  // fits the last scans well enough, else the wide search's pose if that
+  // scores min_score_gain more, matched again on the submap from there.
+  common::Rigid2d SearchRecentScans(const sensor::PointCloud& point_cloud,
+                                    const common::Rigid2d& matched,
+                                    Eigen::Vector2d* unconstrained_direction);
   // Counts a fused scan in statistics_ (prediction_only as from ScanMatch).
   void CountFusedScan(common::Time time, bool prediction_only);
   // Follows runs of prediction-only scans ('direction' from ScanMatch, local
@@ -129,6 +140,8 @@ class LocalTrajectoryBuilder2D {
   std::optional<StaticReturnFilter2D> static_return_filter_;
   const scan_matching::RealTimeCorrelativeScanMatcher2D real_time_matcher_;
   const scan_matching::CeresScanMatcher2D ceres_matcher_;
+  // Set if options.scan_to_scans_matcher().num_reference_scans() > 0.
+  std::optional<scan_matching::ScanToScansMatcher2D> scan_to_scans_matcher_;
   // Scan points below / above these heights relative to the laser (along
   // gravity) are floor / ceiling hits and are dropped.
   const double min_vertical_offset_;

@@ -11,6 +11,7 @@
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
 #include "mapping/scan_matching/fast_correlative_scan_matcher_2d.h"
 #include "mapping/scan_matching/real_time_correlative_scan_matcher_2d.h"
+#include "mapping/scan_matching/scan_to_scans_matcher_2d.h"
 #include "mapping/submap_2d.h"
 #include "sensor/imu_gravity.h"
 #include "sensor/sensor_options_validation.h"
@@ -126,7 +127,9 @@ absl::Status ValidateTrajectoryBuilderOptions(
            ValidateMotionFilterOptions(options.motion_filter()),
            ValidatePoseExtrapolatorOptions(options.pose_extrapolator()),
            ValidateStaticReturnFilterOptions(options.static_return_filter()),
-           ValidatePredictionFusionOptions(options.prediction_fusion())}));
+           ValidatePredictionFusionOptions(options.prediction_fusion()),
+           scan_matching::ValidateScanToScansMatcherOptions(
+               options.scan_to_scans_matcher())}));
 }
 
 absl::Status ValidateConstraintBuilderOptions(

@@ -1,12 +1,13 @@
-// `thermal_slam run` with the shipped carmen_flaser.lua on the head of a real
-// Radish log whose stamps are garbage: infinite-corridor-corrected.log.gz has
-// four negative stamps, then 4294967295 s on every later line. The clock once
-// jumped there and the pose extrapolator carried the velocity over the jump,
-// putting the fifth scan 1e11 m away; casting its cells to int was undefined
-// and the correlative scan matcher read outside the grid (SIGSEGV).
+// `thermal_slam run` with the shipped carmen_flaser.lua on the heads of real
+// Radish logs.
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "common/math.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/tum_trajectory.h"
@@ -17,6 +18,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
+// infinite-corridor-corrected.log.gz has four negative stamps, then
+// 4294967295 s on every later line. The clock once jumped there and the pose
+// extrapolator carried the velocity over the jump, putting the fifth scan
+// 1e11 m away; casting its cells to int was undefined and the correlative scan
+// matcher read outside the grid (SIGSEGV).
 // The first 1200 lines hold 109 scans, about 100 m of corridor.
 constexpr int kHeadLines = 1200;
 constexpr int kHeadScans = 109;
@@ -45,6 +51,76 @@ TEST(CarmenRunTest, GarbageStampsInARealLogMapWithoutCrashing) {
   for (const io::TimedPose& pose : *trajectory) {
     EXPECT_LT((pose.pose.translation() - start).norm(), kMaxDistanceFromStartM);
   }
+}
+
+// The corrected poses of a CARMEN log's FLASER lines (the three fields after
+// the ranges).
+std::vector<common::Rigid2d> FlaserPoses(const std::string& path) {
+  std::vector<common::Rigid2d> poses;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string tag;
+    int num_ranges = 0;
+    if (!(fields >> tag) || tag != "FLASER" || !(fields >> num_ranges)) {
+      continue;
+    }
+    double value = 0.;
+    for (int i = 0; i < num_ranges; ++i) fields >> value;
+    double x = 0., y = 0., theta = 0.;
+    fields >> x >> y >> theta;
+    poses.push_back(common::Rigid2d({x, y}, theta));
+  }
+  return poses;
+}
+
+// The head of intel, laser only: the scans are about 1 m and up to 35 degrees
+// apart, seconds apart in time, and the robot first turns in place eleven
+// times. Local SLAM's 0.1 m correlative window around a constant-velocity
+// guess got 127 of these 141 scan-to-scan steps wrong; the scan-to-scans
+// matcher's wide search gets 12 wrong.
+constexpr int kIntelHeadLines = 3000;
+constexpr int kIntelHeadScans = 142;
+constexpr int kMaxWrongIntelSteps = 20;
+// A step is wrong when it differs from the corrected path's by more than this.
+constexpr double kWrongStepM = 0.2;
+constexpr double kWrongStepDeg = 3.;
+
+TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
+  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
+  const std::string log = dir + "/intel_head.log";
+  auto result = testing::RunCommand(
+      std::string("zcat '") + THERMAL_SLAM_SHARED_DIR +
+      "/data/radish-corrected/intel-corrected.log.gz' | head -n " +
+      std::to_string(kIntelHeadLines) + " > '" + log + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = testing::RunThermalSlam(
+      std::string("run --configuration_directory=") + THERMAL_SLAM_SOURCE_DIR +
+      "/configuration_files --configuration_basename=carmen_flaser.lua "
+      "--progress=false --input=" +
+      log + " --output_dir=" + dir + "/out");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("searched wide"));
+  const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
+  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
+  const std::vector<common::Rigid2d> truth = FlaserPoses(log);
+  ASSERT_EQ(truth.size(), static_cast<size_t>(kIntelHeadScans));
+  ASSERT_EQ(trajectory->size(), truth.size());
+  int wrong = 0;
+  for (size_t i = 1; i < truth.size(); ++i) {
+    const common::Rigid2d estimated_step =
+        (*trajectory)[i - 1].pose.ToRigid2().inverse() *
+        (*trajectory)[i].pose.ToRigid2();
+    const common::Rigid2d true_step = truth[i - 1].inverse() * truth[i];
+    const common::Rigid2d difference = true_step.inverse() * estimated_step;
+    if (difference.translation().norm() > kWrongStepM ||
+        std::abs(difference.normalized_angle()) >
+            common::DegToRad(kWrongStepDeg)) {
+      ++wrong;
+    }
+  }
+  EXPECT_LE(wrong, kMaxWrongIntelSteps);
 }
 
 }  // namespace

@@ -50,6 +50,18 @@ std::string LocalSlamSummary(
         absl::StrFormat("%.1f", statistics.longest_prediction_only_seconds),
         " s\n");
   }
+  if (statistics.num_scan_to_scans_searches > 0) {
+    absl::StrAppend(
+        &out,
+        "  scans matched poorly against the last scans, searched wide "
+        "(scan_to_scans_matcher.trigger_score): ",
+        CountAndPercent(statistics.num_scan_to_scans_searches,
+                        statistics.num_scans),
+        ", moved by that search: ",
+        CountAndPercent(statistics.num_scan_to_scans_corrections,
+                        statistics.num_scans),
+        "\n");
+  }
   if (statistics.num_matching_points == 0 &&
       statistics.num_inserted_returns == 0) {
     absl::StrAppend(&out, "  static return filter: off\n");

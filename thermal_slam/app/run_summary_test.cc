@@ -75,6 +75,24 @@ TEST(RunSummaryTest, PredictionOnlyScansWhenFusionIsOn) {
             "  static return filter: off\n");
 }
 
+TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
+  mapping::LocalTrajectoryBuilder2D::Statistics statistics;
+  statistics.num_scans = 910;
+  statistics.num_nodes = 909;
+  statistics.num_scan_to_scans_searches = 481;
+  statistics.num_scan_to_scans_corrections = 451;
+  EXPECT_EQ(LocalSlamSummary(statistics),
+            "local SLAM: 910 scans, 909 nodes\n"
+            "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
+            "  scans skipped, too few points: 0 (0.0%)\n"
+            "  nodes left out of a submap, grid beyond "
+            "submaps.max_grid_side_length: 0 (0.0%)\n"
+            "  scans matched poorly against the last scans, searched wide "
+            "(scan_to_scans_matcher.trigger_score): 481 (52.9%), moved by "
+            "that search: 451 (49.6%)\n"
+            "  static return filter: off\n");
+}
+
 TEST(RunSummaryTest, NoScans) {
   EXPECT_EQ(LocalSlamSummary({}),
             "local SLAM: 0 scans, 0 nodes\n"

@@ -1,0 +1,332 @@
+#include "mapping/scan_matching/scan_to_scans_matcher_2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "absl/strings/str_cat.h"
+#include "glog/logging.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace scan_matching {
+namespace {
+
+// The field is cut off where exp(-d^2 / (2 sigma^2)) falls below 1.2 %.
+constexpr double kFieldReachInSigmas = 3.;
+
+// One pose of the exhaustive search, by its step indices.
+struct Candidate {
+  double score;
+  int angle_index;
+  int x_index;
+  int y_index;
+};
+
+// Higher score first; ties by index, so that the order never depends on the
+// sort's implementation.
+bool IsBetter(const Candidate& a, const Candidate& b) {
+  if (a.score != b.score) return a.score > b.score;
+  return std::tie(a.angle_index, a.x_index, a.y_index) <
+         std::tie(b.angle_index, b.x_index, b.y_index);
+}
+
+}  // namespace
+
+absl::Status ValidateScanToScansMatcherOptions(
+    const proto::ScanToScansMatcherOptions2D& options) {
+  const std::string group = "scan_to_scans_matcher.";
+  if (options.num_reference_scans() < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(group,
+                     "num_reference_scans: expected an integer >= 0, "
+                     "got ",
+                     options.num_reference_scans()));
+  }
+  if (options.num_reference_scans() == 0) return absl::OkStatus();
+  const std::pair<const char*, double> positive[] = {
+      {"resolution", options.resolution()},
+      {"likelihood_sigma", options.likelihood_sigma()},
+      {"linear_search_step", options.linear_search_step()},
+      {"angular_search_step", options.angular_search_step()},
+      {"min_refinement_step", options.min_refinement_step()},
+      {"max_range", options.max_range()}};
+  for (const auto& [name, value] : positive) {
+    if (!(value > 0.) || !std::isfinite(value)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          group, name, ": expected a finite number > 0, got ", value));
+    }
+  }
+  const std::pair<const char*, double> non_negative[] = {
+      {"linear_search_window", options.linear_search_window()},
+      {"angular_search_window", options.angular_search_window()},
+      {"trigger_score", options.trigger_score()},
+      {"min_score_gain", options.min_score_gain()}};
+  for (const auto& [name, value] : non_negative) {
+    if (!(value >= 0.) || !std::isfinite(value)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          group, name, ": expected a finite number >= 0, got ", value));
+    }
+  }
+  if (options.num_refined_candidates() < 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        group, "num_refined_candidates: expected an integer >= 1, got ",
+        options.num_refined_candidates()));
+  }
+  return absl::OkStatus();
+}
+
+ScanToScansMatcher2D::ScanToScansMatcher2D(
+    const proto::ScanToScansMatcherOptions2D& options)
+    : options_(options) {
+  const absl::Status status = ValidateScanToScansMatcherOptions(options);
+  CHECK(status.ok()) << status;
+  CHECK_GT(options.num_reference_scans(), 0);
+}
+
+void ScanToScansMatcher2D::AddReferenceScan(
+    const common::Rigid2d& pose, const sensor::PointCloud& points_in_local) {
+  Reference reference{pose, {}};
+  const double max_range_squared = options_.max_range() * options_.max_range();
+  for (const Eigen::Vector3f& point : points_in_local) {
+    if ((point.head<2>().cast<double>() - pose.translation()).squaredNorm() <=
+        max_range_squared) {
+      reference.points.push_back(point);
+    }
+  }
+  references_.push_back(std::move(reference));
+  while (static_cast<int>(references_.size()) >
+         options_.num_reference_scans()) {
+    references_.pop_front();
+  }
+  field_.reset();
+}
+
+float ScanToScansMatcher2D::Field::At(const double x, const double y,
+                                      const double inverse_resolution) const {
+  const int i =
+      static_cast<int>(std::floor((x - origin.x()) * inverse_resolution));
+  const int j =
+      static_cast<int>(std::floor((y - origin.y()) * inverse_resolution));
+  if (i < 0 || j < 0 || i >= width || j >= height) return 0.f;
+  return values[static_cast<size_t>(j) * width + i];
+}
+
+const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
+  CHECK(!references_.empty());
+  if (field_.has_value()) return *field_;
+  const double resolution = options_.resolution();
+  const double sigma = options_.likelihood_sigma();
+  const double reach = kFieldReachInSigmas * sigma;
+  const int reach_in_cells = static_cast<int>(std::ceil(reach / resolution));
+  // The square the scan's points can reach from anywhere in the window.
+  const Eigen::Vector2d center = references_.back().pose.translation();
+  const Eigen::Vector2d half_side = Eigen::Vector2d::Constant(
+      options_.max_range() + options_.linear_search_window());
+  Eigen::Vector2d low = center + half_side;
+  Eigen::Vector2d high = center - half_side;
+  for (const Reference& reference : references_) {
+    for (const Eigen::Vector3f& point : reference.points) {
+      low = low.cwiseMin(point.head<2>().cast<double>());
+      high = high.cwiseMax(point.head<2>().cast<double>());
+    }
+  }
+  low = low.cwiseMax(center - half_side) - Eigen::Vector2d::Constant(reach);
+  high = high.cwiseMin(center + half_side) + Eigen::Vector2d::Constant(reach);
+  Field field;
+  field.origin = low;
+  if ((high - low).minCoeff() > 0.) {
+    field.width =
+        static_cast<int>(std::ceil((high.x() - low.x()) / resolution));
+    field.height =
+        static_cast<int>(std::ceil((high.y() - low.y()) / resolution));
+  }
+  field.values.assign(static_cast<size_t>(field.width) * field.height, 0.f);
+  const double inverse_two_sigma_squared = 1. / (2. * sigma * sigma);
+  for (const Reference& reference : references_) {
+    for (const Eigen::Vector3f& point : reference.points) {
+      const Eigen::Vector2d hit = point.head<2>().cast<double>();
+      const int ci = static_cast<int>(
+          std::floor((hit.x() - field.origin.x()) / resolution));
+      const int cj = static_cast<int>(
+          std::floor((hit.y() - field.origin.y()) / resolution));
+      for (int j = std::max(0, cj - reach_in_cells);
+           j <= std::min(field.height - 1, cj + reach_in_cells); ++j) {
+        for (int i = std::max(0, ci - reach_in_cells);
+             i <= std::min(field.width - 1, ci + reach_in_cells); ++i) {
+          const Eigen::Vector2d cell_center =
+              field.origin +
+              (Eigen::Vector2d(i, j) + Eigen::Vector2d::Constant(0.5)) *
+                  resolution;
+          float& value = field.values[static_cast<size_t>(j) * field.width + i];
+          value = std::max(
+              value,
+              static_cast<float>(std::exp(-(cell_center - hit).squaredNorm() *
+                                          inverse_two_sigma_squared)));
+        }
+      }
+    }
+  }
+  field_ = std::move(field);
+  return *field_;
+}
+
+double ScanToScansMatcher2D::ScoreOn(
+    const Field& field, const common::Rigid2d& pose,
+    const std::vector<Eigen::Vector2d>& points) const {
+  if (points.empty()) return 0.;
+  const double inverse_resolution = 1. / options_.resolution();
+  double sum = 0.;
+  for (const Eigen::Vector2d& point : points) {
+    const Eigen::Vector2d in_local = pose * point;
+    sum += field.At(in_local.x(), in_local.y(), inverse_resolution);
+  }
+  return sum / static_cast<double>(points.size());
+}
+
+namespace {
+
+// The cloud's points within 'max_range' of its origin, as 2D vectors.
+std::vector<Eigen::Vector2d> PointsInRange(
+    const sensor::PointCloud& point_cloud, const double max_range) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(point_cloud.size());
+  for (const Eigen::Vector3f& point : point_cloud) {
+    const Eigen::Vector2d xy = point.head<2>().cast<double>();
+    if (xy.squaredNorm() <= max_range * max_range) points.push_back(xy);
+  }
+  return points;
+}
+
+}  // namespace
+
+double ScanToScansMatcher2D::Score(
+    const common::Rigid2d& pose, const sensor::PointCloud& point_cloud) const {
+  return ScoreOn(GetField(), pose,
+                 PointsInRange(point_cloud, options_.max_range()));
+}
+
+double ScanToScansMatcher2D::Refine(const Field& field,
+                                    const std::vector<Eigen::Vector2d>& points,
+                                    double score,
+                                    common::Rigid2d* const pose) const {
+  double linear_step = 0.5 * options_.linear_search_step();
+  double angular_step = 0.5 * options_.angular_search_step();
+  // The score takes finitely many values (cells), so the strict ascent ends.
+  while (linear_step >= options_.min_refinement_step()) {
+    bool improved = false;
+    const Eigen::Vector3d moves[] = {
+        {linear_step, 0., 0.},  {-linear_step, 0., 0.},
+        {0., linear_step, 0.},  {0., -linear_step, 0.},
+        {0., 0., angular_step}, {0., 0., -angular_step}};
+    for (const Eigen::Vector3d& move : moves) {
+      const common::Rigid2d candidate(pose->translation() + move.head<2>(),
+                                      pose->rotation().angle() + move.z());
+      const double candidate_score = ScoreOn(field, candidate, points);
+      if (candidate_score > score) {
+        score = candidate_score;
+        *pose = candidate;
+        improved = true;
+      }
+    }
+    if (!improved) {
+      linear_step *= 0.5;
+      angular_step *= 0.5;
+    }
+  }
+  return score;
+}
+
+double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
+                                   common::Rigid2d* const pose) const {
+  const Field& field = GetField();
+  const std::vector<Eigen::Vector2d> points =
+      PointsInRange(point_cloud, options_.max_range());
+  const common::Rigid2d& center = references_.back().pose;
+  const double inverse_resolution = 1. / options_.resolution();
+  const int num_linear = static_cast<int>(std::floor(
+      options_.linear_search_window() / options_.linear_search_step()));
+  const int num_angular = static_cast<int>(std::floor(
+      options_.angular_search_window() / options_.angular_search_step()));
+  const size_t num_kept =
+      static_cast<size_t>(options_.num_refined_candidates());
+  // The best num_kept candidates, worst first (a heap on IsBetter).
+  std::vector<Candidate> best;
+  const size_t num_points = points.size();
+  const int num_offsets = 2 * num_linear + 1;
+  std::vector<Eigen::Vector2d> rotated(num_points);
+  // Per offset and point: the field column / row offset of the point, or -1
+  // off the field (as Field::At finds them, so that scores are the same).
+  std::vector<int> columns(num_offsets * num_points);
+  std::vector<int> row_offsets(num_offsets * num_points);
+  const auto cell_index = [inverse_resolution](const double coordinate,
+                                               const double origin,
+                                               const int size) {
+    const int index = static_cast<int>(
+        std::floor((coordinate - origin) * inverse_resolution));
+    return index >= 0 && index < size ? index : -1;
+  };
+  for (int a = -num_angular; a <= num_angular; ++a) {
+    const Eigen::Rotation2Dd rotation(center.rotation().angle() +
+                                      a * options_.angular_search_step());
+    for (size_t k = 0; k < num_points; ++k) {
+      rotated[k] = rotation * points[k];
+    }
+    for (int offset = 0; offset < num_offsets; ++offset) {
+      const double step = (offset - num_linear) * options_.linear_search_step();
+      const double x = center.translation().x() + step;
+      const double y = center.translation().y() + step;
+      for (size_t k = 0; k < num_points; ++k) {
+        columns[offset * num_points + k] =
+            cell_index(x + rotated[k].x(), field.origin.x(), field.width);
+        const int row =
+            cell_index(y + rotated[k].y(), field.origin.y(), field.height);
+        row_offsets[offset * num_points + k] = row < 0 ? -1 : row * field.width;
+      }
+    }
+    for (int xi = -num_linear; xi <= num_linear; ++xi) {
+      const int* const column = &columns[(xi + num_linear) * num_points];
+      for (int yi = -num_linear; yi <= num_linear; ++yi) {
+        const int* const row_offset =
+            &row_offsets[(yi + num_linear) * num_points];
+        double sum = 0.;
+        for (size_t k = 0; k < num_points; ++k) {
+          if (column[k] >= 0 && row_offset[k] >= 0) {
+            sum += field.values[row_offset[k] + column[k]];
+          }
+        }
+        const Candidate candidate{
+            num_points == 0 ? 0. : sum / static_cast<double>(num_points), a, xi,
+            yi};
+        if (best.size() < num_kept) {
+          best.push_back(candidate);
+          std::push_heap(best.begin(), best.end(), IsBetter);
+        } else if (IsBetter(candidate, best.front())) {
+          std::pop_heap(best.begin(), best.end(), IsBetter);
+          best.back() = candidate;
+          std::push_heap(best.begin(), best.end(), IsBetter);
+        }
+      }
+    }
+  }
+  std::sort(best.begin(), best.end(), IsBetter);
+  double best_score = -1.;
+  for (const Candidate& candidate : best) {
+    common::Rigid2d refined(
+        center.translation() +
+            Eigen::Vector2d(candidate.x_index, candidate.y_index) *
+                options_.linear_search_step(),
+        center.rotation().angle() +
+            candidate.angle_index * options_.angular_search_step());
+    const double score = Refine(field, points, candidate.score, &refined);
+    if (score > best_score) {
+      best_score = score;
+      *pose = refined;
+    }
+  }
+  return best_score;
+}
+
+}  // namespace scan_matching
+}  // namespace mapping
+}  // namespace thermal_slam

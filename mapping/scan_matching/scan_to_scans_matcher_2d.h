@@ -1,0 +1,87 @@
+#ifndef THERMAL_SLAM_MAPPING_SCAN_MATCHING_SCAN_TO_SCANS_MATCHER_2D_H_
+#define THERMAL_SLAM_MAPPING_SCAN_MATCHING_SCAN_TO_SCANS_MATCHER_2D_H_
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "Eigen/Core"
+#include "absl/status/status.h"
+#include "common/rigid_transform.h"
+#include "proto/scan_matching_options.pb.h"
+#include "sensor/range_data.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace scan_matching {
+
+// OK if the options can be used (num_reference_scans 0 means off and needs
+// nothing else); otherwise an error naming the field.
+absl::Status ValidateScanToScansMatcherOptions(
+    const proto::ScanToScansMatcherOptions2D& options);
+
+// Matches a scan against the last few scans, not the submap, over a wide
+// window. For logs whose scans are far apart (the Radish logs: about 1 m and
+// up to 80 degrees from one scan to the next): there the constant-velocity
+// prediction is no guide, and once one step is wrong the submap holds the
+// scans twice and misleads every later match. Scan to scans, the pose is
+// found again at each step.
+//
+// The score of a pose is the mean over the scan's points of
+// exp(-d^2 / (2 sigma^2)), d the distance from the point to the nearest point
+// of the reference scans (a likelihood field; Thrun, Burgard and Fox 2005,
+// Sec. 6.4), 0 off the field. The search scores every pose of the windows at
+// the search steps, then refines the best few by coordinate ascent.
+class ScanToScansMatcher2D {
+ public:
+  explicit ScanToScansMatcher2D(
+      const proto::ScanToScansMatcherOptions2D& options);
+
+  // Adds a reference scan: its points and the pose they were seen from, both
+  // in the local frame. The oldest beyond num_reference_scans is dropped.
+  void AddReferenceScan(const common::Rigid2d& pose,
+                        const sensor::PointCloud& points_in_local);
+  bool HasReference() const { return !references_.empty(); }
+
+  // Score in [0, 1] of 'point_cloud' (tracking frame) placed at 'pose' (local
+  // frame). Needs a reference scan.
+  double Score(const common::Rigid2d& pose,
+               const sensor::PointCloud& point_cloud) const;
+
+  // The best pose within the windows around the newest reference scan's pose,
+  // and its score. Needs a reference scan.
+  double Match(const sensor::PointCloud& point_cloud,
+               common::Rigid2d* pose) const;
+
+ private:
+  struct Reference {
+    common::Rigid2d pose;
+    sensor::PointCloud points;
+  };
+  // The likelihood field of the reference scans, on a grid.
+  struct Field {
+    Eigen::Vector2d origin;  // corner of cell (0, 0)
+    int width = 0;
+    int height = 0;
+    std::vector<float> values;
+    float At(double x, double y, double inverse_resolution) const;
+  };
+
+  // Built when first needed after the references changed.
+  const Field& GetField() const;
+  double ScoreOn(const Field& field, const common::Rigid2d& pose,
+                 const std::vector<Eigen::Vector2d>& points) const;
+  // Coordinate ascent from 'pose' (improved in place); returns its score.
+  double Refine(const Field& field, const std::vector<Eigen::Vector2d>& points,
+                double score, common::Rigid2d* pose) const;
+
+  const proto::ScanToScansMatcherOptions2D options_;
+  std::deque<Reference> references_;
+  mutable std::optional<Field> field_;
+};
+
+}  // namespace scan_matching
+}  // namespace mapping
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_MAPPING_SCAN_MATCHING_SCAN_TO_SCANS_MATCHER_2D_H_

@@ -1,0 +1,139 @@
+#include "mapping/scan_matching/scan_to_scans_matcher_2d.h"
+
+#include "common/math.h"
+#include "gtest/gtest.h"
+#include "mapping/scan_matching/scan_matcher_test_util.h"
+#include "mapping/testing/synthetic_room.h"
+
+namespace thermal_slam {
+namespace mapping {
+namespace scan_matching {
+namespace {
+
+proto::ScanToScansMatcherOptions2D Options() {
+  proto::ScanToScansMatcherOptions2D options;
+  options.set_num_reference_scans(3);
+  options.set_resolution(0.05);
+  options.set_likelihood_sigma(0.1);
+  options.set_linear_search_window(2.);
+  options.set_angular_search_window(common::DegToRad(90.));
+  options.set_linear_search_step(0.1);
+  options.set_angular_search_step(common::DegToRad(1.));
+  options.set_num_refined_candidates(30);
+  options.set_min_refinement_step(0.005);
+  options.set_trigger_score(0.7);
+  options.set_min_score_gain(0.05);
+  options.set_max_range(50.);
+  return options;
+}
+
+// The reference scan's returns in the local (world) frame.
+sensor::PointCloud ReturnsFrom(const std::vector<testing::Segment>& room,
+                               const common::Rigid2d& pose) {
+  return testing::RangeDataFrom(room, pose).returns;
+}
+
+TEST(ScanToScansMatcher2DTest, FindsAStepFarFromTheLastPose) {
+  const auto room = testing::RoomWithLShapedObstacle();
+  const common::Rigid2d reference_pose({3., 3.}, 0.2);
+  ScanToScansMatcher2D matcher(Options());
+  matcher.AddReferenceScan(reference_pose, ReturnsFrom(room, reference_pose));
+  // 1.4 m and 50 degrees away: far outside local SLAM's 0.1 m window.
+  const common::Rigid2d true_pose({4.2, 3.7}, 0.2 + common::DegToRad(50.));
+  common::Rigid2d pose;
+  const double score =
+      matcher.Match(testing::ScanFrom(room, true_pose, 180), &pose);
+  // The field is looked up by cell: the pose is found to within a cell.
+  ExpectNearPose(true_pose, pose, 0.06, common::DegToRad(0.5));
+  EXPECT_GT(score, 0.8);
+  EXPECT_LE(score, 1.);
+}
+
+TEST(ScanToScansMatcher2DTest, ScoresTheTruePoseHighAndAShiftedOneLow) {
+  const auto room = testing::RoomWithLShapedObstacle();
+  const common::Rigid2d pose({3., 3.}, 0.2);
+  ScanToScansMatcher2D matcher(Options());
+  matcher.AddReferenceScan(pose, ReturnsFrom(room, pose));
+  const sensor::PointCloud scan = testing::ScanFrom(room, pose);
+  EXPECT_GT(matcher.Score(pose, scan), 0.9);
+  const common::Rigid2d shifted({3.4, 3.4}, 0.2 + common::DegToRad(10.));
+  EXPECT_LT(matcher.Score(shifted, scan), 0.3);
+}
+
+TEST(ScanToScansMatcher2DTest, KeepsOnlyTheLastReferences) {
+  const auto room = testing::RoomWithLShapedObstacle();
+  const common::Rigid2d pose({3., 3.}, 0.2);
+  // Another place, 100 m away: it shares no point with the room.
+  const common::Rigid2d far_away({103., 3.}, 0.2);
+  sensor::PointCloud far_returns = ReturnsFrom(room, pose);
+  for (Eigen::Vector3f& point : far_returns) point.x() += 100.f;
+  const sensor::PointCloud scan = testing::ScanFrom(room, pose);
+
+  proto::ScanToScansMatcherOptions2D options = Options();
+  options.set_max_range(150.);
+  options.set_num_reference_scans(2);
+  ScanToScansMatcher2D two(options);
+  two.AddReferenceScan(pose, ReturnsFrom(room, pose));
+  two.AddReferenceScan(far_away, far_returns);
+  EXPECT_GT(two.Score(pose, scan), 0.9);
+  EXPECT_GT(two.Score(far_away, scan), 0.9);
+
+  options.set_num_reference_scans(1);
+  ScanToScansMatcher2D one(options);
+  one.AddReferenceScan(pose, ReturnsFrom(room, pose));
+  one.AddReferenceScan(far_away, far_returns);
+  EXPECT_LT(one.Score(pose, scan), 0.01);
+  EXPECT_GT(one.Score(far_away, scan), 0.9);
+}
+
+TEST(ScanToScansMatcher2DTest, FieldCoversOnlyWhatTheWindowCanReach) {
+  const auto room = testing::RoomWithLShapedObstacle();
+  const common::Rigid2d pose({3., 3.}, 0.2);
+  const common::Rigid2d far_away({103., 3.}, 0.2);
+  sensor::PointCloud far_returns = ReturnsFrom(room, pose);
+  for (Eigen::Vector3f& point : far_returns) point.x() += 100.f;
+  // max_range 50 m + window 2 m around the newest reference (x = 103 m): the
+  // room at x <= 10 m is kept as a reference but lies outside the field.
+  ScanToScansMatcher2D matcher(Options());
+  matcher.AddReferenceScan(pose, ReturnsFrom(room, pose));
+  matcher.AddReferenceScan(far_away, far_returns);
+  const sensor::PointCloud scan = testing::ScanFrom(room, pose);
+  EXPECT_LT(matcher.Score(pose, scan), 0.01);
+  EXPECT_GT(matcher.Score(far_away, scan), 0.9);
+}
+
+TEST(ScanToScansMatcher2DTest, ValidationNamesTheField) {
+  EXPECT_TRUE(ValidateScanToScansMatcherOptions(Options()).ok());
+  // Off: nothing else is read.
+  EXPECT_TRUE(
+      ValidateScanToScansMatcherOptions(proto::ScanToScansMatcherOptions2D())
+          .ok());
+  proto::ScanToScansMatcherOptions2D options = Options();
+  options.set_num_reference_scans(-1);
+  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
+                "scan_to_scans_matcher.num_reference_scans: expected an "
+                "integer >= 0, got -1"),
+            std::string::npos);
+  options = Options();
+  options.set_likelihood_sigma(0.);
+  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
+                "scan_to_scans_matcher.likelihood_sigma: expected a finite "
+                "number > 0"),
+            std::string::npos);
+  options = Options();
+  options.set_trigger_score(std::nan(""));
+  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
+                "scan_to_scans_matcher.trigger_score"),
+            std::string::npos);
+  options = Options();
+  options.set_num_refined_candidates(0);
+  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
+                "scan_to_scans_matcher.num_refined_candidates: expected an "
+                "integer >= 1, got 0"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace scan_matching
+}  // namespace mapping
+}  // namespace thermal_slam
