@@ -99,7 +99,10 @@ void ScanToScansMatcher2D::AddReferenceScan(
          options_.num_reference_scans()) {
     references_.pop_front();
   }
-  field_.reset();
+  if (field_.has_value()) {
+    spare_values_ = std::move(field_->values);
+    field_.reset();
+  }
 }
 
 float ScanToScansMatcher2D::Field::At(const double x, const double y,
@@ -133,7 +136,9 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
   }
   low = low.cwiseMax(center - half_side) - Eigen::Vector2d::Constant(reach);
   high = high.cwiseMin(center + half_side) + Eigen::Vector2d::Constant(reach);
+  // Reuses the last field's storage (one allocation, not one per node).
   Field field;
+  field.values = std::move(spare_values_);
   field.origin = low;
   if ((high - low).minCoeff() > 0.) {
     field.width =
@@ -143,6 +148,19 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
   }
   field.values.assign(static_cast<size_t>(field.width) * field.height, 0.f);
   const double inverse_two_sigma_squared = 1. / (2. * sigma * sigma);
+  // exp(-(dx^2 + dy^2) k) = exp(-dx^2 k) exp(-dy^2 k): 2 (2 r + 1) exponentials
+  // per point instead of (2 r + 1)^2.
+  std::vector<double> along_x(2 * reach_in_cells + 1);
+  std::vector<double> along_y(2 * reach_in_cells + 1);
+  const auto weights = [&](const double coordinate, const double origin,
+                           const int center_cell, std::vector<double>* out) {
+    for (int d = -reach_in_cells; d <= reach_in_cells; ++d) {
+      const double offset =
+          origin + (center_cell + d + 0.5) * resolution - coordinate;
+      (*out)[d + reach_in_cells] =
+          std::exp(-offset * offset * inverse_two_sigma_squared);
+    }
+  };
   for (const Reference& reference : references_) {
     for (const Eigen::Vector3f& point : reference.points) {
       const Eigen::Vector2d hit = point.head<2>().cast<double>();
@@ -150,19 +168,17 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
           std::floor((hit.x() - field.origin.x()) / resolution));
       const int cj = static_cast<int>(
           std::floor((hit.y() - field.origin.y()) / resolution));
+      weights(hit.x(), field.origin.x(), ci, &along_x);
+      weights(hit.y(), field.origin.y(), cj, &along_y);
       for (int j = std::max(0, cj - reach_in_cells);
            j <= std::min(field.height - 1, cj + reach_in_cells); ++j) {
+        const double weight_y = along_y[j - cj + reach_in_cells];
+        float* const row = &field.values[static_cast<size_t>(j) * field.width];
         for (int i = std::max(0, ci - reach_in_cells);
              i <= std::min(field.width - 1, ci + reach_in_cells); ++i) {
-          const Eigen::Vector2d cell_center =
-              field.origin +
-              (Eigen::Vector2d(i, j) + Eigen::Vector2d::Constant(0.5)) *
-                  resolution;
-          float& value = field.values[static_cast<size_t>(j) * field.width + i];
-          value = std::max(
-              value,
-              static_cast<float>(std::exp(-(cell_center - hit).squaredNorm() *
-                                          inverse_two_sigma_squared)));
+          row[i] = std::max(
+              row[i],
+              static_cast<float>(along_x[i - ci + reach_in_cells] * weight_y));
         }
       }
     }

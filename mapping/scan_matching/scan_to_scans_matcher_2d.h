@@ -78,6 +78,8 @@ class ScanToScansMatcher2D {
   const proto::ScanToScansMatcherOptions2D options_;
   std::deque<Reference> references_;
   mutable std::optional<Field> field_;
+  // The storage of the previous field, for the next.
+  mutable std::vector<float> spare_values_;
 };
 
 }  // namespace scan_matching
