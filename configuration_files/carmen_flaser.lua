@@ -49,7 +49,19 @@ options.thermal.enabled = false
 options.trajectory_builder.submaps.range_data_inserter.hit_probability = 0.62
 options.trajectory_builder.submaps.range_data_inserter.miss_probability = 0.48
 options.trajectory_builder.real_time_correlative_scan_matcher.translation_delta_cost_weight = 3.
+-- The Radish logs were subsampled to about 1 m and up to 80 degrees between
+-- scans, seconds apart: the 0.1 m window around a constant-velocity guess
+-- cannot follow (intel: 845 of 909 scan-to-scan steps wrong, laser only).
+-- Where a match fits the last 3 nodes' scans poorly (< trigger_score 0.8),
+-- search +-2 m / +-90 degrees against them (README "Running SLAM on recorded
+-- data"): intel 36 of 909 wrong (39 with the turn weight below). MIT CSAIL, 0.2 s apart, is unchanged: 84 of
+-- 1988 scans searched, none moved, 6.4 -> 9.9 s wall. A trigger of 0.9 gives
+-- intel 27 but searches 40 % of MIT's scans (54 s); 0.7 gives intel 63.
+-- A weak turn weight (exp(-0.05 dtheta^2): 0.97 at 45 degrees, 0.89 at 90)
+-- keeps a corridor from being matched 90 degrees turned: seattle's ATE
+-- against the corrected path 21.6 -> 0.8 m (one step was 99 degrees off).
 options.trajectory_builder.scan_to_scans_matcher.num_reference_scans = 3
+options.trajectory_builder.scan_to_scans_matcher.rotation_delta_cost_weight = 0.05
 
 -- Loop closures: a higher min_score prunes the branch-and-bound earlier and
 -- rejects ambiguous corridor matches; the Huber knees (huber_scale /

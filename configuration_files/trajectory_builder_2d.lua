@@ -61,6 +61,8 @@ TRAJECTORY_BUILDER_2D = {
     trigger_score = 0.8,
     min_score_gain = 0.05,
     max_range = 50.,
+    translation_delta_cost_weight = 0.,
+    rotation_delta_cost_weight = 0.,
   },
   motion_filter = {
     max_time_seconds = 5.,

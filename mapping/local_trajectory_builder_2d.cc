@@ -192,7 +192,9 @@ common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
   const double found_score = scan_to_scans_matcher_->Match(point_cloud, &found);
   VLOG(1) << "scan to scans: matched " << matched_score << " found "
           << found_score;
-  if (!(found_score >= matched_score + options.min_score_gain())) {
+  if (!(found_score >=
+        matched_score * scan_to_scans_matcher_->MotionWeight(matched) +
+            options.min_score_gain())) {
     return matched;
   }
   ++statistics_.num_scan_to_scans_corrections;

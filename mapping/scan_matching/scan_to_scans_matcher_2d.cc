@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "absl/strings/str_cat.h"
+#include "common/math.h"
 #include "glog/logging.h"
 
 namespace thermal_slam {
@@ -61,7 +62,10 @@ absl::Status ValidateScanToScansMatcherOptions(
       {"linear_search_window", options.linear_search_window()},
       {"angular_search_window", options.angular_search_window()},
       {"trigger_score", options.trigger_score()},
-      {"min_score_gain", options.min_score_gain()}};
+      {"min_score_gain", options.min_score_gain()},
+      {"translation_delta_cost_weight",
+       options.translation_delta_cost_weight()},
+      {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}};
   for (const auto& [name, value] : non_negative) {
     if (!(value >= 0.) || !std::isfinite(value)) {
       return absl::InvalidArgumentError(absl::StrCat(
@@ -222,6 +226,17 @@ double ScanToScansMatcher2D::Score(
                  PointsInRange(point_cloud, options_.max_range()));
 }
 
+double ScanToScansMatcher2D::MotionWeight(const common::Rigid2d& pose) const {
+  CHECK(!references_.empty());
+  const common::Rigid2d& center = references_.back().pose;
+  const double angle = common::NormalizeAngleDifference(
+      pose.rotation().angle() - center.rotation().angle());
+  return std::exp(
+      -(options_.translation_delta_cost_weight() *
+            (pose.translation() - center.translation()).squaredNorm() +
+        options_.rotation_delta_cost_weight() * angle * angle));
+}
+
 double ScanToScansMatcher2D::Refine(const Field& field,
                                     const std::vector<Eigen::Vector2d>& points,
                                     double score,
@@ -238,7 +253,8 @@ double ScanToScansMatcher2D::Refine(const Field& field,
     for (const Eigen::Vector3d& move : moves) {
       const common::Rigid2d candidate(pose->translation() + move.head<2>(),
                                       pose->rotation().angle() + move.z());
-      const double candidate_score = ScoreOn(field, candidate, points);
+      const double candidate_score =
+          ScoreOn(field, candidate, points) * MotionWeight(candidate);
       if (candidate_score > score) {
         score = candidate_score;
         *pose = candidate;
@@ -285,6 +301,9 @@ double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
   for (int a = -num_angular; a <= num_angular; ++a) {
     const Eigen::Rotation2Dd rotation(center.rotation().angle() +
                                       a * options_.angular_search_step());
+    const double rotation_cost =
+        options_.rotation_delta_cost_weight() *
+        common::Pow2(a * options_.angular_search_step());
     for (size_t k = 0; k < num_points; ++k) {
       rotated[k] = rotation * points[k];
     }
@@ -311,9 +330,15 @@ double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
             sum += field.values[row_offset[k] + column[k]];
           }
         }
+        const double linear_squared = (xi * xi + yi * yi) *
+                                      options_.linear_search_step() *
+                                      options_.linear_search_step();
         const Candidate candidate{
-            num_points == 0 ? 0. : sum / static_cast<double>(num_points), a, xi,
-            yi};
+            (num_points == 0 ? 0. : sum / static_cast<double>(num_points)) *
+                std::exp(-(options_.translation_delta_cost_weight() *
+                               linear_squared +
+                           rotation_cost)),
+            a, xi, yi};
         if (best.size() < num_kept) {
           best.push_back(candidate);
           std::push_heap(best.begin(), best.end(), IsBetter);

@@ -48,8 +48,12 @@ class ScanToScansMatcher2D {
   double Score(const common::Rigid2d& pose,
                const sensor::PointCloud& point_cloud) const;
 
+  // The weight exp(-(w_t |dt|^2 + w_r |dtheta|^2)) of 'pose', dt and dtheta
+  // from the newest reference scan's pose. Needs a reference scan.
+  double MotionWeight(const common::Rigid2d& pose) const;
+
   // The best pose within the windows around the newest reference scan's pose,
-  // and its score. Needs a reference scan.
+  // and its score times its MotionWeight. Needs a reference scan.
   double Match(const sensor::PointCloud& point_cloud,
                common::Rigid2d* pose) const;
 

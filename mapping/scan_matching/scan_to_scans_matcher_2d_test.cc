@@ -102,6 +102,31 @@ TEST(ScanToScansMatcher2DTest, FieldCoversOnlyWhatTheWindowCanReach) {
   EXPECT_GT(matcher.Score(far_away, scan), 0.9);
 }
 
+// A square room seen from near its centre looks the same turned by 90
+// degrees; with the weight the true turn is still found, pulled slightly
+// towards no turn.
+TEST(ScanToScansMatcher2DTest, MotionWeightFallsWithTheTurn) {
+  const std::vector<testing::Segment> square = {{{0., 0.}, {8., 0.}},
+                                                {{8., 0.}, {8., 8.}},
+                                                {{8., 8.}, {0., 8.}},
+                                                {{0., 8.}, {0., 0.}}};
+  const common::Rigid2d center({4., 4.}, 0.);
+  proto::ScanToScansMatcherOptions2D options = Options();
+  options.set_rotation_delta_cost_weight(0.1);
+  ScanToScansMatcher2D matcher(options);
+  matcher.AddReferenceScan(center, ReturnsFrom(square, center));
+  EXPECT_DOUBLE_EQ(matcher.MotionWeight(center), 1.);
+  EXPECT_NEAR(matcher.MotionWeight(common::Rigid2d({4., 4.}, common::kPi / 2.)),
+              std::exp(-0.1 * common::Pow2(common::kPi / 2.)), 1e-12);
+  const common::Rigid2d true_pose({4.1, 3.9}, common::DegToRad(10.));
+  common::Rigid2d pose;
+  matcher.Match(testing::ScanFrom(square, true_pose), &pose);
+  // Not -80, 100 or 190 degrees; the weight pulls it ~0.6 degrees towards 0.
+  // (Without the weight the same pose wins: this does not show the weight
+  // breaking the tie, only that it keeps the match.)
+  ExpectNearPose(true_pose, pose, 0.06, common::DegToRad(1.));
+}
+
 TEST(ScanToScansMatcher2DTest, ValidationNamesTheField) {
   EXPECT_TRUE(ValidateScanToScansMatcherOptions(Options()).ok());
   // Off: nothing else is read.
