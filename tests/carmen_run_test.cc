@@ -18,6 +18,25 @@ namespace {
 
 using ::testing::HasSubstr;
 
+// Copies the first 'num_lines' lines of the Radish log NAME-corrected.log.gz
+// to DIR/head.log and maps them with the shipped carmen_flaser.lua into
+// DIR/out.
+testing::ProgramResult MapHeadOfRadishLog(const std::string& name,
+                                          const int num_lines,
+                                          const std::string& dir) {
+  const std::string log = dir + "/head.log";
+  const testing::ProgramResult copied = testing::RunCommand(
+      std::string("zcat '") + THERMAL_SLAM_SHARED_DIR +
+      "/data/radish-corrected/" + name + "-corrected.log.gz' | head -n " +
+      std::to_string(num_lines) + " > '" + log + "'");
+  if (copied.exit_code != 0) return copied;
+  return testing::RunThermalSlam(
+      std::string("run --configuration_directory=") + THERMAL_SLAM_SOURCE_DIR +
+      "/configuration_files --configuration_basename=carmen_flaser.lua "
+      "--progress=false --input=" +
+      log + " --output_dir=" + dir + "/out");
+}
+
 // infinite-corridor-corrected.log.gz has four negative stamps, then
 // 4294967295 s on every later line. The clock once jumped there and the pose
 // extrapolator carried the velocity over the jump, putting the fifth scan
@@ -31,17 +50,8 @@ constexpr double kMaxDistanceFromStartM = 200.;
 
 TEST(CarmenRunTest, GarbageStampsInARealLogMapWithoutCrashing) {
   const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
-  const std::string log = dir + "/infinite_corridor_head.log";
-  auto result = testing::RunCommand(
-      std::string("zcat '") + THERMAL_SLAM_SHARED_DIR +
-      "/data/radish-corrected/infinite-corridor-corrected.log.gz' | head -n " +
-      std::to_string(kHeadLines) + " > '" + log + "'");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  result = testing::RunThermalSlam(
-      std::string("run --configuration_directory=") + THERMAL_SLAM_SOURCE_DIR +
-      "/configuration_files --configuration_basename=carmen_flaser.lua "
-      "--progress=false --input=" +
-      log + " --output_dir=" + dir + "/out");
+  const testing::ProgramResult result =
+      MapHeadOfRadishLog("infinite-corridor", kHeadLines, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr(std::to_string(kHeadScans) + " scans"));
   const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
@@ -89,22 +99,13 @@ constexpr double kWrongStepDeg = 3.;
 
 TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
   const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
-  const std::string log = dir + "/intel_head.log";
-  auto result = testing::RunCommand(
-      std::string("zcat '") + THERMAL_SLAM_SHARED_DIR +
-      "/data/radish-corrected/intel-corrected.log.gz' | head -n " +
-      std::to_string(kIntelHeadLines) + " > '" + log + "'");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  result = testing::RunThermalSlam(
-      std::string("run --configuration_directory=") + THERMAL_SLAM_SOURCE_DIR +
-      "/configuration_files --configuration_basename=carmen_flaser.lua "
-      "--progress=false --input=" +
-      log + " --output_dir=" + dir + "/out");
+  const testing::ProgramResult result =
+      MapHeadOfRadishLog("intel", kIntelHeadLines, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("searched wide"));
   const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
   ASSERT_TRUE(trajectory.ok()) << trajectory.status();
-  const std::vector<common::Rigid2d> truth = FlaserPoses(log);
+  const std::vector<common::Rigid2d> truth = FlaserPoses(dir + "/head.log");
   ASSERT_EQ(truth.size(), static_cast<size_t>(kIntelHeadScans));
   ASSERT_EQ(trajectory->size(), truth.size());
   int wrong = 0;
