@@ -243,7 +243,10 @@ double ScanToScansMatcher2D::Refine(const Field& field,
                                     common::Rigid2d* const pose) const {
   double linear_step = 0.5 * options_.linear_search_step();
   double angular_step = 0.5 * options_.angular_search_step();
-  // The score takes finitely many values (cells), so the strict ascent ends.
+  // The ascent ends: the raw score takes finitely many values (one per cell
+  // and point), it is 0 off the bounded field, and the motion weight only
+  // falls away from the last pose; so a strict ascent on the lattice of
+  // steps visits finitely many poses at each step size.
   while (linear_step >= options_.min_refinement_step()) {
     bool improved = false;
     const Eigen::Vector3d moves[] = {

@@ -102,10 +102,10 @@ TEST(ScanToScansMatcher2DTest, FieldCoversOnlyWhatTheWindowCanReach) {
   EXPECT_GT(matcher.Score(far_away, scan), 0.9);
 }
 
-// A square room seen from near its centre looks the same turned by 90
-// degrees; with the weight the true turn is still found, pulled slightly
-// towards no turn.
-TEST(ScanToScansMatcher2DTest, MotionWeightFallsWithTheTurn) {
+// A square room seen from its centre looks the same turned by 90 degrees:
+// the true turn and the turn 90 degrees more score the same, and the weight
+// decides for the smaller one.
+TEST(ScanToScansMatcher2DTest, MotionWeightPicksTheSmallerOfEquallyGoodTurns) {
   const std::vector<testing::Segment> square = {{{0., 0.}, {8., 0.}},
                                                 {{8., 0.}, {8., 8.}},
                                                 {{8., 8.}, {0., 8.}},
@@ -118,12 +118,14 @@ TEST(ScanToScansMatcher2DTest, MotionWeightFallsWithTheTurn) {
   EXPECT_DOUBLE_EQ(matcher.MotionWeight(center), 1.);
   EXPECT_NEAR(matcher.MotionWeight(common::Rigid2d({4., 4.}, common::kPi / 2.)),
               std::exp(-0.1 * common::Pow2(common::kPi / 2.)), 1e-12);
-  const common::Rigid2d true_pose({4.1, 3.9}, common::DegToRad(10.));
+  const common::Rigid2d true_pose({4., 4.}, common::DegToRad(10.));
+  const common::Rigid2d turned_further({4., 4.}, common::DegToRad(100.));
+  const sensor::PointCloud scan = testing::ScanFrom(square, true_pose);
+  EXPECT_NEAR(matcher.Score(true_pose, scan),
+              matcher.Score(turned_further, scan), 0.01);
   common::Rigid2d pose;
-  matcher.Match(testing::ScanFrom(square, true_pose), &pose);
-  // Not -80, 100 or 190 degrees; the weight pulls it ~0.6 degrees towards 0.
-  // (Without the weight the same pose wins: this does not show the weight
-  // breaking the tie, only that it keeps the match.)
+  matcher.Match(scan, &pose);
+  // Not -80, 100 or 190 degrees; the weight pulls it slightly towards 0.
   ExpectNearPose(true_pose, pose, 0.06, common::DegToRad(1.));
 }
 
