@@ -103,25 +103,43 @@ void ScanToScansMatcher2D::AddReferenceScan(
          options_.num_reference_scans()) {
     references_.pop_front();
   }
-  if (field_.has_value()) {
-    spare_values_ = std::move(field_->values);
-    field_.reset();
-  }
+  field_is_current_ = false;
+}
+
+namespace {
+
+// The cell of 'coordinate' along one axis of a grid starting at 'origin' with
+// 'size' cells, or -1 off the grid.
+int CellIndex(const double coordinate, const double origin, const int size,
+              const double inverse_resolution) {
+  const int index =
+      static_cast<int>(std::floor((coordinate - origin) * inverse_resolution));
+  return index >= 0 && index < size ? index : -1;
+}
+
+}  // namespace
+
+int ScanToScansMatcher2D::Field::Column(const double x,
+                                        const double inverse_resolution) const {
+  return CellIndex(x, origin.x(), width, inverse_resolution);
+}
+
+int ScanToScansMatcher2D::Field::Row(const double y,
+                                     const double inverse_resolution) const {
+  return CellIndex(y, origin.y(), height, inverse_resolution);
 }
 
 float ScanToScansMatcher2D::Field::At(const double x, const double y,
                                       const double inverse_resolution) const {
-  const int i =
-      static_cast<int>(std::floor((x - origin.x()) * inverse_resolution));
-  const int j =
-      static_cast<int>(std::floor((y - origin.y()) * inverse_resolution));
-  if (i < 0 || j < 0 || i >= width || j >= height) return 0.f;
+  const int i = Column(x, inverse_resolution);
+  const int j = Row(y, inverse_resolution);
+  if (i < 0 || j < 0) return 0.f;
   return values[static_cast<size_t>(j) * width + i];
 }
 
 const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
   CHECK(!references_.empty());
-  if (field_.has_value()) return *field_;
+  if (field_is_current_) return field_;
   const double resolution = options_.resolution();
   const double sigma = options_.likelihood_sigma();
   const double reach = kFieldReachInSigmas * sigma;
@@ -140,10 +158,11 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
   }
   low = low.cwiseMax(center - half_side) - Eigen::Vector2d::Constant(reach);
   high = high.cwiseMin(center + half_side) + Eigen::Vector2d::Constant(reach);
-  // Reuses the last field's storage (one allocation, not one per node).
-  Field field;
-  field.values = std::move(spare_values_);
+  // The last field's storage is reused: one allocation, not one per node.
+  Field& field = field_;
   field.origin = low;
+  field.width = 0;
+  field.height = 0;
   if ((high - low).minCoeff() > 0.) {
     field.width =
         static_cast<int>(std::ceil((high.x() - low.x()) / resolution));
@@ -187,8 +206,8 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
       }
     }
   }
-  field_ = std::move(field);
-  return *field_;
+  field_is_current_ = true;
+  return field_;
 }
 
 double ScanToScansMatcher2D::ScoreOn(
@@ -294,13 +313,6 @@ double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
   // off the field (as Field::At finds them, so that scores are the same).
   std::vector<int> columns(num_offsets * num_points);
   std::vector<int> row_offsets(num_offsets * num_points);
-  const auto cell_index = [inverse_resolution](const double coordinate,
-                                               const double origin,
-                                               const int size) {
-    const int index = static_cast<int>(
-        std::floor((coordinate - origin) * inverse_resolution));
-    return index >= 0 && index < size ? index : -1;
-  };
   for (int a = -num_angular; a <= num_angular; ++a) {
     const Eigen::Rotation2Dd rotation(center.rotation().angle() +
                                       a * options_.angular_search_step());
@@ -316,9 +328,8 @@ double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
       const double y = center.translation().y() + step;
       for (size_t k = 0; k < num_points; ++k) {
         columns[offset * num_points + k] =
-            cell_index(x + rotated[k].x(), field.origin.x(), field.width);
-        const int row =
-            cell_index(y + rotated[k].y(), field.origin.y(), field.height);
+            field.Column(x + rotated[k].x(), inverse_resolution);
+        const int row = field.Row(y + rotated[k].y(), inverse_resolution);
         row_offsets[offset * num_points + k] = row < 0 ? -1 : row * field.width;
       }
     }

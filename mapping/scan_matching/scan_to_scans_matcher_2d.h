@@ -2,7 +2,6 @@
 #define THERMAL_SLAM_MAPPING_SCAN_MATCHING_SCAN_TO_SCANS_MATCHER_2D_H_
 
 #include <deque>
-#include <optional>
 #include <vector>
 
 #include "Eigen/Core"
@@ -68,10 +67,14 @@ class ScanToScansMatcher2D {
     int width = 0;
     int height = 0;
     std::vector<float> values;
+    // The cell column / row holding x / y, or -1 off the field.
+    int Column(double x, double inverse_resolution) const;
+    int Row(double y, double inverse_resolution) const;
     float At(double x, double y, double inverse_resolution) const;
   };
 
-  // Built when first needed after the references changed.
+  // Rebuilt when first needed after the references changed (into the same
+  // storage).
   const Field& GetField() const;
   double ScoreOn(const Field& field, const common::Rigid2d& pose,
                  const std::vector<Eigen::Vector2d>& points) const;
@@ -81,9 +84,8 @@ class ScanToScansMatcher2D {
 
   const proto::ScanToScansMatcherOptions2D options_;
   std::deque<Reference> references_;
-  mutable std::optional<Field> field_;
-  // The storage of the previous field, for the next.
-  mutable std::vector<float> spare_values_;
+  mutable Field field_;
+  mutable bool field_is_current_ = false;
 };
 
 }  // namespace scan_matching

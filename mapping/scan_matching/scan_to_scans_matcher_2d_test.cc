@@ -33,6 +33,12 @@ sensor::PointCloud ReturnsFrom(const std::vector<testing::Segment>& room,
   return testing::RangeDataFrom(room, pose).returns;
 }
 
+// 'points' moved 100 m along x: the same room somewhere else.
+sensor::PointCloud ShiftedInX(sensor::PointCloud points) {
+  for (Eigen::Vector3f& point : points) point.x() += 100.f;
+  return points;
+}
+
 TEST(ScanToScansMatcher2DTest, FindsAStepFarFromTheLastPose) {
   const auto room = testing::RoomWithLShapedObstacle();
   const common::Rigid2d reference_pose({3., 3.}, 0.2);
@@ -65,8 +71,7 @@ TEST(ScanToScansMatcher2DTest, KeepsOnlyTheLastReferences) {
   const common::Rigid2d pose({3., 3.}, 0.2);
   // Another place, 100 m away: it shares no point with the room.
   const common::Rigid2d far_away({103., 3.}, 0.2);
-  sensor::PointCloud far_returns = ReturnsFrom(room, pose);
-  for (Eigen::Vector3f& point : far_returns) point.x() += 100.f;
+  const sensor::PointCloud far_returns = ShiftedInX(ReturnsFrom(room, pose));
   const sensor::PointCloud scan = testing::ScanFrom(room, pose);
 
   proto::ScanToScansMatcherOptions2D options = Options();
@@ -89,9 +94,9 @@ TEST(ScanToScansMatcher2DTest, KeepsOnlyTheLastReferences) {
 TEST(ScanToScansMatcher2DTest, FieldCoversOnlyWhatTheWindowCanReach) {
   const auto room = testing::RoomWithLShapedObstacle();
   const common::Rigid2d pose({3., 3.}, 0.2);
+  // Another place, 100 m away: it shares no point with the room.
   const common::Rigid2d far_away({103., 3.}, 0.2);
-  sensor::PointCloud far_returns = ReturnsFrom(room, pose);
-  for (Eigen::Vector3f& point : far_returns) point.x() += 100.f;
+  const sensor::PointCloud far_returns = ShiftedInX(ReturnsFrom(room, pose));
   // max_range 50 m + window 2 m around the newest reference (x = 103 m): the
   // room at x <= 10 m is kept as a reference but lies outside the field.
   ScanToScansMatcher2D matcher(Options());
