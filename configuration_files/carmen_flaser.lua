@@ -62,6 +62,16 @@ options.trajectory_builder.real_time_correlative_scan_matcher.translation_delta_
 -- against the corrected path 21.6 -> 0.8 m (one step was 99 degrees off).
 options.trajectory_builder.scan_to_scans_matcher.num_reference_scans = 3
 options.trajectory_builder.scan_to_scans_matcher.rotation_delta_cost_weight = 0.05
+-- Submaps of at most 30 m of path: at 90 scans each, a log subsampled to ~1 m
+-- put 90 m of path into the newer half of a submap before the older one
+-- could finish, so loop closure found almost nothing to close against
+-- (acapulco, edmonton, orebro, seattle: 0 closures; csail 2). With the bound,
+-- seattle gets 26 closures and its ATE against the corrected path goes
+-- 0.83 -> 0.42 m, csail 16.4 -> 5.3 m, infinite-corridor 39.9 -> 24.6 m
+-- (README table). MIT CSAIL drives ~0.2 m a node: 90 nodes never span 30 m
+-- and its trajectory is unchanged; 20 m changed it (relations 0.0275 m) and
+-- made belgioioso and acapulco worse.
+options.trajectory_builder.submaps.max_travel_distance = 30.
 
 -- Loop closures: a higher min_score prunes the branch-and-bound earlier and
 -- rejects ambiguous corridor matches; the Huber knees (huber_scale /

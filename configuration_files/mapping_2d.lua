@@ -7,6 +7,8 @@ SUBMAPS_2D = {
   initial_size_in_cells = 100,
   -- At 0.05 m the largest grid is then 6400 cells (320 m, 82 MB) a side.
   max_grid_side_length = 500.,
+  -- 0: submaps are bounded by num_range_data alone (Cartographer).
+  max_travel_distance = 0.,
   range_data_inserter = {
     hit_probability = 0.55,
     miss_probability = 0.49,

@@ -102,6 +102,13 @@ absl::Status ValidateSubmapsOptions(const proto::SubmapsOptions& options) {
         options.initial_size_in_cells() * options.resolution(), "), got ",
         options.max_grid_side_length()));
   }
+  if (!std::isfinite(options.max_travel_distance()) ||
+      !(options.max_travel_distance() >= 0.)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "submaps.max_travel_distance: expected a finite number of metres >= 0 "
+        "(0: no bound), got ",
+        options.max_travel_distance()));
+  }
   const absl::Status inserter_status =
       ValidateRangeDataInserterOptions(options.range_data_inserter());
   if (!inserter_status.ok()) {
@@ -138,10 +145,13 @@ std::vector<std::shared_ptr<const Submap2D>> ActiveSubmaps2D::InsertRangeData(
     submaps_.clear();
     start_afresh_ = false;
   }
-  if (submaps_.empty() ||
-      submaps_.back()->num_range_data() == options_.num_range_data()) {
-    AddSubmap(range_data_in_local.origin.head<2>());
+  const Eigen::Vector2f origin = range_data_in_local.origin.head<2>();
+  if (submaps_.empty() || NewestSubmapIsHalfFull()) {
+    AddSubmap(origin);
+  } else {
+    travel_in_newest_submap_ += (origin - last_origin_).cast<double>().norm();
   }
+  last_origin_ = origin;
   bool inserted_everywhere = true;
   for (const std::shared_ptr<Submap2D>& submap : submaps_) {
     inserted_everywhere &= submap->InsertRangeData(
@@ -157,7 +167,9 @@ std::vector<std::shared_ptr<const Submap2D>> ActiveSubmaps2D::InsertRangeData(
         << options_.max_grid_side_length()
         << " m (the pose is far from where the submap started).";
   }
-  if (submaps_.front()->num_range_data() == 2 * options_.num_range_data()) {
+  // The older one has now been inserted into for as long as the newer one and
+  // its own first half: it is full.
+  if (submaps_.size() == 2 && NewestSubmapIsHalfFull()) {
     submaps_.front()->Finish();
   }
   return submaps();
@@ -168,12 +180,19 @@ std::vector<std::shared_ptr<const Submap2D>> ActiveSubmaps2D::submaps() const {
                                                       submaps_.end());
 }
 
+bool ActiveSubmaps2D::NewestSubmapIsHalfFull() const {
+  return submaps_.back()->num_range_data() >= options_.num_range_data() ||
+         (options_.max_travel_distance() > 0. &&
+          travel_in_newest_submap_ >= options_.max_travel_distance());
+}
+
 void ActiveSubmaps2D::AddSubmap(const Eigen::Vector2f& origin) {
   if (submaps_.size() >= 2) {
-    // The oldest one is finished (it got 2 * num_range_data scans).
+    // The oldest one is finished (when the newer one became half full).
     CHECK(submaps_.front()->insertion_finished());
     submaps_.erase(submaps_.begin());
   }
+  travel_in_newest_submap_ = 0.;
   const int size = options_.initial_size_in_cells();
   const double resolution = options_.resolution();
   // Centred on the origin.

@@ -18,7 +18,7 @@ namespace thermal_slam {
 namespace mapping {
 
 // A 2D submap: a probability grid in the trajectory's local frame, built from a
-// fixed number of consecutive scans, frozen once finished.
+// bounded number (or path length) of consecutive scans, frozen once finished.
 class Submap2D {
  public:
   Submap2D(const Eigen::Vector2f& origin,
@@ -56,9 +56,11 @@ class Submap2D {
 // inserter options are valid; otherwise an error naming the field.
 absl::Status ValidateSubmapsOptions(const proto::SubmapsOptions& options);
 
-// The (up to) two submaps scans are inserted into: a new one starts every
-// 'num_range_data' scans, so each finished submap holds 2 * num_range_data
-// scans and consecutive submaps overlap by half.
+// The (up to) two submaps scans are inserted into. The newest one is half full
+// once it holds 'num_range_data' scans or (if max_travel_distance > 0) its
+// scans' origins have travelled max_travel_distance; then the older one is
+// finished and the next scan starts a new one. So each finished submap holds
+// at most 2 * num_range_data scans and consecutive submaps overlap by half.
 class ActiveSubmaps2D {
  public:
   // Dies on invalid options (see ValidateSubmapsOptions).
@@ -68,7 +70,7 @@ class ActiveSubmaps2D {
   ActiveSubmaps2D& operator=(const ActiveSubmaps2D&) = delete;
 
   // Inserts into the active submaps (starting a new one at the scan's origin
-  // when needed, finishing the old one when it holds 2 * num_range_data scans).
+  // when needed, finishing the old one when the new one is half full).
   // Returns the submaps inserted into, oldest first; a submap finished by this
   // call is among them (insertion_finished() is then true).
   std::vector<std::shared_ptr<const Submap2D>> InsertRangeData(
@@ -92,6 +94,7 @@ class ActiveSubmaps2D {
   }
 
  private:
+  bool NewestSubmapIsHalfFull() const;
   void AddSubmap(const Eigen::Vector2f& origin);
 
   const proto::SubmapsOptions options_;
@@ -101,6 +104,10 @@ class ActiveSubmaps2D {
   std::vector<std::shared_ptr<Submap2D>> submaps_;
   int num_range_data_beyond_max_side_ = 0;
   bool start_afresh_ = false;
+  // Path length between the origins of the scans in the newest submap (m),
+  // and the last scan's origin.
+  double travel_in_newest_submap_ = 0.;
+  Eigen::Vector2f last_origin_ = Eigen::Vector2f::Zero();
 };
 
 }  // namespace mapping

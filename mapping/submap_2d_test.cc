@@ -71,6 +71,38 @@ TEST(Submap2DTest, TwoActiveSubmapsLifeCycle) {
   EXPECT_EQ(active_submaps.submaps().front(), all[2]);
 }
 
+// With max_travel_distance, a submap is half full once its scans have come
+// that far, however few they are: scans 1 m apart, 2.5 m, start a submap every
+// 4 scans though num_range_data is 100.
+TEST(Submap2DTest, TravelledDistanceBoundsASubmap) {
+  proto::SubmapsOptions options = Options(/*num_range_data=*/100);
+  options.set_max_travel_distance(2.5);
+  ActiveSubmaps2D active_submaps(options);
+  std::vector<std::shared_ptr<const Submap2D>> all;
+  for (int i = 0; i < 10; ++i) {
+    const auto inserted = active_submaps.InsertRangeData(ScanAt(1.f * i));
+    if (all.empty() || all.back() != inserted.back()) {
+      all.push_back(inserted.back());
+    }
+    // The oldest one finishes in the call that makes the newer one half full
+    // (scans 7: 4..7 have come 3 m).
+    EXPECT_EQ(inserted.front()->insertion_finished(), i == 7) << i;
+  }
+  ASSERT_EQ(all.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(all[k]->local_pose().translation().x(), 4. * k, 1e-6) << k;
+  }
+  EXPECT_EQ(all[0]->num_range_data(), 8);  // scans 0..7
+  EXPECT_EQ(all[1]->num_range_data(), 6);  // 4..9
+  EXPECT_EQ(all[2]->num_range_data(), 2);  // 8, 9
+  // A robot standing still fills submaps by count as before.
+  ActiveSubmaps2D standing(options);
+  for (int i = 0; i < 150; ++i) standing.InsertRangeData(ScanAt(0.f));
+  ASSERT_EQ(standing.submaps().size(), 2u);
+  EXPECT_EQ(standing.submaps().front()->num_range_data(), 150);
+  EXPECT_EQ(standing.submaps().back()->num_range_data(), 50);
+}
+
 // StartAfresh: the active submaps stay for matching until the next insertion,
 // which finishes them without inserting and goes into one new submap.
 TEST(Submap2DTest, StartAfreshFinishesTheActiveSubmapsAtTheNextInsertion) {
@@ -192,6 +224,15 @@ TEST(Submap2DTest, ValidatesOptions) {
                   "submaps.max_grid_side_length"),
               std::string::npos)
         << side;
+  }
+  for (const double distance : {-1., std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()}) {
+    options = Options(3);
+    options.set_max_travel_distance(distance);
+    EXPECT_NE(ValidateSubmapsOptions(options).message().find(
+                  "submaps.max_travel_distance"),
+              std::string::npos)
+        << distance;
   }
 }
 

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "gtest/gtest.h"
 #include "io/tum_trajectory.h"
 #include "tests/testing/run_program.h"
+#include "thermal_slam/evaluation/trajectory_metrics.h"
 
 namespace thermal_slam {
 namespace {
@@ -85,6 +88,18 @@ std::vector<common::Rigid2d> FlaserPoses(const std::string& path) {
   return poses;
 }
 
+// The corrected poses of DIR/head.log, stamped with the estimate's stamps
+// (both hold one pose per FLASER line, in order).
+std::vector<io::TimedPose> CorrectedPathAtEstimateStamps(
+    const std::string& dir, const std::vector<io::TimedPose>& estimate) {
+  const std::vector<common::Rigid2d> truth = FlaserPoses(dir + "/head.log");
+  std::vector<io::TimedPose> result;
+  for (size_t i = 0; i < truth.size() && i < estimate.size(); ++i) {
+    result.push_back({estimate[i].time, common::Rigid3d::FromRigid2(truth[i])});
+  }
+  return result;
+}
+
 // The head of intel, laser only: the scans are about 1 m and up to 35 degrees
 // apart, seconds apart in time, and the robot first turns in place eleven
 // times. Local SLAM's 0.1 m correlative window around a constant-velocity
@@ -122,6 +137,39 @@ TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
     }
   }
   EXPECT_LE(wrong, kMaxWrongIntelSteps);
+}
+
+// All of seattle (240 scans, ~1 m apart), laser only. With submaps of 90
+// scans, the newer half of a submap spanned ~90 m of path before the older one
+// finished, and loop closure found nothing to close against: 0 closures, ATE
+// 0.83 m against the corrected path. submaps.max_travel_distance = 30 m gives
+// 26 closures and 0.42 m.
+constexpr int kMinSeattleLoopClosures = 10;
+constexpr double kMaxSeattleAteRmseM = 0.6;
+
+TEST(CarmenRunTest, SparseScansCloseLoopsWithinSubmapsOfBoundedTravel) {
+  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
+  const testing::ProgramResult result =
+      MapHeadOfRadishLog("seattle", /*num_lines=*/1000000, dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::smatch closures;
+  ASSERT_TRUE(std::regex_search(result.output, closures,
+                                std::regex("\\(([0-9]+) loop closures\\)")))
+      << result.output;
+  EXPECT_GE(std::stoi(closures[1]), kMinSeattleLoopClosures);
+  const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
+  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
+  const std::vector<io::TimedPose> truth =
+      CorrectedPathAtEstimateStamps(dir, *trajectory);
+  ASSERT_EQ(truth.size(), trajectory->size());
+  // Equal stamps: each pose is paired with its own corrected pose, however
+  // far apart the scans are.
+  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
+      *trajectory, truth,
+      /*max_interpolation_gap_s=*/std::numeric_limits<double>::infinity());
+  ASSERT_TRUE(ate.ok()) << ate.status();
+  EXPECT_EQ(ate->translation.count, static_cast<int>(truth.size()));
+  EXPECT_LE(ate->translation.rmse, kMaxSeattleAteRmseM);
 }
 
 }  // namespace
