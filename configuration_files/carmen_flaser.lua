@@ -62,6 +62,14 @@ options.trajectory_builder.real_time_correlative_scan_matcher.translation_delta_
 -- against the corrected path 21.6 -> 0.8 m (one step was 99 degrees off).
 options.trajectory_builder.scan_to_scans_matcher.num_reference_scans = 3
 options.trajectory_builder.scan_to_scans_matcher.rotation_delta_cost_weight = 0.05
+-- The search's pose seeds a new match on the submap; where the submap holds
+-- an earlier wrong step that match can pull a good pose off (fhw, a straight
+-- corridor matched 18 degrees turned). Keep the search's pose when the new
+-- match scores more than 0.1 below it on the last scans: fhw 20 -> 12 wrong
+-- steps, ATE 10.2 -> 4.4 m; edmonton 4.3 -> 1.7 m; acapulco 4.3 -> 3.0 m;
+-- but freiburg-campus 31 -> 103 m (README table). 0.05 was worse on aces,
+-- belgioioso and orebro.
+options.trajectory_builder.scan_to_scans_matcher.max_rematch_score_loss = 0.1
 -- Submaps of at most 30 m of path: at 90 scans each, a log subsampled to ~1 m
 -- put 90 m of path into the newer half of a submap before the older one
 -- could finish, so loop closure found almost nothing to close against

@@ -63,6 +63,7 @@ TRAJECTORY_BUILDER_2D = {
     max_range = 50.,
     translation_delta_cost_weight = 0.,
     rotation_delta_cost_weight = 0.,
+    max_rematch_score_loss = 1.,
   },
   motion_filter = {
     max_time_seconds = 5.,

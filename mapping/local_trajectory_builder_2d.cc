@@ -186,19 +186,35 @@ common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
       options_.scan_to_scans_matcher();
   const double matched_score =
       scan_to_scans_matcher_->Score(matched, point_cloud);
-  if (matched_score >= options.trigger_score()) return matched;
+  if (matched_score >= options.trigger_score()) {
+    VLOG(1) << "scan to scans: matched " << matched_score << " at " << matched
+            << ", not searched";
+    return matched;
+  }
   ++statistics_.num_scan_to_scans_searches;
   common::Rigid2d found;
   const double found_score = scan_to_scans_matcher_->Match(point_cloud, &found);
-  VLOG(1) << "scan to scans: matched " << matched_score << " found "
-          << found_score;
+  VLOG(1) << "scan to scans: matched " << matched_score << " at " << matched
+          << ", found " << found_score << " at " << found;
   if (!(found_score >=
         matched_score * scan_to_scans_matcher_->MotionWeight(matched) +
             options.min_score_gain())) {
     return matched;
   }
   ++statistics_.num_scan_to_scans_corrections;
-  return ScanMatch(found, point_cloud, unconstrained_direction);
+  const common::Rigid2d rematched =
+      ScanMatch(found, point_cloud, unconstrained_direction);
+  const double rematched_score =
+      scan_to_scans_matcher_->Score(rematched, point_cloud) *
+      scan_to_scans_matcher_->MotionWeight(rematched);
+  VLOG(1) << "scan to scans: rematched " << rematched_score << " at "
+          << rematched;
+  if (rematched_score >= found_score - options.max_rematch_score_loss()) {
+    return rematched;
+  }
+  ++statistics_.num_scan_to_scans_rematches_rejected;
+  unconstrained_direction->setZero();
+  return found;
 }
 
 void LocalTrajectoryBuilder2D::CountFusedScan(const common::Time time,

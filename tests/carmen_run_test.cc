@@ -100,6 +100,30 @@ std::vector<io::TimedPose> CorrectedPathAtEstimateStamps(
   return result;
 }
 
+// A step is wrong when it differs from the corrected path's by more than this.
+constexpr double kWrongStepM = 0.2;
+constexpr double kWrongStepDeg = 3.;
+
+// Scan-to-scan steps of 'estimate' that are wrong against 'truth' (paired by
+// index).
+int CountWrongSteps(const std::vector<io::TimedPose>& estimate,
+                    const std::vector<io::TimedPose>& truth) {
+  int wrong = 0;
+  for (size_t i = 1; i < truth.size() && i < estimate.size(); ++i) {
+    const common::Rigid2d estimated_step =
+        estimate[i - 1].pose.ToRigid2().inverse() * estimate[i].pose.ToRigid2();
+    const common::Rigid2d true_step =
+        truth[i - 1].pose.ToRigid2().inverse() * truth[i].pose.ToRigid2();
+    const common::Rigid2d difference = true_step.inverse() * estimated_step;
+    if (difference.translation().norm() > kWrongStepM ||
+        std::abs(difference.normalized_angle()) >
+            common::DegToRad(kWrongStepDeg)) {
+      ++wrong;
+    }
+  }
+  return wrong;
+}
+
 // The head of intel, laser only: the scans are about 1 m and up to 35 degrees
 // apart, seconds apart in time, and the robot first turns in place eleven
 // times. Local SLAM's 0.1 m correlative window around a constant-velocity
@@ -108,9 +132,6 @@ std::vector<io::TimedPose> CorrectedPathAtEstimateStamps(
 constexpr int kIntelHeadLines = 3000;
 constexpr int kIntelHeadScans = 142;
 constexpr int kMaxWrongIntelSteps = 20;
-// A step is wrong when it differs from the corrected path's by more than this.
-constexpr double kWrongStepM = 0.2;
-constexpr double kWrongStepDeg = 3.;
 
 TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
   const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
@@ -120,23 +141,11 @@ TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
   EXPECT_THAT(result.output, HasSubstr("searched wide"));
   const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
   ASSERT_TRUE(trajectory.ok()) << trajectory.status();
-  const std::vector<common::Rigid2d> truth = FlaserPoses(dir + "/head.log");
+  const std::vector<io::TimedPose> truth =
+      CorrectedPathAtEstimateStamps(dir, *trajectory);
   ASSERT_EQ(truth.size(), static_cast<size_t>(kIntelHeadScans));
   ASSERT_EQ(trajectory->size(), truth.size());
-  int wrong = 0;
-  for (size_t i = 1; i < truth.size(); ++i) {
-    const common::Rigid2d estimated_step =
-        (*trajectory)[i - 1].pose.ToRigid2().inverse() *
-        (*trajectory)[i].pose.ToRigid2();
-    const common::Rigid2d true_step = truth[i - 1].inverse() * truth[i];
-    const common::Rigid2d difference = true_step.inverse() * estimated_step;
-    if (difference.translation().norm() > kWrongStepM ||
-        std::abs(difference.normalized_angle()) >
-            common::DegToRad(kWrongStepDeg)) {
-      ++wrong;
-    }
-  }
-  EXPECT_LE(wrong, kMaxWrongIntelSteps);
+  EXPECT_LE(CountWrongSteps(*trajectory, truth), kMaxWrongIntelSteps);
 }
 
 // All of seattle (240 scans, ~1 m apart), laser only. With submaps of 90
@@ -170,6 +179,34 @@ TEST(CarmenRunTest, SparseScansCloseLoopsWithinSubmapsOfBoundedTravel) {
   ASSERT_TRUE(ate.ok()) << ate.status();
   EXPECT_EQ(ate->translation.count, static_cast<int>(truth.size()));
   EXPECT_LE(ate->translation.rmse, kMaxSeattleAteRmseM);
+}
+
+// All of fhw (487 scans), laser only. Where the submap holds an earlier wrong
+// step, the new match on it from the wide search's pose pulled good poses off
+// (a straight corridor matched 18 degrees turned at scan 423): 20 wrong steps,
+// ATE 10.2 m. Keeping the search's pose when that match scores more than
+// scan_to_scans_matcher.max_rematch_score_loss below it: 12 wrong, 4.4 m.
+constexpr int kMaxWrongFhwSteps = 16;
+constexpr double kMaxFhwAteRmseM = 7.;
+
+TEST(CarmenRunTest, SearchPoseIsKeptWhereTheSubmapPullsItOff) {
+  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
+  const testing::ProgramResult result =
+      MapHeadOfRadishLog("fhw", /*num_lines=*/1000000, dir);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("kept there, not matched on the submap"));
+  const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
+  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
+  const std::vector<io::TimedPose> truth =
+      CorrectedPathAtEstimateStamps(dir, *trajectory);
+  ASSERT_EQ(truth.size(), trajectory->size());
+  EXPECT_LE(CountWrongSteps(*trajectory, truth), kMaxWrongFhwSteps);
+  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
+      *trajectory, truth,
+      /*max_interpolation_gap_s=*/std::numeric_limits<double>::infinity());
+  ASSERT_TRUE(ate.ok()) << ate.status();
+  EXPECT_LE(ate->translation.rmse, kMaxFhwAteRmseM);
 }
 
 }  // namespace

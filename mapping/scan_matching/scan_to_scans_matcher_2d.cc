@@ -63,6 +63,7 @@ absl::Status ValidateScanToScansMatcherOptions(
       {"angular_search_window", options.angular_search_window()},
       {"trigger_score", options.trigger_score()},
       {"min_score_gain", options.min_score_gain()},
+      {"max_rematch_score_loss", options.max_rematch_score_loss()},
       {"translation_delta_cost_weight",
        options.translation_delta_cost_weight()},
       {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}};

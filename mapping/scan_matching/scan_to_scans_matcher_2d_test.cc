@@ -158,6 +158,12 @@ TEST(ScanToScansMatcher2DTest, ValidationNamesTheField) {
                 "scan_to_scans_matcher.trigger_score"),
             std::string::npos);
   options = Options();
+  options.set_max_rematch_score_loss(-0.1);
+  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
+                "scan_to_scans_matcher.max_rematch_score_loss: expected a "
+                "finite number >= 0, got -0.1"),
+            std::string::npos);
+  options = Options();
   options.set_num_refined_candidates(0);
   EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
                 "scan_to_scans_matcher.num_refined_candidates: expected an "

@@ -60,6 +60,10 @@ std::string LocalSlamSummary(
         ", moved by that search: ",
         CountAndPercent(statistics.num_scan_to_scans_corrections,
                         statistics.num_scans),
+        ", kept there, not matched on the submap "
+        "(scan_to_scans_matcher.max_rematch_score_loss): ",
+        CountAndPercent(statistics.num_scan_to_scans_rematches_rejected,
+                        statistics.num_scans),
         "\n");
   }
   if (statistics.num_matching_points == 0 &&

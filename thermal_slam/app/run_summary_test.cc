@@ -81,6 +81,7 @@ TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
   statistics.num_nodes = 909;
   statistics.num_scan_to_scans_searches = 481;
   statistics.num_scan_to_scans_corrections = 451;
+  statistics.num_scan_to_scans_rematches_rejected = 91;
   EXPECT_EQ(LocalSlamSummary(statistics),
             "local SLAM: 910 scans, 909 nodes\n"
             "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
@@ -89,7 +90,9 @@ TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
             "submaps.max_grid_side_length: 0 (0.0%)\n"
             "  scans matched poorly against the last scans, searched wide "
             "(scan_to_scans_matcher.trigger_score): 481 (52.9%), moved by "
-            "that search: 451 (49.6%)\n"
+            "that search: 451 (49.6%), kept there, not matched on the "
+            "submap (scan_to_scans_matcher.max_rematch_score_loss): 91 "
+            "(10.0%)\n"
             "  static return filter: off\n");
 }
 
