@@ -70,6 +70,12 @@ options.trajectory_builder.scan_to_scans_matcher.rotation_delta_cost_weight = 0.
 -- but freiburg-campus 31 -> 103 m (README table). 0.05 was worse on aces,
 -- belgioioso and orebro.
 options.trajectory_builder.scan_to_scans_matcher.max_rematch_score_loss = 0.1
+-- Outdoors (freiburg-campus) a scan can overlap the last scans hardly at all:
+-- local SLAM's match scores ~0 there, and the search's best (0.05-0.15) is
+-- noise that moved scans by metres and 60 degrees. Below 0.2 the search is
+-- not used: freiburg-campus ATE 103 -> 44 m; no indoor log changes (0.3:
+-- campus 29 m, but orebro 4.6 -> 6.1 m).
+options.trajectory_builder.scan_to_scans_matcher.min_search_score = 0.2
 -- Submaps of at most 30 m of path: at 90 scans each, a log subsampled to ~1 m
 -- put 90 m of path into the newer half of a submap before the older one
 -- could finish, so loop closure found almost nothing to close against

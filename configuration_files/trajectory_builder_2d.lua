@@ -60,6 +60,7 @@ TRAJECTORY_BUILDER_2D = {
     min_refinement_step = 0.005,
     trigger_score = 0.8,
     min_score_gain = 0.05,
+    min_search_score = 0.,
     max_range = 50.,
     translation_delta_cost_weight = 0.,
     rotation_delta_cost_weight = 0.,

@@ -198,7 +198,8 @@ common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
           << ", found " << found_score << " at " << found;
   if (!(found_score >=
         matched_score * scan_to_scans_matcher_->MotionWeight(matched) +
-            options.min_score_gain())) {
+            options.min_score_gain()) ||
+      !(found_score >= options.min_search_score())) {
     return matched;
   }
   ++statistics_.num_scan_to_scans_corrections;

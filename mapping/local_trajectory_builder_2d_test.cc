@@ -138,6 +138,71 @@ TEST(LocalTrajectoryBuilder2DTest, CountsNoScanInARoom) {
   EXPECT_EQ(statistics.longest_prediction_only_seconds, 0.);
 }
 
+// A CARMEN-style scan (181 beams over the front 180 degrees) of 'world' from
+// 'pose'.
+sensor::LaserScan FrontScan(const std::vector<testing::Segment>& world,
+                            const common::Rigid2d& pose, const double time_s) {
+  constexpr int kNumBeams = 181;
+  constexpr double kMaxRange = 50.;
+  sensor::LaserScan scan;
+  scan.time = common::TimeFromSeconds(time_s);
+  scan.frame_id = "FLASER";
+  for (int b = 0; b < kNumBeams; ++b) {
+    const double angle = common::DegToRad(-90. + b);
+    const double range = testing::RayCast(
+        world, pose.translation(),
+        pose.rotation() * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    if (!(range < kMaxRange)) continue;
+    scan.beams.push_back(sensor::LaserBeam{
+        static_cast<float>(angle), static_cast<float>(range), 0.f, 0.f});
+  }
+  return scan;
+}
+
+// Local SLAM as carmen_flaser.lua sets it up sees a room, then a scan that
+// overlaps hardly anything of it (the robot is inside a round hall: an arc
+// fits a straight wall only where it touches it). Every pose scores low
+// against the last scans; the wide search's best is noise and must not move
+// the scan unless it scores at least min_search_score. (Here: 0.04 where the
+// submap put it, the search's best 0.21, 2 m away.)
+LocalTrajectoryBuilder2D::Statistics SeeARoomThenARoundHall(
+    const double min_search_score) {
+  proto::TrajectoryBuilderOptions options;
+  testing::LoadShippedTable("carmen_flaser.lua", "options.trajectory_builder",
+                            &options);
+  options.mutable_scan_to_scans_matcher()->set_min_search_score(
+      min_search_score);
+  proto::SensorSetupOptions sensors;
+  testing::LoadShippedTable("carmen_flaser.lua", "options.sensors", &sensors);
+  LocalTrajectoryBuilder2D builder(options, sensors);
+  const common::Rigid2d pose({2., 1.5}, 0.3);
+  builder.AddLaserScan(FrontScan(testing::RoomWithLShapedObstacle(), pose, 0.));
+  std::vector<testing::Segment> hall;
+  constexpr int kNumSides = 360;
+  constexpr double kHallRadius = 6.;
+  for (int i = 0; i < kNumSides; ++i) {
+    const auto corner = [&](int k) -> Eigen::Vector2d {
+      const double angle = 2. * M_PI * k / kNumSides;
+      return pose.translation() +
+             kHallRadius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    };
+    hall.push_back({corner(i), corner(i + 1)});
+  }
+  builder.AddLaserScan(FrontScan(hall, pose, 6.));
+  return builder.statistics();
+}
+
+TEST(LocalTrajectoryBuilder2DTest, WideSearchNeedsMinSearchScore) {
+  const LocalTrajectoryBuilder2D::Statistics without_floor =
+      SeeARoomThenARoundHall(/*min_search_score=*/0.);
+  EXPECT_EQ(without_floor.num_scan_to_scans_searches, 1);
+  EXPECT_EQ(without_floor.num_scan_to_scans_corrections, 1);
+  const LocalTrajectoryBuilder2D::Statistics with_floor =
+      SeeARoomThenARoundHall(/*min_search_score=*/0.25);
+  EXPECT_EQ(with_floor.num_scan_to_scans_searches, 1);
+  EXPECT_EQ(with_floor.num_scan_to_scans_corrections, 0);
+}
+
 }  // namespace
 }  // namespace mapping
 }  // namespace thermal_slam

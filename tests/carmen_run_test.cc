@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/statusor.h"
+#include "absl/strings/str_cat.h"
 #include "common/math.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -88,40 +90,57 @@ std::vector<common::Rigid2d> FlaserPoses(const std::string& path) {
   return poses;
 }
 
-// The corrected poses of DIR/head.log, stamped with the estimate's stamps
-// (both hold one pose per FLASER line, in order).
-std::vector<io::TimedPose> CorrectedPathAtEstimateStamps(
-    const std::string& dir, const std::vector<io::TimedPose>& estimate) {
-  const std::vector<common::Rigid2d> truth = FlaserPoses(dir + "/head.log");
-  std::vector<io::TimedPose> result;
-  for (size_t i = 0; i < truth.size() && i < estimate.size(); ++i) {
-    result.push_back({estimate[i].time, common::Rigid3d::FromRigid2(truth[i])});
-  }
-  return result;
-}
-
 // A step is wrong when it differs from the corrected path's by more than this.
 constexpr double kWrongStepM = 0.2;
 constexpr double kWrongStepDeg = 3.;
 
-// Scan-to-scan steps of 'estimate' that are wrong against 'truth' (paired by
-// index).
-int CountWrongSteps(const std::vector<io::TimedPose>& estimate,
-                    const std::vector<io::TimedPose>& truth) {
-  int wrong = 0;
-  for (size_t i = 1; i < truth.size() && i < estimate.size(); ++i) {
+// How DIR/out/trajectory.tum compares with the corrected path of DIR/head.log
+// (both hold one pose per FLASER line, in order, so they pair by index).
+struct PathErrors {
+  int num_poses = 0;  // in the trajectory; the corrected path must match
+  int num_wrong_steps = 0;
+  double ate_rmse_m = 0.;  // after rigid alignment
+};
+
+absl::StatusOr<PathErrors> CompareWithCorrectedPath(const std::string& dir) {
+  const auto estimate = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
+  if (!estimate.ok()) return estimate.status();
+  const std::vector<common::Rigid2d> corrected = FlaserPoses(dir + "/head.log");
+  if (corrected.size() != estimate->size()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        estimate->size(), " poses for ", corrected.size(), " FLASER lines"));
+  }
+  PathErrors errors;
+  errors.num_poses = static_cast<int>(estimate->size());
+  // The corrected path at the estimate's stamps: equal stamps pair each pose
+  // with its own corrected pose, however far apart the scans are.
+  std::vector<io::TimedPose> truth;
+  for (size_t i = 0; i < corrected.size(); ++i) {
+    truth.push_back(
+        {(*estimate)[i].time, common::Rigid3d::FromRigid2(corrected[i])});
+    if (i == 0) continue;
     const common::Rigid2d estimated_step =
-        estimate[i - 1].pose.ToRigid2().inverse() * estimate[i].pose.ToRigid2();
-    const common::Rigid2d true_step =
-        truth[i - 1].pose.ToRigid2().inverse() * truth[i].pose.ToRigid2();
-    const common::Rigid2d difference = true_step.inverse() * estimated_step;
+        (*estimate)[i - 1].pose.ToRigid2().inverse() *
+        (*estimate)[i].pose.ToRigid2();
+    const common::Rigid2d difference =
+        (corrected[i - 1].inverse() * corrected[i]).inverse() * estimated_step;
     if (difference.translation().norm() > kWrongStepM ||
         std::abs(difference.normalized_angle()) >
             common::DegToRad(kWrongStepDeg)) {
-      ++wrong;
+      ++errors.num_wrong_steps;
     }
   }
-  return wrong;
+  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
+      *estimate, truth,
+      /*max_interpolation_gap_s=*/std::numeric_limits<double>::infinity());
+  if (!ate.ok()) return ate.status();
+  if (ate->translation.count != errors.num_poses) {
+    return absl::InternalError(absl::StrCat("ATE paired ",
+                                            ate->translation.count, " of ",
+                                            errors.num_poses, " poses"));
+  }
+  errors.ate_rmse_m = ate->translation.rmse;
+  return errors;
 }
 
 // The head of intel, laser only: the scans are about 1 m and up to 35 degrees
@@ -139,13 +158,10 @@ TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
       MapHeadOfRadishLog("intel", kIntelHeadLines, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("searched wide"));
-  const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
-  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
-  const std::vector<io::TimedPose> truth =
-      CorrectedPathAtEstimateStamps(dir, *trajectory);
-  ASSERT_EQ(truth.size(), static_cast<size_t>(kIntelHeadScans));
-  ASSERT_EQ(trajectory->size(), truth.size());
-  EXPECT_LE(CountWrongSteps(*trajectory, truth), kMaxWrongIntelSteps);
+  const absl::StatusOr<PathErrors> errors = CompareWithCorrectedPath(dir);
+  ASSERT_TRUE(errors.ok()) << errors.status();
+  EXPECT_EQ(errors->num_poses, kIntelHeadScans);
+  EXPECT_LE(errors->num_wrong_steps, kMaxWrongIntelSteps);
 }
 
 // All of seattle (240 scans, ~1 m apart), laser only. With submaps of 90
@@ -166,19 +182,9 @@ TEST(CarmenRunTest, SparseScansCloseLoopsWithinSubmapsOfBoundedTravel) {
                                 std::regex("\\(([0-9]+) loop closures\\)")))
       << result.output;
   EXPECT_GE(std::stoi(closures[1]), kMinSeattleLoopClosures);
-  const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
-  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
-  const std::vector<io::TimedPose> truth =
-      CorrectedPathAtEstimateStamps(dir, *trajectory);
-  ASSERT_EQ(truth.size(), trajectory->size());
-  // Equal stamps: each pose is paired with its own corrected pose, however
-  // far apart the scans are.
-  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
-      *trajectory, truth,
-      /*max_interpolation_gap_s=*/std::numeric_limits<double>::infinity());
-  ASSERT_TRUE(ate.ok()) << ate.status();
-  EXPECT_EQ(ate->translation.count, static_cast<int>(truth.size()));
-  EXPECT_LE(ate->translation.rmse, kMaxSeattleAteRmseM);
+  const absl::StatusOr<PathErrors> errors = CompareWithCorrectedPath(dir);
+  ASSERT_TRUE(errors.ok()) << errors.status();
+  EXPECT_LE(errors->ate_rmse_m, kMaxSeattleAteRmseM);
 }
 
 // All of fhw (487 scans), laser only. Where the submap holds an earlier wrong
@@ -196,17 +202,10 @@ TEST(CarmenRunTest, SearchPoseIsKeptWhereTheSubmapPullsItOff) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output,
               HasSubstr("kept there, not matched on the submap"));
-  const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
-  ASSERT_TRUE(trajectory.ok()) << trajectory.status();
-  const std::vector<io::TimedPose> truth =
-      CorrectedPathAtEstimateStamps(dir, *trajectory);
-  ASSERT_EQ(truth.size(), trajectory->size());
-  EXPECT_LE(CountWrongSteps(*trajectory, truth), kMaxWrongFhwSteps);
-  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
-      *trajectory, truth,
-      /*max_interpolation_gap_s=*/std::numeric_limits<double>::infinity());
-  ASSERT_TRUE(ate.ok()) << ate.status();
-  EXPECT_LE(ate->translation.rmse, kMaxFhwAteRmseM);
+  const absl::StatusOr<PathErrors> errors = CompareWithCorrectedPath(dir);
+  ASSERT_TRUE(errors.ok()) << errors.status();
+  EXPECT_LE(errors->num_wrong_steps, kMaxWrongFhwSteps);
+  EXPECT_LE(errors->ate_rmse_m, kMaxFhwAteRmseM);
 }
 
 }  // namespace

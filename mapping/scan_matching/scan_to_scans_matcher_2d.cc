@@ -64,6 +64,7 @@ absl::Status ValidateScanToScansMatcherOptions(
       {"trigger_score", options.trigger_score()},
       {"min_score_gain", options.min_score_gain()},
       {"max_rematch_score_loss", options.max_rematch_score_loss()},
+      {"min_search_score", options.min_search_score()},
       {"translation_delta_cost_weight",
        options.translation_delta_cost_weight()},
       {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}};
