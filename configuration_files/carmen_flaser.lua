@@ -76,6 +76,14 @@ options.trajectory_builder.scan_to_scans_matcher.max_rematch_score_loss = 0.1
 -- not used: freiburg-campus ATE 103 -> 44 m; no indoor log changes (0.3:
 -- campus 29 m, but orebro 4.6 -> 6.1 m).
 options.trajectory_builder.scan_to_scans_matcher.min_search_score = 0.2
+-- Before giving such a scan up, search again against the last 8 scans: while
+-- freiburg-campus manoeuvres outdoors the last 3 overlap a scan too little
+-- (16 of its 2008 scans) and local SLAM's own match had turned the heading
+-- 25 and then 37 degrees off: ATE 44.5 -> 5.9 m. No other log searches
+-- again, and no other log changes. 12 scans: 8.1 m. Always matching against
+-- 8 (num_reference_scans = 8) gave campus 4.2 m and fhw 1.3 m, but folded
+-- belgioioso (0.4 -> 10.3 m), seattle (0.4 -> 19.1) and infinite-corridor.
+options.trajectory_builder.scan_to_scans_matcher.num_fallback_reference_scans = 8
 -- Submaps of at most 30 m of path: at 90 scans each, a log subsampled to ~1 m
 -- put 90 m of path into the newer half of a submap before the older one
 -- could finish, so loop closure found almost nothing to close against

@@ -61,6 +61,7 @@ TRAJECTORY_BUILDER_2D = {
     trigger_score = 0.8,
     min_score_gain = 0.05,
     min_search_score = 0.,
+    num_fallback_reference_scans = 0,
     max_range = 50.,
     translation_delta_cost_weight = 0.,
     rotation_delta_cost_weight = 0.,

@@ -184,8 +184,7 @@ common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
   }
   const proto::ScanToScansMatcherOptions2D& options =
       options_.scan_to_scans_matcher();
-  const double matched_score =
-      scan_to_scans_matcher_->Score(matched, point_cloud);
+  double matched_score = scan_to_scans_matcher_->Score(matched, point_cloud);
   if (matched_score >= options.trigger_score()) {
     VLOG(1) << "scan to scans: matched " << matched_score << " at " << matched
             << ", not searched";
@@ -193,9 +192,18 @@ common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
   }
   ++statistics_.num_scan_to_scans_searches;
   common::Rigid2d found;
-  const double found_score = scan_to_scans_matcher_->Match(point_cloud, &found);
+  double found_score = scan_to_scans_matcher_->Match(point_cloud, &found);
   VLOG(1) << "scan to scans: matched " << matched_score << " at " << matched
           << ", found " << found_score << " at " << found;
+  if (!(found_score >= options.min_search_score()) &&
+      scan_to_scans_matcher_->UseFallbackReferences()) {
+    // Everything from here on is scored against the fallback references.
+    ++statistics_.num_scan_to_scans_fallback_searches;
+    matched_score = scan_to_scans_matcher_->Score(matched, point_cloud);
+    found_score = scan_to_scans_matcher_->Match(point_cloud, &found);
+    VLOG(1) << "scan to scans: with the fallback references matched "
+            << matched_score << ", found " << found_score << " at " << found;
+  }
   if (!(found_score >=
         matched_score * scan_to_scans_matcher_->MotionWeight(matched) +
             options.min_score_gain()) ||

@@ -82,10 +82,12 @@ class LocalTrajectoryBuilder2D {
     int num_scans_prediction_only = 0;
     double longest_prediction_only_seconds = 0.;
     // Scan-to-scans matcher (when enabled): scans whose match scored below
-    // its trigger_score, those whose pose its wide search replaced, and of
-    // these the ones whose new match on the submap was dropped for the
-    // search's pose (max_rematch_score_loss).
+    // its trigger_score, those searched again against the fallback references
+    // (the first search's best below min_search_score), those whose pose a
+    // wide search replaced, and of these the ones whose new match on the
+    // submap was dropped for the search's pose (max_rematch_score_loss).
     int num_scan_to_scans_searches = 0;
+    int num_scan_to_scans_fallback_searches = 0;
     int num_scan_to_scans_corrections = 0;
     int num_scan_to_scans_rematches_rejected = 0;
   };

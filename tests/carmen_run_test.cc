@@ -23,17 +23,19 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// Copies the first 'num_lines' lines of the Radish log NAME-corrected.log.gz
-// to DIR/head.log and maps them with the shipped carmen_flaser.lua into
-// DIR/out.
-testing::ProgramResult MapHeadOfRadishLog(const std::string& name,
+// Copies 'num_lines' lines of the Radish log NAME-corrected.log.gz, from line
+// 'first_line' (1-based), to DIR/head.log and maps them with the shipped
+// carmen_flaser.lua into DIR/out.
+testing::ProgramResult MapPartOfRadishLog(const std::string& name,
+                                          const int first_line,
                                           const int num_lines,
                                           const std::string& dir) {
   const std::string log = dir + "/head.log";
   const testing::ProgramResult copied = testing::RunCommand(
       std::string("zcat '") + THERMAL_SLAM_SHARED_DIR +
-      "/data/radish-corrected/" + name + "-corrected.log.gz' | head -n " +
-      std::to_string(num_lines) + " > '" + log + "'");
+      "/data/radish-corrected/" + name + "-corrected.log.gz' | tail -n +" +
+      std::to_string(first_line) + " | head -n " + std::to_string(num_lines) +
+      " > '" + log + "'");
   if (copied.exit_code != 0) return copied;
   return testing::RunThermalSlam(
       std::string("run --configuration_directory=") + THERMAL_SLAM_SOURCE_DIR +
@@ -55,8 +57,8 @@ constexpr double kMaxDistanceFromStartM = 200.;
 
 TEST(CarmenRunTest, GarbageStampsInARealLogMapWithoutCrashing) {
   const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
-  const testing::ProgramResult result =
-      MapHeadOfRadishLog("infinite-corridor", kHeadLines, dir);
+  const testing::ProgramResult result = MapPartOfRadishLog(
+      "infinite-corridor", /*first_line=*/1, kHeadLines, dir);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr(std::to_string(kHeadScans) + " scans"));
   const auto trajectory = io::ReadTumTrajectory(dir + "/out/trajectory.tum");
@@ -143,6 +145,30 @@ absl::StatusOr<PathErrors> CompareWithCorrectedPath(const std::string& dir) {
   return errors;
 }
 
+// Maps part of the Radish log NAME (see MapPartOfRadishLog) and compares the
+// trajectory with the corrected path. Fails the test if the run or the
+// comparison fails.
+void MapAndCompareWithCorrectedPath(const std::string& name,
+                                    const int first_line, const int num_lines,
+                                    std::string* output, PathErrors* errors) {
+  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
+  const testing::ProgramResult result =
+      MapPartOfRadishLog(name, first_line, num_lines, dir);
+  *output = result.output;
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const absl::StatusOr<PathErrors> compared = CompareWithCorrectedPath(dir);
+  ASSERT_TRUE(compared.ok()) << compared.status();
+  *errors = *compared;
+}
+
+// The number matched by the one group of 'pattern' (a regex) in a run's
+// output, or -1 if the pattern is not there.
+int NumberInOutput(const std::string& output, const std::string& pattern) {
+  std::smatch match;
+  if (!std::regex_search(output, match, std::regex(pattern))) return -1;
+  return std::stoi(match[1]);
+}
+
 // The head of intel, laser only: the scans are about 1 m and up to 35 degrees
 // apart, seconds apart in time, and the robot first turns in place eleven
 // times. Local SLAM's 0.1 m correlative window around a constant-velocity
@@ -153,15 +179,13 @@ constexpr int kIntelHeadScans = 142;
 constexpr int kMaxWrongIntelSteps = 20;
 
 TEST(CarmenRunTest, SparseScansFollowTheCorrectedPathLaserOnly) {
-  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
-  const testing::ProgramResult result =
-      MapHeadOfRadishLog("intel", kIntelHeadLines, dir);
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("searched wide"));
-  const absl::StatusOr<PathErrors> errors = CompareWithCorrectedPath(dir);
-  ASSERT_TRUE(errors.ok()) << errors.status();
-  EXPECT_EQ(errors->num_poses, kIntelHeadScans);
-  EXPECT_LE(errors->num_wrong_steps, kMaxWrongIntelSteps);
+  std::string output;
+  PathErrors errors;
+  ASSERT_NO_FATAL_FAILURE(MapAndCompareWithCorrectedPath(
+      "intel", /*first_line=*/1, kIntelHeadLines, &output, &errors));
+  EXPECT_THAT(output, HasSubstr("searched wide"));
+  EXPECT_EQ(errors.num_poses, kIntelHeadScans);
+  EXPECT_LE(errors.num_wrong_steps, kMaxWrongIntelSteps);
 }
 
 // All of seattle (240 scans, ~1 m apart), laser only. With submaps of 90
@@ -173,18 +197,14 @@ constexpr int kMinSeattleLoopClosures = 10;
 constexpr double kMaxSeattleAteRmseM = 0.6;
 
 TEST(CarmenRunTest, SparseScansCloseLoopsWithinSubmapsOfBoundedTravel) {
-  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
-  const testing::ProgramResult result =
-      MapHeadOfRadishLog("seattle", /*num_lines=*/1000000, dir);
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  std::smatch closures;
-  ASSERT_TRUE(std::regex_search(result.output, closures,
-                                std::regex("\\(([0-9]+) loop closures\\)")))
-      << result.output;
-  EXPECT_GE(std::stoi(closures[1]), kMinSeattleLoopClosures);
-  const absl::StatusOr<PathErrors> errors = CompareWithCorrectedPath(dir);
-  ASSERT_TRUE(errors.ok()) << errors.status();
-  EXPECT_LE(errors->ate_rmse_m, kMaxSeattleAteRmseM);
+  std::string output;
+  PathErrors errors;
+  ASSERT_NO_FATAL_FAILURE(MapAndCompareWithCorrectedPath(
+      "seattle", /*first_line=*/1, /*num_lines=*/1000000, &output, &errors));
+  EXPECT_GE(NumberInOutput(output, "\\(([0-9]+) loop closures\\)"),
+            kMinSeattleLoopClosures)
+      << output;
+  EXPECT_LE(errors.ate_rmse_m, kMaxSeattleAteRmseM);
 }
 
 // All of fhw (487 scans), laser only. Where the submap holds an earlier wrong
@@ -196,16 +216,40 @@ constexpr int kMaxWrongFhwSteps = 16;
 constexpr double kMaxFhwAteRmseM = 7.;
 
 TEST(CarmenRunTest, SearchPoseIsKeptWhereTheSubmapPullsItOff) {
-  const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
-  const testing::ProgramResult result =
-      MapHeadOfRadishLog("fhw", /*num_lines=*/1000000, dir);
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(result.output,
-              HasSubstr("kept there, not matched on the submap"));
-  const absl::StatusOr<PathErrors> errors = CompareWithCorrectedPath(dir);
-  ASSERT_TRUE(errors.ok()) << errors.status();
-  EXPECT_LE(errors->num_wrong_steps, kMaxWrongFhwSteps);
-  EXPECT_LE(errors->ate_rmse_m, kMaxFhwAteRmseM);
+  std::string output;
+  PathErrors errors;
+  ASSERT_NO_FATAL_FAILURE(MapAndCompareWithCorrectedPath(
+      "fhw", /*first_line=*/1, /*num_lines=*/1000000, &output, &errors));
+  EXPECT_THAT(output, HasSubstr("kept there, not matched on the submap"));
+  EXPECT_LE(errors.num_wrong_steps, kMaxWrongFhwSteps);
+  EXPECT_LE(errors.ate_rmse_m, kMaxFhwAteRmseM);
+}
+
+// freiburg-campus, outdoors, scans 880-1039 (lines 10134-11766). At scans
+// 921-923 and 1022-1024 the last 3 scans overlap the new one too little:
+// the search's best scored 0.05-0.19, below min_search_score, and local SLAM's
+// own match turned the scans by up to 18 degrees (on all of campus the
+// heading was 25 and then 37 degrees off from there on: ATE 44 m). Searching
+// again against the last 8 scans (num_fallback_reference_scans) finds them.
+// Here: 22 wrong steps, ATE 2.15 m without; 11 and 0.19 m with it.
+constexpr int kCampusSliceFirstLine = 10134;
+constexpr int kCampusSliceLines = 1633;
+constexpr int kCampusSliceScans = 160;
+constexpr int kMaxWrongCampusSliceSteps = 16;
+constexpr double kMaxCampusSliceAteRmseM = 0.6;
+
+TEST(CarmenRunTest, OutdoorsTheSearchFallsBackOnOlderScans) {
+  std::string output;
+  PathErrors errors;
+  ASSERT_NO_FATAL_FAILURE(
+      MapAndCompareWithCorrectedPath("freiburg-campus", kCampusSliceFirstLine,
+                                     kCampusSliceLines, &output, &errors));
+  EXPECT_GE(
+      NumberInOutput(output, "num_fallback_reference_scans\\): ([0-9]+) "), 1)
+      << output;
+  EXPECT_EQ(errors.num_poses, kCampusSliceScans);
+  EXPECT_LE(errors.num_wrong_steps, kMaxWrongCampusSliceSteps);
+  EXPECT_LE(errors.ate_rmse_m, kMaxCampusSliceAteRmseM);
 }
 
 }  // namespace

@@ -74,6 +74,16 @@ absl::Status ValidateScanToScansMatcherOptions(
           group, name, ": expected a finite number >= 0, got ", value));
     }
   }
+  if (options.num_fallback_reference_scans() != 0 &&
+      !(options.num_fallback_reference_scans() >
+        options.num_reference_scans())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        group,
+        "num_fallback_reference_scans: expected 0 (no second search) or more "
+        "than num_reference_scans (",
+        options.num_reference_scans(), "), got ",
+        options.num_fallback_reference_scans()));
+  }
   if (options.num_refined_candidates() < 1) {
     return absl::InvalidArgumentError(absl::StrCat(
         group, "num_refined_candidates: expected an integer >= 1, got ",
@@ -102,10 +112,25 @@ void ScanToScansMatcher2D::AddReferenceScan(
   }
   references_.push_back(std::move(reference));
   while (static_cast<int>(references_.size()) >
-         options_.num_reference_scans()) {
+         std::max(options_.num_reference_scans(),
+                  options_.num_fallback_reference_scans())) {
     references_.pop_front();
   }
+  num_references_in_use_ = options_.num_reference_scans();
   field_is_current_ = false;
+}
+
+bool ScanToScansMatcher2D::UseFallbackReferences() {
+  if (static_cast<int>(references_.size()) <= num_references_in_use_) {
+    return false;
+  }
+  num_references_in_use_ = options_.num_fallback_reference_scans();
+  field_is_current_ = false;
+  return true;
+}
+
+int ScanToScansMatcher2D::NumReferencesInUse() const {
+  return std::min(num_references_in_use_, static_cast<int>(references_.size()));
 }
 
 namespace {
@@ -152,8 +177,9 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
       options_.max_range() + options_.linear_search_window());
   Eigen::Vector2d low = center + half_side;
   Eigen::Vector2d high = center - half_side;
-  for (const Reference& reference : references_) {
-    for (const Eigen::Vector3f& point : reference.points) {
+  for (auto reference = references_.end() - NumReferencesInUse();
+       reference != references_.end(); ++reference) {
+    for (const Eigen::Vector3f& point : reference->points) {
       low = low.cwiseMin(point.head<2>().cast<double>());
       high = high.cwiseMax(point.head<2>().cast<double>());
     }
@@ -186,8 +212,9 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
           std::exp(-offset * offset * inverse_two_sigma_squared);
     }
   };
-  for (const Reference& reference : references_) {
-    for (const Eigen::Vector3f& point : reference.points) {
+  for (auto reference = references_.end() - NumReferencesInUse();
+       reference != references_.end(); ++reference) {
+    for (const Eigen::Vector3f& point : reference->points) {
       const Eigen::Vector2d hit = point.head<2>().cast<double>();
       const int ci = static_cast<int>(
           std::floor((hit.x() - field.origin.x()) / resolution));

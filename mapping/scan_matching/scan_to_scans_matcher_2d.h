@@ -37,10 +37,17 @@ class ScanToScansMatcher2D {
       const proto::ScanToScansMatcherOptions2D& options);
 
   // Adds a reference scan: its points and the pose they were seen from, both
-  // in the local frame. The oldest beyond num_reference_scans is dropped.
+  // in the local frame. The oldest beyond num_reference_scans (or
+  // num_fallback_reference_scans, if more) is dropped. Scores and matches then
+  // use the newest num_reference_scans.
   void AddReferenceScan(const common::Rigid2d& pose,
                         const sensor::PointCloud& points_in_local);
   bool HasReference() const { return !references_.empty(); }
+
+  // Until the next AddReferenceScan, scores and matches use the newest
+  // num_fallback_reference_scans references. False (and nothing changes) if
+  // there are no more references than those in use.
+  bool UseFallbackReferences();
 
   // Score in [0, 1] of 'point_cloud' (tracking frame) placed at 'pose' (local
   // frame). Needs a reference scan.
@@ -73,8 +80,10 @@ class ScanToScansMatcher2D {
     float At(double x, double y, double inverse_resolution) const;
   };
 
-  // Rebuilt when first needed after the references changed (into the same
-  // storage).
+  // The newest this many references make the field.
+  int NumReferencesInUse() const;
+  // Rebuilt when first needed after the references in use changed (into the
+  // same storage).
   const Field& GetField() const;
   double ScoreOn(const Field& field, const common::Rigid2d& pose,
                  const std::vector<Eigen::Vector2d>& points) const;
@@ -84,6 +93,7 @@ class ScanToScansMatcher2D {
 
   const proto::ScanToScansMatcherOptions2D options_;
   std::deque<Reference> references_;
+  int num_references_in_use_ = 0;
   mutable Field field_;
   mutable bool field_is_current_ = false;
 };

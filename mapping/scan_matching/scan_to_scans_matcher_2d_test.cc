@@ -1,6 +1,14 @@
 #include "mapping/scan_matching/scan_to_scans_matcher_2d.h"
 
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "common/math.h"
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "mapping/scan_matching/scan_matcher_test_util.h"
 #include "mapping/testing/synthetic_room.h"
@@ -39,6 +47,24 @@ sensor::PointCloud ShiftedInX(sensor::PointCloud points) {
   return points;
 }
 
+// The room seen from 'pose', and the same room 100 m away (it shares no point
+// with the first) seen from 'far_away'; 'scan' is a scan of the first.
+struct TwoPlaces {
+  std::vector<testing::Segment> room = testing::RoomWithLShapedObstacle();
+  common::Rigid2d pose = common::Rigid2d({3., 3.}, 0.2);
+  common::Rigid2d far_away = common::Rigid2d({103., 3.}, 0.2);
+  sensor::PointCloud returns = ReturnsFrom(room, pose);
+  sensor::PointCloud far_returns = ShiftedInX(returns);
+  sensor::PointCloud scan = testing::ScanFrom(room, pose);
+};
+
+// Options whose field, around either place, covers both.
+proto::ScanToScansMatcherOptions2D ReachingBothPlaces() {
+  proto::ScanToScansMatcherOptions2D options = Options();
+  options.set_max_range(150.);
+  return options;
+}
+
 TEST(ScanToScansMatcher2DTest, FindsAStepFarFromTheLastPose) {
   const auto room = testing::RoomWithLShapedObstacle();
   const common::Rigid2d reference_pose({3., 3.}, 0.2);
@@ -67,44 +93,57 @@ TEST(ScanToScansMatcher2DTest, ScoresTheTruePoseHighAndAShiftedOneLow) {
 }
 
 TEST(ScanToScansMatcher2DTest, KeepsOnlyTheLastReferences) {
-  const auto room = testing::RoomWithLShapedObstacle();
-  const common::Rigid2d pose({3., 3.}, 0.2);
-  // Another place, 100 m away: it shares no point with the room.
-  const common::Rigid2d far_away({103., 3.}, 0.2);
-  const sensor::PointCloud far_returns = ShiftedInX(ReturnsFrom(room, pose));
-  const sensor::PointCloud scan = testing::ScanFrom(room, pose);
-
-  proto::ScanToScansMatcherOptions2D options = Options();
-  options.set_max_range(150.);
+  const TwoPlaces places;
+  proto::ScanToScansMatcherOptions2D options = ReachingBothPlaces();
   options.set_num_reference_scans(2);
   ScanToScansMatcher2D two(options);
-  two.AddReferenceScan(pose, ReturnsFrom(room, pose));
-  two.AddReferenceScan(far_away, far_returns);
-  EXPECT_GT(two.Score(pose, scan), 0.9);
-  EXPECT_GT(two.Score(far_away, scan), 0.9);
+  two.AddReferenceScan(places.pose, places.returns);
+  two.AddReferenceScan(places.far_away, places.far_returns);
+  EXPECT_GT(two.Score(places.pose, places.scan), 0.9);
+  EXPECT_GT(two.Score(places.far_away, places.scan), 0.9);
 
   options.set_num_reference_scans(1);
   ScanToScansMatcher2D one(options);
-  one.AddReferenceScan(pose, ReturnsFrom(room, pose));
-  one.AddReferenceScan(far_away, far_returns);
-  EXPECT_LT(one.Score(pose, scan), 0.01);
-  EXPECT_GT(one.Score(far_away, scan), 0.9);
+  one.AddReferenceScan(places.pose, places.returns);
+  one.AddReferenceScan(places.far_away, places.far_returns);
+  EXPECT_LT(one.Score(places.pose, places.scan), 0.01);
+  EXPECT_GT(one.Score(places.far_away, places.scan), 0.9);
+}
+
+// The fallback references are older scans kept beyond num_reference_scans:
+// UseFallbackReferences scores against them too, until the next reference.
+TEST(ScanToScansMatcher2DTest, FallbackReferencesReachFurtherBack) {
+  const TwoPlaces places;
+  proto::ScanToScansMatcherOptions2D options = ReachingBothPlaces();
+  options.set_num_reference_scans(1);
+  options.set_num_fallback_reference_scans(2);
+  ScanToScansMatcher2D matcher(options);
+  matcher.AddReferenceScan(places.pose, places.returns);
+  // Nothing older to fall back on.
+  EXPECT_FALSE(matcher.UseFallbackReferences());
+  matcher.AddReferenceScan(places.far_away, places.far_returns);
+  EXPECT_LT(matcher.Score(places.pose, places.scan), 0.01);
+  EXPECT_TRUE(matcher.UseFallbackReferences());
+  EXPECT_GT(matcher.Score(places.pose, places.scan), 0.9);
+  EXPECT_GT(matcher.Score(places.far_away, places.scan), 0.9);
+  EXPECT_FALSE(matcher.UseFallbackReferences());  // already in use
+  // A new reference: back to the newest one alone; the oldest one is dropped.
+  matcher.AddReferenceScan(places.far_away, places.far_returns);
+  EXPECT_LT(matcher.Score(places.pose, places.scan), 0.01);
+  EXPECT_TRUE(matcher.UseFallbackReferences());
+  EXPECT_LT(matcher.Score(places.pose, places.scan), 0.01);
+  EXPECT_GT(matcher.Score(places.far_away, places.scan), 0.9);
 }
 
 TEST(ScanToScansMatcher2DTest, FieldCoversOnlyWhatTheWindowCanReach) {
-  const auto room = testing::RoomWithLShapedObstacle();
-  const common::Rigid2d pose({3., 3.}, 0.2);
-  // Another place, 100 m away: it shares no point with the room.
-  const common::Rigid2d far_away({103., 3.}, 0.2);
-  const sensor::PointCloud far_returns = ShiftedInX(ReturnsFrom(room, pose));
+  const TwoPlaces places;
   // max_range 50 m + window 2 m around the newest reference (x = 103 m): the
   // room at x <= 10 m is kept as a reference but lies outside the field.
   ScanToScansMatcher2D matcher(Options());
-  matcher.AddReferenceScan(pose, ReturnsFrom(room, pose));
-  matcher.AddReferenceScan(far_away, far_returns);
-  const sensor::PointCloud scan = testing::ScanFrom(room, pose);
-  EXPECT_LT(matcher.Score(pose, scan), 0.01);
-  EXPECT_GT(matcher.Score(far_away, scan), 0.9);
+  matcher.AddReferenceScan(places.pose, places.returns);
+  matcher.AddReferenceScan(places.far_away, places.far_returns);
+  EXPECT_LT(matcher.Score(places.pose, places.scan), 0.01);
+  EXPECT_GT(matcher.Score(places.far_away, places.scan), 0.9);
 }
 
 // A square room seen from its centre looks the same turned by 90 degrees:
@@ -140,35 +179,39 @@ TEST(ScanToScansMatcher2DTest, ValidationNamesTheField) {
   EXPECT_TRUE(
       ValidateScanToScansMatcherOptions(proto::ScanToScansMatcherOptions2D())
           .ok());
-  proto::ScanToScansMatcherOptions2D options = Options();
-  options.set_num_reference_scans(-1);
-  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
-                "scan_to_scans_matcher.num_reference_scans: expected an "
-                "integer >= 0, got -1"),
-            std::string::npos);
-  options = Options();
-  options.set_likelihood_sigma(0.);
-  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
-                "scan_to_scans_matcher.likelihood_sigma: expected a finite "
-                "number > 0"),
-            std::string::npos);
-  options = Options();
-  options.set_trigger_score(std::nan(""));
-  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
-                "scan_to_scans_matcher.trigger_score"),
-            std::string::npos);
-  options = Options();
-  options.set_max_rematch_score_loss(-0.1);
-  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
-                "scan_to_scans_matcher.max_rematch_score_loss: expected a "
-                "finite number >= 0, got -0.1"),
-            std::string::npos);
-  options = Options();
-  options.set_num_refined_candidates(0);
-  EXPECT_NE(ValidateScanToScansMatcherOptions(options).message().find(
-                "scan_to_scans_matcher.num_refined_candidates: expected an "
-                "integer >= 1, got 0"),
-            std::string::npos);
+  // Each bad value and the start of the message that must name it.
+  const std::vector<std::pair<
+      std::function<void(proto::ScanToScansMatcherOptions2D*)>, std::string>>
+      cases = {
+          {[](auto* o) { o->set_num_reference_scans(-1); },
+           "scan_to_scans_matcher.num_reference_scans: expected an integer "
+           ">= 0, got -1"},
+          {[](auto* o) { o->set_likelihood_sigma(0.); },
+           "scan_to_scans_matcher.likelihood_sigma: expected a finite number "
+           "> 0"},
+          {[](auto* o) { o->set_trigger_score(std::nan("")); },
+           "scan_to_scans_matcher.trigger_score"},
+          {[](auto* o) { o->set_max_rematch_score_loss(-0.1); },
+           "scan_to_scans_matcher.max_rematch_score_loss: expected a finite "
+           "number >= 0, got -0.1"},
+          {[](auto* o) {
+             o->set_min_search_score(std::numeric_limits<double>::infinity());
+           },
+           "scan_to_scans_matcher.min_search_score: expected a finite number "
+           ">= 0, got inf"},
+          {[](auto* o) { o->set_num_fallback_reference_scans(3); },
+           "scan_to_scans_matcher.num_fallback_reference_scans: expected 0 "
+           "(no second search) or more than num_reference_scans (3), got 3"},
+          {[](auto* o) { o->set_num_refined_candidates(0); },
+           "scan_to_scans_matcher.num_refined_candidates: expected an "
+           "integer >= 1, got 0"},
+      };
+  for (const auto& [set_bad_value, message] : cases) {
+    proto::ScanToScansMatcherOptions2D options = Options();
+    set_bad_value(&options);
+    EXPECT_THAT(ValidateScanToScansMatcherOptions(options).message(),
+                ::testing::HasSubstr(message));
+  }
 }
 
 }  // namespace

@@ -57,7 +57,11 @@ std::string LocalSlamSummary(
         "(scan_to_scans_matcher.trigger_score): ",
         CountAndPercent(statistics.num_scan_to_scans_searches,
                         statistics.num_scans),
-        ", moved by that search: ",
+        ", again against more scans "
+        "(scan_to_scans_matcher.num_fallback_reference_scans): ",
+        CountAndPercent(statistics.num_scan_to_scans_fallback_searches,
+                        statistics.num_scans),
+        ", moved by a search: ",
         CountAndPercent(statistics.num_scan_to_scans_corrections,
                         statistics.num_scans),
         ", kept there, not matched on the submap "

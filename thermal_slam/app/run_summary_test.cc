@@ -80,6 +80,7 @@ TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
   statistics.num_scans = 910;
   statistics.num_nodes = 909;
   statistics.num_scan_to_scans_searches = 481;
+  statistics.num_scan_to_scans_fallback_searches = 20;
   statistics.num_scan_to_scans_corrections = 451;
   statistics.num_scan_to_scans_rematches_rejected = 91;
   EXPECT_EQ(LocalSlamSummary(statistics),
@@ -89,8 +90,10 @@ TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
             "  nodes left out of a submap, grid beyond "
             "submaps.max_grid_side_length: 0 (0.0%)\n"
             "  scans matched poorly against the last scans, searched wide "
-            "(scan_to_scans_matcher.trigger_score): 481 (52.9%), moved by "
-            "that search: 451 (49.6%), kept there, not matched on the "
+            "(scan_to_scans_matcher.trigger_score): 481 (52.9%), again "
+            "against more scans "
+            "(scan_to_scans_matcher.num_fallback_reference_scans): 20 (2.2%), "
+            "moved by a search: 451 (49.6%), kept there, not matched on the "
             "submap (scan_to_scans_matcher.max_rematch_score_loss): 91 "
             "(10.0%)\n"
             "  static return filter: off\n");
