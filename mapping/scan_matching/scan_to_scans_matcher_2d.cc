@@ -116,21 +116,25 @@ void ScanToScansMatcher2D::AddReferenceScan(
                   options_.num_fallback_reference_scans())) {
     references_.pop_front();
   }
-  num_references_in_use_ = options_.num_reference_scans();
+  use_fallback_references_ = false;
   field_is_current_ = false;
 }
 
 bool ScanToScansMatcher2D::UseFallbackReferences() {
-  if (static_cast<int>(references_.size()) <= num_references_in_use_) {
+  if (use_fallback_references_ ||
+      static_cast<int>(references_.size()) <= options_.num_reference_scans()) {
     return false;
   }
-  num_references_in_use_ = options_.num_fallback_reference_scans();
+  use_fallback_references_ = true;
   field_is_current_ = false;
   return true;
 }
 
 int ScanToScansMatcher2D::NumReferencesInUse() const {
-  return std::min(num_references_in_use_, static_cast<int>(references_.size()));
+  return std::min(use_fallback_references_
+                      ? options_.num_fallback_reference_scans()
+                      : options_.num_reference_scans(),
+                  static_cast<int>(references_.size()));
 }
 
 namespace {
@@ -173,12 +177,13 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
   const int reach_in_cells = static_cast<int>(std::ceil(reach / resolution));
   // The square the scan's points can reach from anywhere in the window.
   const Eigen::Vector2d center = references_.back().pose.translation();
+  const auto first_in_use = references_.end() - NumReferencesInUse();
   const Eigen::Vector2d half_side = Eigen::Vector2d::Constant(
       options_.max_range() + options_.linear_search_window());
   Eigen::Vector2d low = center + half_side;
   Eigen::Vector2d high = center - half_side;
-  for (auto reference = references_.end() - NumReferencesInUse();
-       reference != references_.end(); ++reference) {
+  for (auto reference = first_in_use; reference != references_.end();
+       ++reference) {
     for (const Eigen::Vector3f& point : reference->points) {
       low = low.cwiseMin(point.head<2>().cast<double>());
       high = high.cwiseMax(point.head<2>().cast<double>());
@@ -212,8 +217,8 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
           std::exp(-offset * offset * inverse_two_sigma_squared);
     }
   };
-  for (auto reference = references_.end() - NumReferencesInUse();
-       reference != references_.end(); ++reference) {
+  for (auto reference = first_in_use; reference != references_.end();
+       ++reference) {
     for (const Eigen::Vector3f& point : reference->points) {
       const Eigen::Vector2d hit = point.head<2>().cast<double>();
       const int ci = static_cast<int>(

@@ -93,7 +93,8 @@ class ScanToScansMatcher2D {
 
   const proto::ScanToScansMatcherOptions2D options_;
   std::deque<Reference> references_;
-  int num_references_in_use_ = 0;
+  // Set by UseFallbackReferences, cleared by AddReferenceScan.
+  bool use_fallback_references_ = false;
   mutable Field field_;
   mutable bool field_is_current_ = false;
 };
