@@ -26,6 +26,14 @@ options.sensors.laser.topic = "FLASER"
 options.sensors.laser.min_range = 0.05
 -- Beams at or beyond this are "no return" and dropped.
 options.sensors.laser.max_range = 50.
+-- A SICK LMS 2xx in its 32 m millimetre mode (orebro) writes its error codes
+-- 0x7FF7-0x7FFF as ranges: 32.759 (beyond its range), 32.762, 32.763 (weak
+-- signal), 32.765 (overflow), 32.766 (dazzled), 32.767 (no echo). Kept, they
+-- were 2 % of orebro's beams, walls on a 32.76 m circle around the robot. In
+-- the 80 m centimetre mode of the other logs the codes lie beyond max_range,
+-- and no real reading is within the tolerance of these.
+options.sensors.laser.no_return_codes = {
+  32.759, 32.762, 32.763, 32.765, 32.766, 32.767 }
 options.sensors.imu.topic = ""
 options.sensors.odometry.topic = ""
 options.trajectory_builder.imu_gravity.use_imu = false

@@ -11,6 +11,10 @@ SENSORS = {
     topic = "/scan",
     min_range = 0.1,
     max_range = 30.,
+    -- Ranges that are the scanner's error codes, not distances (none here;
+    -- carmen_flaser.lua lists the SICK LMS 2xx's): within half a millimetre.
+    no_return_codes = {},
+    no_return_code_tolerance = 0.0005,
   },
   imu = {
     topic = "/imu",

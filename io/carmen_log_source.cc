@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/rigid_transform.h"
+#include "sensor/no_return_codes.h"
 
 namespace thermal_slam {
 namespace io {
@@ -98,13 +99,12 @@ absl::StatusOr<std::unique_ptr<CarmenLogSource>> CarmenLogSource::Create(
   }
   source->odometry_sensor_id_ = odometry;
 
-  source->min_range_ = options.sensors().laser().min_range();
-  source->max_range_ = options.sensors().laser().max_range();
-  if (!(source->min_range_ >= 0.) ||
-      !(source->max_range_ > source->min_range_)) {
+  source->laser_ = options.sensors().laser();
+  const proto::LaserOptions& laser = source->laser_;
+  if (!(laser.min_range() >= 0.) || !(laser.max_range() > laser.min_range())) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "sensors.laser.min_range (", source->min_range_, ") and max_range (",
-        source->max_range_, ") must satisfy 0 <= min_range < max_range"));
+        "sensors.laser.min_range (", laser.min_range(), ") and max_range (",
+        laser.max_range(), ") must satisfy 0 <= min_range < max_range"));
   }
   source->order_by_line_ = carmen.order_by_line();
   if (source->order_by_line_) {
@@ -300,7 +300,7 @@ void CarmenLogSource::ProcessLaserLine(
       StampFor(laser_sensor_id_, line.ipc_timestamp);
   if (!time.has_value()) return;
 
-  double max_range = max_range_;
+  double max_range = laser_.max_range();
   if (line.maximum_range.has_value() && *line.maximum_range > 0. &&
       *line.maximum_range < max_range) {
     max_range = *line.maximum_range;
@@ -310,17 +310,20 @@ void CarmenLogSource::ProcessLaserLine(
   scan.frame_id = line.message;
   scan.has_intensities = !line.remissions.empty();
   scan.beams.reserve(line.ranges.size());
-  int64_t non_finite = 0, not_positive = 0, too_close = 0, too_far = 0;
+  int64_t non_finite = 0, not_positive = 0, too_close = 0, too_far = 0,
+          no_return = 0;
   for (size_t i = 0; i < line.ranges.size(); ++i) {
     const float range = line.ranges[i];
     if (!std::isfinite(range)) {
       ++non_finite;
     } else if (range <= 0.f) {
       ++not_positive;
-    } else if (range < min_range_) {
+    } else if (range < laser_.min_range()) {
       ++too_close;
     } else if (range >= max_range) {
       ++too_far;
+    } else if (sensor::IsNoReturnCode(laser_, range)) {
+      ++no_return;
     } else {
       sensor::LaserBeam beam;
       beam.angle = static_cast<float>(
@@ -337,6 +340,9 @@ void CarmenLogSource::ProcessLaserLine(
                             too_close);
   report_.CountDroppedBeams(laser_sensor_id_, "at or beyond the max range",
                             too_far);
+  report_.CountDroppedBeams(laser_sensor_id_,
+                            "a no-return code (sensors.laser.no_return_codes)",
+                            no_return);
   // The line's odometry first: with the same stamp, the collator keeps this
   // order, so the scan's pose prediction already has the odometry measured
   // with it (with sparse scans, the last reading before it is a whole step

@@ -105,8 +105,8 @@ class CarmenLogSource : public sensor::SensorSource {
   std::string laser_sensor_id_;
   OdometrySource odometry_source_ = OdometrySource::kNone;
   std::string odometry_sensor_id_;
-  double min_range_ = 0.;
-  double max_range_ = 0.;
+  // Range limits and no-return codes (sensors.laser).
+  proto::LaserOptions laser_;
   bool order_by_line_ = false;
   std::unique_ptr<CarmenLineClock> clock_;
 

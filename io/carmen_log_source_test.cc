@@ -409,6 +409,30 @@ TEST(CarmenLogSourceTest, InvalidBeamsAreDroppedAndCounted) {
   EXPECT_EQ(dropped.at("at or beyond the max range"), 2);
 }
 
+TEST(CarmenLogSourceTest, NoReturnCodesAreDroppedAndCounted) {
+  // A SICK LMS in millimetre mode: 32.767 and 32.763 are error codes, 32.76
+  // (a centimetre-mode reading) and 32.5 are distances.
+  const std::string path = WriteFile(
+      "codes.log", "FLASER 4 32.767 32.76 32.763 32.5 0 0 0 0 0 0 1 h 1\n");
+  proto::ThermalSlamOptions options = MakeOptions("FLASER", "");
+  proto::LaserOptions& laser = *options.mutable_sensors()->mutable_laser();
+  laser.add_no_return_codes(32.763);
+  laser.add_no_return_codes(32.767);
+  laser.set_no_return_code_tolerance(0.0005);
+  std::unique_ptr<CarmenLogSource> source = MakeSource(options, {path});
+  ASSERT_NE(source, nullptr);
+  const ReadResult result = ReadAll(source.get());
+  ASSERT_TRUE(result.end.ok()) << result.end;
+  ASSERT_EQ(result.messages.size(), 1u);
+  const auto& scan = std::get<sensor::LaserScan>(result.messages[0].data);
+  ASSERT_EQ(scan.beams.size(), 2u);
+  EXPECT_FLOAT_EQ(scan.beams[0].range, 32.76f);
+  EXPECT_FLOAT_EQ(scan.beams[1].range, 32.5f);
+  EXPECT_EQ(source->report().topics.at("FLASER").dropped_beams.at(
+                "a no-return code (sensors.laser.no_return_codes)"),
+            2);
+}
+
 TEST(CarmenLogSourceTest, MalformedLinesAreRejectedWithFileAndLine) {
   const std::string path =
       WriteFile("malformed.log",

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "sensor/camera_model.h"
+#include "sensor/no_return_codes.h"
 
 namespace thermal_slam {
 namespace io {
@@ -61,6 +62,8 @@ void AddBeam(const ScanGeometry& g, const proto::LaserOptions& laser, size_t i,
     reason = "below laser.min_range";
   } else if (range > laser.max_range()) {
     reason = "above laser.max_range";
+  } else if (sensor::IsNoReturnCode(laser, range)) {
+    reason = "a no-return code (laser.no_return_codes)";
   }
   if (reason != nullptr) {
     ++(*dropped)[reason];

@@ -52,6 +52,27 @@ TEST(RosbagMessageConversionTest,
   EXPECT_TRUE(scan->has_intensities);
 }
 
+TEST(RosbagMessageConversionTest, NoReturnCodesAreDropped) {
+  sensor_msgs::LaserScan message;
+  message.header.stamp = ros::Time(100, 0);
+  message.angle_min = 0.f;
+  message.angle_increment = 0.1f;
+  message.range_min = 0.05f;
+  message.range_max = 40.f;
+  message.ranges = {5.f, 32.767f, 6.f};
+  proto::LaserOptions laser = Laser();
+  laser.set_max_range(40.);
+  laser.add_no_return_codes(32.767);
+  laser.set_no_return_code_tolerance(0.0005);
+  std::map<std::string, int64_t> dropped;
+  const auto scan = ConvertLaserScan(message, laser, &dropped);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  ASSERT_EQ(scan->beams.size(), 2u);
+  EXPECT_FLOAT_EQ(scan->beams[1].range, 6.f);
+  EXPECT_FLOAT_EQ(scan->beams[1].angle, 0.2f);
+  EXPECT_EQ(dropped.at("a no-return code (laser.no_return_codes)"), 1);
+}
+
 TEST(RosbagMessageConversionTest, MultiEchoWithoutValidBeamsIsRejected) {
   sensor_msgs::MultiEchoLaserScan message;
   message.header.stamp = ros::Time(100, 0);

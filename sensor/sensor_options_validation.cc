@@ -58,6 +58,20 @@ absl::Status ValidateSensorSetupOptions(
         "sensors.laser.min_range (",
         laser.min_range(), "), got ", laser.max_range()));
   }
+  if (absl::Status status =
+          NonNegativeFinite("sensors.laser.no_return_code_tolerance",
+                            laser.no_return_code_tolerance());
+      !status.ok()) {
+    return status;
+  }
+  for (int i = 0; i < laser.no_return_codes_size(); ++i) {
+    const double code = laser.no_return_codes(i);
+    if (!(code > 0.) || !std::isfinite(code)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("sensors.laser.no_return_codes[", i + 1,
+                       "]: expected a finite range in metres > 0, got ", code));
+    }
+  }
   for (const auto& [key, value] :
        {std::pair<const char*, double>{"sensors.laser_height_above_floor",
                                        options.laser_height_above_floor()},

@@ -50,6 +50,18 @@ TEST(SensorOptionsValidationTest, LaserRangesAndHeights) {
   options.mutable_laser()->set_max_range(0.1);
   EXPECT_THAT(Message(options), HasSubstr("sensors.laser.max_range: expected"));
   options = ValidSetup();
+  options.mutable_laser()->add_no_return_codes(32.767);
+  options.mutable_laser()->add_no_return_codes(std::nan(""));
+  EXPECT_THAT(Message(options),
+              HasSubstr("sensors.laser.no_return_codes[2]: expected a finite "
+                        "range in metres > 0, got nan"));
+  options = ValidSetup();
+  options.mutable_laser()->set_no_return_code_tolerance(-0.001);
+  EXPECT_THAT(
+      Message(options),
+      HasSubstr("sensors.laser.no_return_code_tolerance: expected a finite "
+                "number >= 0, got -0.001"));
+  options = ValidSetup();
   options.set_laser_height_above_floor(std::nan(""));
   EXPECT_THAT(Message(options),
               HasSubstr("sensors.laser_height_above_floor: expected"));
