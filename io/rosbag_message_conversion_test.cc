@@ -52,13 +52,21 @@ TEST(RosbagMessageConversionTest,
   EXPECT_TRUE(scan->has_intensities);
 }
 
-TEST(RosbagMessageConversionTest, NoReturnCodesAreDropped) {
-  sensor_msgs::LaserScan message;
+// A scan stamped at 100 s, its beams 0.1 rad apart from angle 0, ranges valid
+// from 0.05 m to 'range_max'.
+template <typename ScanMessage>
+ScanMessage ScanAt100Seconds(const float range_max) {
+  ScanMessage message;
   message.header.stamp = ros::Time(100, 0);
   message.angle_min = 0.f;
   message.angle_increment = 0.1f;
   message.range_min = 0.05f;
-  message.range_max = 40.f;
+  message.range_max = range_max;
+  return message;
+}
+
+TEST(RosbagMessageConversionTest, NoReturnCodesAreDropped) {
+  auto message = ScanAt100Seconds<sensor_msgs::LaserScan>(40.f);
   message.ranges = {5.f, 32.767f, 6.f};
   proto::LaserOptions laser = Laser();
   laser.set_max_range(40.);
@@ -74,12 +82,7 @@ TEST(RosbagMessageConversionTest, NoReturnCodesAreDropped) {
 }
 
 TEST(RosbagMessageConversionTest, MultiEchoWithoutValidBeamsIsRejected) {
-  sensor_msgs::MultiEchoLaserScan message;
-  message.header.stamp = ros::Time(100, 0);
-  message.angle_min = 0.f;
-  message.angle_increment = 0.1f;
-  message.range_min = 0.05f;
-  message.range_max = 20.f;
+  auto message = ScanAt100Seconds<sensor_msgs::MultiEchoLaserScan>(20.f);
   message.ranges.resize(3);
   std::map<std::string, int64_t> dropped;
   EXPECT_FALSE(ConvertMultiEchoLaserScan(message, Laser(), &dropped).ok());
