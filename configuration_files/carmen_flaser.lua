@@ -92,6 +92,15 @@ options.trajectory_builder.scan_to_scans_matcher.min_search_score = 0.2
 -- 8 (num_reference_scans = 8) gave campus 4.2 m and fhw 1.3 m, but folded
 -- belgioioso (0.4 -> 10.3 m), seattle (0.4 -> 19.1) and infinite-corridor.
 options.trajectory_builder.scan_to_scans_matcher.num_fallback_reference_scans = 8
+-- Points weighted by range (point_weight_max_range = 10, turn weight 0.15)
+-- cut the wrong steps of most logs (aces 26 -> 2, intel 35 -> 9,
+-- infinite-corridor 285 -> 113): by beam count, clutter within 2 m of the
+-- robot outvotes the walls (fhw's scan 57, in an in-place turn, on the last
+-- 3 scans at the corrected poses: 0.51 at its true heading and 0.51 turned
+-- 44 degrees; by range 0.29 and 0.18).
+-- But a few other steps turn wrong and fold belgioioso (ATE 0.4 -> 15.4 m),
+-- csail (5.0 -> 21.1) and orebro (README "Running SLAM on recorded data").
+-- Off.
 -- Submaps of at most 30 m of path: at 90 scans each, a log subsampled to ~1 m
 -- put 90 m of path into the newer half of a submap before the older one
 -- could finish, so loop closure found almost nothing to close against

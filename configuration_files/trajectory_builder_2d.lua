@@ -66,6 +66,8 @@ TRAJECTORY_BUILDER_2D = {
     translation_delta_cost_weight = 0.,
     rotation_delta_cost_weight = 0.,
     max_rematch_score_loss = 1.,
+    -- 0: every point counts the same; > 0: each weighs min(range, this).
+    point_weight_max_range = 0.,
   },
   motion_filter = {
     max_time_seconds = 5.,

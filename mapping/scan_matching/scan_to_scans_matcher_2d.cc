@@ -67,7 +67,8 @@ absl::Status ValidateScanToScansMatcherOptions(
       {"min_search_score", options.min_search_score()},
       {"translation_delta_cost_weight",
        options.translation_delta_cost_weight()},
-      {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}};
+      {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()},
+      {"point_weight_max_range", options.point_weight_max_range()}};
   for (const auto& [name, value] : non_negative) {
     if (!(value >= 0.) || !std::isfinite(value)) {
       return absl::InvalidArgumentError(absl::StrCat(
@@ -244,39 +245,44 @@ const ScanToScansMatcher2D::Field& ScanToScansMatcher2D::GetField() const {
   return field_;
 }
 
-double ScanToScansMatcher2D::ScoreOn(
-    const Field& field, const common::Rigid2d& pose,
-    const std::vector<Eigen::Vector2d>& points) const {
-  if (points.empty()) return 0.;
+double ScanToScansMatcher2D::ScoreOn(const Field& field,
+                                     const common::Rigid2d& pose,
+                                     const WeightedPoints& points) const {
+  if (points.points.empty()) return 0.;
   const double inverse_resolution = 1. / options_.resolution();
   double sum = 0.;
-  for (const Eigen::Vector2d& point : points) {
-    const Eigen::Vector2d in_local = pose * point;
-    sum += field.At(in_local.x(), in_local.y(), inverse_resolution);
+  for (size_t k = 0; k < points.points.size(); ++k) {
+    const Eigen::Vector2d in_local = pose * points.points[k];
+    sum += points.weights[k] *
+           field.At(in_local.x(), in_local.y(), inverse_resolution);
   }
-  return sum / static_cast<double>(points.size());
+  return sum / points.total_weight;
 }
 
-namespace {
-
-// The cloud's points within 'max_range' of its origin, as 2D vectors.
-std::vector<Eigen::Vector2d> PointsInRange(
-    const sensor::PointCloud& point_cloud, const double max_range) {
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(point_cloud.size());
+ScanToScansMatcher2D::WeightedPoints ScanToScansMatcher2D::PointsToScore(
+    const sensor::PointCloud& point_cloud) const {
+  const double max_range = options_.max_range();
+  const double weight_max_range = options_.point_weight_max_range();
+  WeightedPoints result;
+  result.points.reserve(point_cloud.size());
+  result.weights.reserve(point_cloud.size());
   for (const Eigen::Vector3f& point : point_cloud) {
     const Eigen::Vector2d xy = point.head<2>().cast<double>();
-    if (xy.squaredNorm() <= max_range * max_range) points.push_back(xy);
+    if (xy.squaredNorm() > max_range * max_range) continue;
+    const double weight =
+        weight_max_range > 0. ? std::min(xy.norm(), weight_max_range) : 1.;
+    // A point at the origin weighs nothing and would only divide by zero.
+    if (!(weight > 0.)) continue;
+    result.points.push_back(xy);
+    result.weights.push_back(weight);
+    result.total_weight += weight;
   }
-  return points;
+  return result;
 }
-
-}  // namespace
 
 double ScanToScansMatcher2D::Score(
     const common::Rigid2d& pose, const sensor::PointCloud& point_cloud) const {
-  return ScoreOn(GetField(), pose,
-                 PointsInRange(point_cloud, options_.max_range()));
+  return ScoreOn(GetField(), pose, PointsToScore(point_cloud));
 }
 
 double ScanToScansMatcher2D::MotionWeight(const common::Rigid2d& pose) const {
@@ -291,8 +297,7 @@ double ScanToScansMatcher2D::MotionWeight(const common::Rigid2d& pose) const {
 }
 
 double ScanToScansMatcher2D::Refine(const Field& field,
-                                    const std::vector<Eigen::Vector2d>& points,
-                                    double score,
+                                    const WeightedPoints& points, double score,
                                     common::Rigid2d* const pose) const {
   double linear_step = 0.5 * options_.linear_search_step();
   double angular_step = 0.5 * options_.angular_search_step();
@@ -328,8 +333,9 @@ double ScanToScansMatcher2D::Refine(const Field& field,
 double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
                                    common::Rigid2d* const pose) const {
   const Field& field = GetField();
-  const std::vector<Eigen::Vector2d> points =
-      PointsInRange(point_cloud, options_.max_range());
+  const WeightedPoints weighted = PointsToScore(point_cloud);
+  const std::vector<Eigen::Vector2d>& points = weighted.points;
+  const std::vector<double>& weights = weighted.weights;
   const common::Rigid2d& center = references_.back().pose;
   const double inverse_resolution = 1. / options_.resolution();
   const int num_linear = static_cast<int>(std::floor(
@@ -375,14 +381,14 @@ double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
         double sum = 0.;
         for (size_t k = 0; k < num_points; ++k) {
           if (column[k] >= 0 && row_offset[k] >= 0) {
-            sum += field.values[row_offset[k] + column[k]];
+            sum += weights[k] * field.values[row_offset[k] + column[k]];
           }
         }
         const double linear_squared = (xi * xi + yi * yi) *
                                       options_.linear_search_step() *
                                       options_.linear_search_step();
         const Candidate candidate{
-            (num_points == 0 ? 0. : sum / static_cast<double>(num_points)) *
+            (num_points == 0 ? 0. : sum / weighted.total_weight) *
                 std::exp(-(options_.translation_delta_cost_weight() *
                                linear_squared +
                            rotation_cost)),
@@ -407,7 +413,7 @@ double ScanToScansMatcher2D::Match(const sensor::PointCloud& point_cloud,
                 options_.linear_search_step(),
         center.rotation().angle() +
             candidate.angle_index * options_.angular_search_step());
-    const double score = Refine(field, points, candidate.score, &refined);
+    const double score = Refine(field, weighted, candidate.score, &refined);
     if (score > best_score) {
       best_score = score;
       *pose = refined;

@@ -29,8 +29,9 @@ absl::Status ValidateScanToScansMatcherOptions(
 // The score of a pose is the mean over the scan's points of
 // exp(-d^2 / (2 sigma^2)), d the distance from the point to the nearest point
 // of the reference scans (a likelihood field; Thrun, Burgard and Fox 2005,
-// Sec. 6.4), 0 off the field. The search scores every pose of the windows at
-// the search steps, then refines the best few by coordinate ascent.
+// Sec. 6.4), 0 off the field; optionally weighted by the points' ranges. The
+// search scores every pose of the windows at the search steps, then refines the
+// best few by coordinate ascent.
 class ScanToScansMatcher2D {
  public:
   explicit ScanToScansMatcher2D(
@@ -80,16 +81,24 @@ class ScanToScansMatcher2D {
     float At(double x, double y, double inverse_resolution) const;
   };
 
+  // A scan's points within max_range (tracking frame) and their weights
+  // (point_weight_max_range), with the weights' sum.
+  struct WeightedPoints {
+    std::vector<Eigen::Vector2d> points;
+    std::vector<double> weights;
+    double total_weight = 0.;
+  };
+  WeightedPoints PointsToScore(const sensor::PointCloud& point_cloud) const;
   // The newest this many references make the field.
   int NumReferencesInUse() const;
   // Rebuilt when first needed after the references in use changed (into the
   // same storage).
   const Field& GetField() const;
   double ScoreOn(const Field& field, const common::Rigid2d& pose,
-                 const std::vector<Eigen::Vector2d>& points) const;
+                 const WeightedPoints& points) const;
   // Coordinate ascent from 'pose' (improved in place); returns its score.
-  double Refine(const Field& field, const std::vector<Eigen::Vector2d>& points,
-                double score, common::Rigid2d* pose) const;
+  double Refine(const Field& field, const WeightedPoints& points, double score,
+                common::Rigid2d* pose) const;
 
   const proto::ScanToScansMatcherOptions2D options_;
   std::deque<Reference> references_;

@@ -173,6 +173,36 @@ TEST(ScanToScansMatcher2DTest, MotionWeightPicksTheSmallerOfEquallyGoodTurns) {
   ExpectNearPose(true_pose, pose, 0.06, common::DegToRad(1.));
 }
 
+// 30 returns 1 m away that the reference did not see (clutter) and 5 at 10 m
+// that it did: by the beams the scan fits 5 / 35 of its wall's fit, by range
+// 50 / 80.
+TEST(ScanToScansMatcher2DTest, RangeWeightsLetFarWallsOutvoteNearClutter) {
+  sensor::PointCloud wall;
+  for (int i = 0; i < 5; ++i) wall.emplace_back(10.f, 0.1f * i, 0.f);
+  sensor::PointCloud scan = wall;
+  for (int i = 0; i < 30; ++i) {
+    const double angle = common::DegToRad(180. + 3. * i);
+    scan.emplace_back(std::cos(angle), std::sin(angle), 0.f);
+  }
+  const common::Rigid2d origin = common::Rigid2d::Identity();
+  proto::ScanToScansMatcherOptions2D options = Options();
+  ScanToScansMatcher2D by_beams(options);
+  by_beams.AddReferenceScan(origin, wall);
+  // The field is sampled at cell centres: the wall fits not quite 1.
+  const double wall_fit = by_beams.Score(origin, wall);
+  EXPECT_GT(wall_fit, 0.9);
+  EXPECT_NEAR(by_beams.Score(origin, scan), wall_fit * 5. / 35., 1e-3);
+  options.set_point_weight_max_range(20.);
+  ScanToScansMatcher2D by_range(options);
+  by_range.AddReferenceScan(origin, wall);
+  EXPECT_NEAR(by_range.Score(origin, scan), wall_fit * 50. / 80., 1e-3);
+  // Capped at 2 m, the wall's points weigh 2 each: 10 / 40.
+  options.set_point_weight_max_range(2.);
+  ScanToScansMatcher2D capped(options);
+  capped.AddReferenceScan(origin, wall);
+  EXPECT_NEAR(capped.Score(origin, scan), wall_fit * 10. / 40., 1e-3);
+}
+
 TEST(ScanToScansMatcher2DTest, ValidationNamesTheField) {
   EXPECT_TRUE(ValidateScanToScansMatcherOptions(Options()).ok());
   // Off: nothing else is read.
@@ -202,6 +232,9 @@ TEST(ScanToScansMatcher2DTest, ValidationNamesTheField) {
           {[](auto* o) { o->set_num_fallback_reference_scans(3); },
            "scan_to_scans_matcher.num_fallback_reference_scans: expected 0 "
            "(no second search) or more than num_reference_scans (3), got 3"},
+          {[](auto* o) { o->set_point_weight_max_range(-1.); },
+           "scan_to_scans_matcher.point_weight_max_range: expected a finite "
+           "number >= 0, got -1"},
           {[](auto* o) { o->set_num_refined_candidates(0); },
            "scan_to_scans_matcher.num_refined_candidates: expected an "
            "integer >= 1, got 0"},
