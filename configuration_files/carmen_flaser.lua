@@ -57,6 +57,14 @@ options.thermal.enabled = false
 options.trajectory_builder.submaps.range_data_inserter.hit_probability = 0.62
 options.trajectory_builder.submaps.range_data_inserter.miss_probability = 0.48
 options.trajectory_builder.real_time_correlative_scan_matcher.translation_delta_cost_weight = 3.
+-- +-40 degrees, not 20: fhw turns in place 30-60 degrees a scan (scans
+-- 57-62) among clutter, where the last 3 scans cannot tell the true heading
+-- from one 44 degrees off (README); the submap, which holds the turn, can if
+-- local SLAM's search reaches that far. fhw ATE 4.41 -> 1.40 m (its first
+-- stretch had been turned ~30 degrees against the hall), aces 1.94 -> 1.40,
+-- belgioioso 0.39 -> 0.16; 45 degrees doubled aces's hall (5.26 m), 35 gave
+-- aces 2.81 m and 30 left fhw at 4.09 m. MIT CSAIL is unchanged.
+options.trajectory_builder.real_time_correlative_scan_matcher.angular_search_window = math.rad(40.)
 -- The Radish logs were subsampled to about 1 m and up to 80 degrees between
 -- scans, seconds apart: the 0.1 m window around a constant-velocity guess
 -- cannot follow (intel: 845 of 909 scan-to-scan steps wrong, laser only).
@@ -92,8 +100,8 @@ options.trajectory_builder.scan_to_scans_matcher.min_search_score = 0.2
 -- 8 (num_reference_scans = 8) gave campus 4.2 m and fhw 1.3 m, but folded
 -- belgioioso (0.4 -> 10.3 m), seattle (0.4 -> 19.1) and infinite-corridor.
 options.trajectory_builder.scan_to_scans_matcher.num_fallback_reference_scans = 8
--- Points weighted by range (point_weight_max_range = 10, turn weight 0.15)
--- cut the wrong steps of most logs (aces 26 -> 2, intel 35 -> 9,
+-- Points weighted by range (point_weight_max_range = 10, turn weight 0.15;
+-- measured with the 20 degree correlative window) cut the wrong steps of most logs (aces 26 -> 2, intel 35 -> 9,
 -- infinite-corridor 285 -> 113): by beam count, clutter within 2 m of the
 -- robot outvotes the walls (fhw's scan 57, in an in-place turn, on the last
 -- 3 scans at the corrected poses: 0.51 at its true heading and 0.51 turned
