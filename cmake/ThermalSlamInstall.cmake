@@ -20,6 +20,7 @@ set(THERMAL_SLAM_PUBLIC_HEADER_ROOTS
   common/version.h
   io/builtin_sources.h
   mapping/map_builder.h
+  mapping/map_frame.h
   mapping/pose_graph_state.h
   proto/state.pb.h
   proto/thermal_slam_options.pb.h
