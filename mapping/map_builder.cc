@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/transform_proto.h"
 #include "glog/logging.h"
+#include "mapping/map_frame.h"
 #include "mapping/options_validation.h"
 
 namespace thermal_slam {
@@ -167,8 +168,9 @@ PoseGraphState MapBuilder::SaveState() const {
   std::vector<int> ids;
   for (const auto& [id, trajectory] : trajectories_) ids.push_back(id);
   PoseGraphState state = ExtractPoseGraphState(*pose_graph_, ids);
-  // A loaded pose that the pose graph kept (it stores planar poses: compare
-  // after the same conversion) is written back as it was read.
+  // A loaded pose that the pose graph kept (it stores planar poses in the
+  // laser plane: compare after the same conversion) is written back as it was
+  // read, any other global pose moved into the map frame.
   const auto unchanged = [](const proto::Rigid3d& loaded,
                             const proto::Rigid3d& current) {
     const common::Rigid3d kept = common::Rigid3d::FromRigid2(
@@ -180,11 +182,21 @@ PoseGraphState MapBuilder::SaveState() const {
     return common::ToProto(kept).SerializeAsString() ==
            current.SerializeAsString();
   };
+  const auto to_map_frame = [this](const int trajectory_id,
+                                   proto::Rigid3d* pose) {
+    const auto trajectory = trajectories_.find(trajectory_id);
+    *pose = LaserPlaneToMapFrame(
+        *pose, trajectory != trajectories_.end()
+                   ? trajectory->second.sensors
+                   : proto::SensorSetupOptions::default_instance());
+  };
   for (proto::NodeState& node : state.nodes) {
     const auto it = loaded_node_poses_.find(FromProto(node.id()));
     if (it != loaded_node_poses_.end() &&
         unchanged(it->second, node.global_pose())) {
       *node.mutable_global_pose() = it->second;
+    } else {
+      to_map_frame(node.id().trajectory_id(), node.mutable_global_pose());
     }
   }
   for (proto::SubmapState& submap : state.submaps) {
@@ -192,6 +204,8 @@ PoseGraphState MapBuilder::SaveState() const {
     if (it != loaded_submap_poses_.end() &&
         unchanged(it->second, submap.global_pose())) {
       *submap.mutable_global_pose() = it->second;
+    } else {
+      to_map_frame(submap.id().trajectory_id(), submap.mutable_global_pose());
     }
   }
   // Localisation-only trajectories keep their nodes, not their submaps.

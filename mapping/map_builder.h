@@ -87,13 +87,18 @@ class MapBuilder {
   // Restores a saved pose graph (before any AddTrajectoryBuilder): its
   // trajectories become finished trajectories of this map builder (frozen if
   // 'freeze' or marked frozen) with their sensor setups and scan poses. Errors
-  // name the record that is wrong.
+  // name the record that is wrong. The global poses are taken as SaveState
+  // gives them (map frame); the pose graph keeps their x, y and yaw only, in
+  // the laser plane.
   absl::Status LoadState(const PoseGraphState& state, bool freeze);
 
   // The pose graph after RunFinalOptimization, every trajectory with its
-  // sensors and scan poses. Records of loaded submaps and nodes whose poses
-  // did not change are returned exactly as loaded, so loading and saving
-  // gives the same records.
+  // sensors and scan poses. Node and submap global poses are in the map frame
+  // (mapping/map_frame.h: the floor at z = 0, each trajectory's laser at z =
+  // its sensors.laser_height_above_floor), not in the laser plane of
+  // pose_graph(); local poses stay in the trajectory's local frame. Records of
+  // loaded submaps and nodes whose poses did not change are returned exactly
+  // as loaded, so loading and saving gives the same records.
   PoseGraphState SaveState() const;
 
   // The matched scans of a trajectory so far (empty for an unknown id).
@@ -112,6 +117,9 @@ class MapBuilder {
   // Plugins; not owned, must outlive the map builder.
   void AddObserver(MapBuilderObserver* observer);
 
+  // Global SLAM; its global poses are planar, in the laser plane (z = 0 at
+  // the laser): LaserPlaneToMapFrame (mapping/map_frame.h) gives the map
+  // frame's.
   PoseGraph2D* pose_graph() { return pose_graph_.get(); }
   const PoseGraph2D* pose_graph() const { return pose_graph_.get(); }
   const LocalTrajectoryBuilder2D* local_trajectory_builder(

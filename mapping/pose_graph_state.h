@@ -65,7 +65,10 @@ proto::ConstraintState ConstraintToProto(const Constraint& constraint);
 absl::StatusOr<Constraint> ConstraintFromProto(
     const proto::ConstraintState& proto);
 
-// The pose graph part of a state file.
+// The pose graph part of a state file (proto/state.proto says in which frame
+// each pose is). MapBuilder::SaveState gives the global poses in the map frame;
+// ExtractPoseGraphState gives them as the pose graph holds them, in the laser
+// plane.
 struct PoseGraphState {
   // One per trajectory, ids ascending.
   std::vector<proto::TrajectoryState> trajectories;
@@ -77,14 +80,17 @@ struct PoseGraphState {
 };
 
 // Submaps, nodes and constraints of 'pose_graph' (after its final
-// optimisation), and a TrajectoryState (id and frozen flag only) for each of
-// 'trajectory_ids' plus every trajectory that has a node or submap.
+// optimisation; global poses in the laser plane), and a TrajectoryState (id and
+// frozen flag only) for each of 'trajectory_ids' plus every trajectory that has
+// a node or submap.
 PoseGraphState ExtractPoseGraphState(const PoseGraph2D& pose_graph,
                                      const std::vector<int>& trajectory_ids);
 
 // Adds the state's submaps, nodes and constraints to 'pose_graph' (which must
 // not hold these ids yet) and freezes the trajectories marked frozen, or all of
-// them with 'freeze_all'. Errors name the record that is wrong.
+// them with 'freeze_all'. Errors name the record that is wrong. Global poses
+// keep only their x, y and yaw (the pose graph is planar), so they may be given
+// in the laser plane or in the map frame.
 absl::Status RestorePoseGraphState(const PoseGraphState& state, bool freeze_all,
                                    PoseGraph2D* pose_graph);
 

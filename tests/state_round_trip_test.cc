@@ -109,7 +109,7 @@ TEST_F(StateRoundTripTest, InfoSummarisesAndDamageIsReported) {
   const std::string path = *out_ + "/state.pbstream";
   auto result = testing::RunThermalSlam("info --state=" + path);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  for (const char* text : {"content version 2", "written by thermal_slam 0.2.0",
+  for (const char* text : {"content version 3, written by thermal_slam 0.2.0",
                            "site \"site_floor\"", "24.00 hours since pour",
                            "trajectory 0: ", "intra-submap",
                            "thermal clouds: ", "thermal map: ", "bytes"}) {

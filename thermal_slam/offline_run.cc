@@ -252,7 +252,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     new_clouds = thermal_plugin->TakeCompactClouds();
     const thermal::ThermalMap fused = thermal::FuseThermalClouds(
         new_clouds, state::NodeGlobalPoses(pose_graph.nodes),
-        options.sensors().laser_height_above_floor(), options.thermal().map());
+        options.thermal().map());
     renderer.join();
     if (!free_space.ok()) return free_space.status();
     occupancy = std::move(*free_space);

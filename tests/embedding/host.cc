@@ -29,6 +29,7 @@
 #include "common/version.h"
 #include "io/tum_trajectory.h"
 #include "mapping/map_builder.h"
+#include "mapping/map_frame.h"
 #include "mapping/pose_graph_state.h"
 #include "proto/state.pb.h"
 #include "proto/thermal_slam_options.pb.h"
@@ -66,6 +67,9 @@ constexpr double kDefaultDurationS = 20.;
 // map must hold wall points.
 constexpr double kMaxErrorPerPathLength = 0.5;
 constexpr int kMinThermalMapPoints = 100;
+// Map-frame heights of the thermal map (m) may exceed [floor, ceiling] by this
+// much.
+constexpr double kHeightTolerance = 0.05;
 
 // Hands the simulated sensor data to the map builder, under the topics of the
 // robot's sensor setup, as a host's driver loop would.
@@ -194,10 +198,16 @@ absl::Status Run(const std::string& output_dir, double duration_s) {
   (*plugin)->Flush();
   builder.RunFinalOptimization();
 
+  // The optimised node poses in the map frame (the floor at z = 0, the laser
+  // at z = sensors.laser_height_above_floor), the frame of every output; the
+  // pose graph's own are planar, in the laser plane.
   const std::map<mapping::NodeId, mapping::TrajectoryNode> nodes =
       builder.pose_graph()->GetTrajectoryNodes();
   std::map<mapping::NodeId, Rigid3d> poses;
-  for (const auto& [id, node] : nodes) poses[id] = node.global_pose;
+  for (const auto& [id, node] : nodes) {
+    poses[id] =
+        mapping::LaserPlaneToMapFrame(node.global_pose, options.sensors());
+  }
   const auto clouds = (*plugin)->clouds();
   const NodeError error = CompareNodes(
       poses, thermal::NodePosesFromGroundTruth(clouds, feeder.ground_truth));
@@ -216,25 +226,51 @@ absl::Status Run(const std::string& output_dir, double duration_s) {
         error.max_error_m, " m over a path of ", error.path_length_m, " m"));
   }
 
-  // The thermal map: the plugin's clouds fused at the optimised poses, heights
-  // above the floor, without the points where the final occupancy map is free.
+  // The saved pose graph has the same map-frame poses.
   const mapping::PoseGraphState graph = builder.SaveState();
+  const std::map<mapping::NodeId, Rigid3d> saved_poses =
+      state::NodeGlobalPoses(graph.nodes);
+  for (const auto& [id, pose] : poses) {
+    const auto it = saved_poses.find(id);
+    if (it == saved_poses.end() ||
+        it->second.translation() != pose.translation()) {
+      return absl::InternalError(absl::StrCat(
+          "SaveState's pose of node (", id.trajectory_id, ", ", id.node_index,
+          ") is not the map-frame pose of the pose graph's"));
+    }
+  }
+
+  // The thermal map: the plugin's clouds fused at the optimised map-frame
+  // poses (heights above the floor), without the points where the final
+  // occupancy map is free.
   const absl::StatusOr<std::optional<OccupancyImage>> free_space =
       state::FreeSpaceForThermalMap(graph.nodes, options);
   if (!free_space.ok()) return free_space.status();
   const thermal::ThermalMapBuildResult map = thermal::BuildThermalMap(
-      clouds, poses, options.sensors().laser_height_above_floor(),
-      options.thermal(), free_space->has_value() ? &**free_space : nullptr);
+      clouds, poses, options.thermal(),
+      free_space->has_value() ? &**free_space : nullptr);
   double min_t = INFINITY, max_t = -INFINITY;
+  double min_z = INFINITY, max_z = -INFINITY;
   for (const thermal::ThermalMapPoint& point : map.points) {
     min_t = std::min<double>(min_t, point.temperature);
     max_t = std::max<double>(max_t, point.temperature);
+    min_z = std::min<double>(min_z, point.position.z());
+    max_z = std::max<double>(max_z, point.position.z());
   }
   std::cout << "thermal map: " << map.points.size() << " points from "
             << clouds.size() << " thermal clouds, " << min_t << " to " << max_t
-            << " degC\n";
+            << " degC, z " << min_z << " to " << max_z << " m\n";
   if (static_cast<int>(map.points.size()) < kMinThermalMapPoints) {
     return absl::InternalError("the thermal map is (almost) empty");
+  }
+  // Walls extruded from the floor (z = 0) to the ceiling.
+  if (!(min_z >= -kHeightTolerance &&
+        max_z <=
+            options.sensors().floor_to_ceiling_height() + kHeightTolerance)) {
+    return absl::InternalError(
+        absl::StrCat("the thermal map's heights ", min_z, " to ", max_z,
+                     " m are not between the floor (0) and the ceiling (",
+                     options.sensors().floor_to_ceiling_height(), " m)"));
   }
   std::filesystem::create_directories(output_dir);
   const std::string ply =

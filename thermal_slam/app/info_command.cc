@@ -36,10 +36,18 @@ std::string FormatStateSummary(const state::SavedState& state,
   std::string out;
   absl::StrAppendFormat(&out, "%s: %d bytes (%.2f MB)\n", path, file_bytes,
                         file_bytes / 1e6);
+  // The file's content version, not the one it was converted to on reading.
+  const uint32_t content_version = state.read_content_version != 0
+                                       ? state.read_content_version
+                                       : state.header.content_version();
   absl::StrAppendFormat(
       &out,
-      "format version %d, content version %d, written by thermal_slam %s\n",
-      io::kProtoStreamFormatVersion, state.header.content_version(),
+      "format version %d, content version %d%s, written by thermal_slam %s\n",
+      io::kProtoStreamFormatVersion, content_version,
+      content_version < state::kStateContentVersion
+          ? absl::StrFormat(" (read as version %d)",
+                            state::kStateContentVersion)
+          : "",
       state.header.software_version());
   const proto::SessionMetadata& session = state.session;
   absl::StrAppendFormat(&out, "session: site \"%s\", robot \"%s\"\n",

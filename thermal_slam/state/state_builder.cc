@@ -72,8 +72,7 @@ absl::StatusOr<std::vector<thermal::ThermalMapPoint>> FuseThermalMap(
       FreeSpaceForThermalMap(pose_graph.nodes, options);
   if (!free_space.ok()) return free_space.status();
   return thermal::BuildThermalMap(
-             clouds, poses, options.sensors().laser_height_above_floor(),
-             options.thermal(),
+             clouds, poses, options.thermal(),
              free_space->has_value() ? &**free_space : nullptr)
       .points;
 }

@@ -35,7 +35,7 @@ absl::StatusOr<
 ThermalCloudsOf(const SavedState& state);
 
 // The global pose of every node whose pose decodes (the thermal map's
-// placement).
+// placement; map frame, as the state stores them).
 std::map<mapping::NodeId, common::Rigid3d> NodeGlobalPoses(
     const std::vector<proto::NodeState>& nodes);
 
@@ -45,10 +45,11 @@ absl::StatusOr<std::optional<OccupancyImage>> FreeSpaceForThermalMap(
     const std::vector<proto::NodeState>& nodes,
     const proto::ThermalSlamOptions& options);
 
-// Fuses 'clouds' placed at the nodes' global poses in 'pose_graph' (heights
-// above the floor: sensors.laser_height_above_floor added) into the thermal
-// map `run` writes (voxel fusion, the free-space test and the non-wall filter
-// of options.thermal).
+// Fuses 'clouds' placed at the nodes' global poses in 'pose_graph' (map frame,
+// as MapBuilder::SaveState gives them: heights above the floor, each
+// trajectory's laser at its own sensors.laser_height_above_floor) into the
+// thermal map `run` writes (voxel fusion, the free-space test and the non-wall
+// filter of options.thermal).
 absl::StatusOr<std::vector<thermal::ThermalMapPoint>> FuseThermalMap(
     const std::map<mapping::NodeId,
                    std::shared_ptr<const thermal::ThermalCloud>>& clouds,

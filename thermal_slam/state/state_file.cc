@@ -12,6 +12,7 @@
 #include "common/thread_pool.h"
 #include "common/version.h"
 #include "io/proto_stream.h"
+#include "mapping/map_frame.h"
 #include "mapping/pose_graph_state.h"
 #include "thermal_slam/thermal/thermal_state.h"
 
@@ -463,6 +464,29 @@ class BatchedRecordReader {
   bool at_end_ = false;
 };
 
+// The first content version with the global poses in the map frame.
+constexpr uint32_t kMapFrameContentVersion = 3;
+
+// Older content versions held the node and submap global poses in the laser
+// plane: moves them into the map frame with each trajectory's own sensor
+// setup, as MapBuilder::SaveState writes them.
+void MoveGlobalPosesIntoTheMapFrame(SavedState* state) {
+  std::map<int, const proto::SensorSetupOptions*> sensors;
+  for (const proto::TrajectoryState& trajectory : state->trajectories) {
+    sensors[trajectory.trajectory_id()] = &trajectory.sensors();
+  }
+  // ValidateSavedState has checked that every node and submap has its
+  // trajectory.
+  for (proto::SubmapState& submap : state->submaps) {
+    *submap.mutable_global_pose() = mapping::LaserPlaneToMapFrame(
+        submap.global_pose(), *sensors.at(submap.id().trajectory_id()));
+  }
+  for (proto::NodeState& node : state->nodes) {
+    *node.mutable_global_pose() = mapping::LaserPlaneToMapFrame(
+        node.global_pose(), *sensors.at(node.id().trajectory_id()));
+  }
+}
+
 }  // namespace
 
 absl::StatusOr<SavedState> ReadStateFile(const std::string& path) {
@@ -577,6 +601,11 @@ absl::StatusOr<SavedState> ReadStateFile(const std::string& path) {
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": ", status.message()));
   }
+  state.read_content_version = state.header.content_version();
+  if (state.read_content_version < kMapFrameContentVersion) {
+    MoveGlobalPosesIntoTheMapFrame(&state);
+  }
+  state.header.set_content_version(kStateContentVersion);
   return state;
 }
 

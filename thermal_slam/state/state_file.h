@@ -18,16 +18,26 @@
 namespace thermal_slam {
 namespace state {
 
-// The record layout this software writes and the only one it reads
-// (SerializationHeader.content_version). Version 2 stores thermal clouds in
-// runs and byte-planed float columns (proto/state.proto); version 1 files
-// (thermal_slam 0.2.0 before that change) are refused with a message saying
-// to recompute them with `thermal_slam run`.
-inline constexpr uint32_t kStateContentVersion = 2;
+// The record layout this software writes (SerializationHeader.content_version)
+// and the oldest it reads. Version 3 stores node and submap global poses in the
+// map frame (the floor at z = 0, each trajectory's laser at its
+// sensors.laser_height_above_floor; mapping/map_frame.h). Version 2 stored
+// them in the laser plane (z = 0 at the laser); ReadStateFile moves them into
+// the map frame. Version 2 introduced the thermal clouds' runs and byte-planed
+// float columns (proto/state.proto); version 1 files (thermal_slam 0.2.0
+// before that change) are refused with a message saying to recompute them
+// with `thermal_slam run`.
+inline constexpr uint32_t kStateContentVersion = 3;
 inline constexpr uint32_t kOldestStateContentVersion = 2;
 
+// A state in the current layout (kStateContentVersion), whatever the file's.
 struct SavedState {
+  // As written; ReadStateFile sets content_version to kStateContentVersion
+  // when it converted an older file (see read_content_version).
   proto::SerializationHeader header;
+  // ReadStateFile: the file's content version (what `info` reports). 0 for a
+  // state not read from a file.
+  uint32_t read_content_version = 0;
   proto::ThermalSlamOptions options;
   proto::SessionMetadata session;
   // Ids ascending; submaps and nodes grouped by trajectory, ids ascending.
@@ -66,10 +76,12 @@ struct DeferredThermalClouds {
 absl::Status WriteStateFile(const SavedState& state, const std::string& path,
                             const DeferredThermalClouds& deferred = {});
 
-// Reads and validates a state file. Errors name the file, the record index
-// and what is wrong: damaged framing (the stream reader's message), records
-// out of order, unknown ids, packed arrays of the wrong length, a newer
-// content version (with the software version that wrote it).
+// Reads and validates a state file, and converts an older content version to
+// the current one (see kStateContentVersion), so that writing the state back
+// gives a current file. Errors name the file, the record index and what is
+// wrong: damaged framing (the stream reader's message), records out of order,
+// unknown ids, packed arrays of the wrong length, a newer content version
+// (with the software version that wrote it).
 absl::StatusOr<SavedState> ReadStateFile(const std::string& path);
 
 }  // namespace state

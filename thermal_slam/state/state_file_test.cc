@@ -83,6 +83,49 @@ TEST(StateFileTest, WriteReadWriteIsByteIdentical) {
   EXPECT_TRUE(records[10].has_thermal_map());
 }
 
+// A content version 2 file (thermal_slam before the map frame) held the
+// global poses in the laser plane: reading moves them into the map frame with
+// the trajectory's laser height, once; the rest stays as it was.
+TEST(StateFileTest, ContentVersion2PosesAreMovedIntoTheMapFrame) {
+  SavedState old = SmallState();
+  old.header.set_content_version(2);
+  old.header.set_software_version("0.2.0");
+  old.trajectories[0].mutable_sensors()->set_laser_height_above_floor(0.4);
+  old.nodes[1].mutable_global_pose()->mutable_translation()->set_x(0.7);
+  const std::string path = TempPath("version2.pbstream");
+  ASSERT_TRUE(WriteStateFile(old, path).ok());
+
+  const absl::StatusOr<SavedState> read = ReadStateFile(path);
+  ASSERT_TRUE(read.ok()) << read.status();
+  EXPECT_EQ(read->read_content_version, 2u);
+  EXPECT_EQ(read->header.content_version(), kStateContentVersion);
+  EXPECT_EQ(read->header.software_version(), "0.2.0");
+  ASSERT_EQ(read->nodes.size(), old.nodes.size());
+  for (size_t i = 0; i < old.nodes.size(); ++i) {
+    proto::NodeState expected = old.nodes[i];
+    expected.mutable_global_pose()->mutable_translation()->set_z(0.4);
+    EXPECT_EQ(read->nodes[i].SerializeAsString(), expected.SerializeAsString())
+        << i;
+  }
+  ASSERT_EQ(read->submaps.size(), 1u);
+  proto::SubmapState submap = old.submaps[0];
+  submap.mutable_global_pose()->mutable_translation()->set_z(0.4);
+  EXPECT_EQ(read->submaps[0].SerializeAsString(), submap.SerializeAsString());
+  EXPECT_EQ(read->trajectories[0].SerializeAsString(),
+            old.trajectories[0].SerializeAsString());
+  EXPECT_EQ(read->constraints[0].SerializeAsString(),
+            old.constraints[0].SerializeAsString());
+
+  // Written back it is a current file, read as it is (not raised again).
+  const std::string again = TempPath("version2_rewritten.pbstream");
+  ASSERT_TRUE(WriteStateFile(*read, again).ok());
+  const absl::StatusOr<SavedState> reread = ReadStateFile(again);
+  ASSERT_TRUE(reread.ok()) << reread.status();
+  EXPECT_EQ(reread->read_content_version, kStateContentVersion);
+  EXPECT_EQ(reread->nodes[1].global_pose().translation().z(), 0.4);
+  EXPECT_EQ(reread->submaps[0].global_pose().translation().z(), 0.4);
+}
+
 void ExpectReadError(const std::vector<proto::StateRecord>& records,
                      const std::string& expected) {
   const std::string path = TempPath("bad.pbstream");

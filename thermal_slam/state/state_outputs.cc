@@ -186,9 +186,10 @@ absl::Status WriteStateOutputs(const SavedState& state,
     const absl::StatusOr<std::vector<io::TimedPose>> ground_truth =
         io::ReadTumTrajectory(thermal.output().ground_truth_trajectory());
     if (!ground_truth.ok()) return ground_truth.status();
+    // ground_truth.tum has the floor at z = 0, as the map frame.
     const thermal::ThermalMapBuildResult truth_map = thermal::BuildThermalMap(
         clouds, thermal::NodePosesFromGroundTruth(clouds, *ground_truth),
-        /*z_offset=*/0., thermal);
+        thermal);
     status = thermal::WriteThermalMapPly(
         (out / "thermal_map_ground_truth_poses.ply").string(), truth_map.points,
         thermal.output());

@@ -19,7 +19,9 @@ namespace state {
 
 // The map-frame pose of every matched scan of 'trajectory_id', in time order:
 // a node's optimised pose, or for a scan the motion filter dropped, the pose
-// of the node nearest in time moved by the local motion between them.
+// of the node nearest in time moved by the local motion between them. Map
+// frame as the state's node poses (mapping/map_frame.h): the floor at z = 0,
+// the laser at z = the trajectory's sensors.laser_height_above_floor.
 absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
     const SavedState& state, int trajectory_id);
 

@@ -39,15 +39,12 @@ template <typename Cloud, typename Decode>
 ThermalMap Fuse(
     const std::map<mapping::NodeId, std::shared_ptr<const Cloud>>& clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalMapOptions& options,
-    const Decode& decode) {
+    const proto::ThermalMapOptions& options, const Decode& decode) {
   ThermalMap map(options);
-  const common::Rigid3d lift =
-      common::Rigid3d::Translation(Eigen::Vector3d(0., 0., z_offset));
   for (const auto& [id, cloud] : clouds) {
     const auto it = map_from_node.find(id);
     if (it == map_from_node.end()) continue;
-    map.AddCloud(decode(*cloud), lift * it->second);
+    map.AddCloud(decode(*cloud), it->second);
   }
   return map;
 }
@@ -58,9 +55,9 @@ ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalMapOptions& options) {
+    const proto::ThermalMapOptions& options) {
   return Fuse(
-      clouds, map_from_node, z_offset, options,
+      clouds, map_from_node, options,
       [](const ThermalCloud& cloud) -> const ThermalCloud& { return cloud; });
 }
 
@@ -68,8 +65,8 @@ ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalMapOptions& options) {
-  return Fuse(clouds, map_from_node, z_offset, options,
+    const proto::ThermalMapOptions& options) {
+  return Fuse(clouds, map_from_node, options,
               [](const CompactThermalCloud& cloud) { return cloud.Decode(); });
 }
 
@@ -77,11 +74,11 @@ ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const double z_offset, const proto::ThermalOptions& options,
+    const proto::ThermalOptions& options,
     const OccupancyImage* const free_space) {
   return FinishThermalMap(
-      FuseThermalClouds(clouds, map_from_node, z_offset, options.map()),
-      options, free_space);
+      FuseThermalClouds(clouds, map_from_node, options.map()), options,
+      free_space);
 }
 
 std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(

@@ -26,41 +26,44 @@ struct ThermalMapBuildResult {
 };
 
 // Fuses the clouds placed at 'map_from_node' (nodes without a pose are
-// skipped) with 'z_offset' added to every height. Then drops the points that
-// lie in free pixels of 'free_space' if it is given (the final occupancy map,
-// for map.drop_points_in_free_space), and applies the non-wall filter if
-// enabled.
+// skipped): node poses in the map frame (mapping/map_frame.h: the floor at
+// z = 0, as MapBuilder::SaveState gives them), so that the map's heights are
+// above the floor. Then drops the points that lie in free pixels of
+// 'free_space' if it is given (the final occupancy map, for
+// map.drop_points_in_free_space), and applies the non-wall filter if enabled.
 ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    double z_offset, const proto::ThermalOptions& options,
+    const proto::ThermalOptions& options,
     const OccupancyImage* free_space = nullptr);
 
 // BuildThermalMap in two steps, for a caller with work to do in between:
-// FuseThermalClouds places the clouds at 'map_from_node' (nodes without a
-// pose are skipped) with 'z_offset' added to every height and fuses them (the
-// compact clouds decoded one at a time); FinishThermalMap extracts the points,
+// FuseThermalClouds places the clouds at 'map_from_node' (map frame, as
+// above; nodes without a pose are skipped) and fuses them (the compact clouds
+// decoded one at a time); FinishThermalMap extracts the points,
 // drops those in free pixels of 'free_space' (if given) and applies the
 // non-wall filter if enabled.
 ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    double z_offset, const proto::ThermalMapOptions& options);
+    const proto::ThermalMapOptions& options);
 ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    double z_offset, const proto::ThermalMapOptions& options);
+    const proto::ThermalMapOptions& options);
 ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
                                        const proto::ThermalOptions& options,
                                        const OccupancyImage* free_space);
 
 // The pose of each cloud's node frame (gravity-aligned laser frame) from a
-// ground-truth trajectory of the laser (world_from_laser): the laser's
-// position and heading at the node's stamp, roll and pitch removed. Nodes
-// outside the trajectory's time span are left out.
+// ground-truth trajectory of the laser (world_from_laser, a frame with the
+// floor at z = 0 as the simulator's ground_truth.tum: the poses are then in
+// the map frame as they are): the laser's position and heading at the node's
+// stamp, roll and pitch removed. Nodes outside the trajectory's time span are
+// left out.
 std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,

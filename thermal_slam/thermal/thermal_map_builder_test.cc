@@ -1,5 +1,6 @@
 #include "thermal_slam/thermal/thermal_map_builder.h"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -61,13 +62,13 @@ TEST(ThermalMapBuilderTest, PointsInFreeSpaceAreDroppedOthersKept) {
   const OccupancyImage map = HalfFreeMap();
 
   const ThermalMapBuildResult without =
-      BuildThermalMap(clouds, poses, /*z_offset=*/0., Options());
+      BuildThermalMap(clouds, poses, Options());
   EXPECT_EQ(without.num_fused, 30);
   EXPECT_EQ(without.num_dropped_in_free_space, 0);
   EXPECT_EQ(without.points.size(), 30u);
 
   const ThermalMapBuildResult with =
-      BuildThermalMap(clouds, poses, /*z_offset=*/0., Options(), &map);
+      BuildThermalMap(clouds, poses, Options(), &map);
   EXPECT_EQ(with.num_fused, 30);
   // The column at x 0.55 stands in a free pixel; the one on the occupied
   // pixel and the one outside the map (unknown) stay.
@@ -85,12 +86,37 @@ TEST(ThermalMapBuilderTest, TheTestUsesTheMapFramePose) {
       {{mapping::NodeId{0, 0}, CloudAt({{1.55f, 0.55f}})}};
   const std::map<mapping::NodeId, common::Rigid3d> poses = {
       {mapping::NodeId{0, 0},
-       common::Rigid3d::Translation(Eigen::Vector3d(-1., 0., 0.))}};
+       common::Rigid3d::Translation(Eigen::Vector3d(-1., 0., 0.4))}};
   const OccupancyImage map = HalfFreeMap();
   const ThermalMapBuildResult result =
-      BuildThermalMap(clouds, poses, /*z_offset=*/0.4, Options(), &map);
+      BuildThermalMap(clouds, poses, Options(), &map);
   EXPECT_EQ(result.num_dropped_in_free_space, 10);
   EXPECT_TRUE(result.points.empty());
+}
+
+// Heights come from the node poses alone (map frame: a laser 0.4 m above the
+// floor has z = 0.4), with no offset added on top.
+TEST(ThermalMapBuilderTest, HeightsAreTheNodeFramesPlacedAtTheirPoses) {
+  // Node-frame columns from 0.05 to 0.95 m.
+  const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>> clouds =
+      {{mapping::NodeId{0, 0}, CloudAt({{1.55f, 0.55f}})},
+       {mapping::NodeId{1, 0}, CloudAt({{5.55f, 0.55f}})}};
+  // Two trajectories whose lasers are 0.4 and 0.6 m above the floor.
+  const std::map<mapping::NodeId, common::Rigid3d> poses = {
+      {mapping::NodeId{0, 0},
+       common::Rigid3d::Translation(Eigen::Vector3d(0., 0., 0.4))},
+      {mapping::NodeId{1, 0},
+       common::Rigid3d::Translation(Eigen::Vector3d(0., 0., 0.6))}};
+  const ThermalMapBuildResult result =
+      BuildThermalMap(clouds, poses, Options());
+  ASSERT_EQ(result.points.size(), 20u);
+  float min_z[2] = {100.f, 100.f};
+  for (const ThermalMapPoint& point : result.points) {
+    float& z = min_z[point.position.x() > 3.f ? 1 : 0];
+    z = std::min(z, point.position.z());
+  }
+  EXPECT_NEAR(min_z[0], 0.45f, 1e-4f);
+  EXPECT_NEAR(min_z[1], 0.65f, 1e-4f);
 }
 
 }  // namespace
