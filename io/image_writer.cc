@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
 #include "io/atomic_file.h"
 #include "opencv2/imgcodecs.hpp"
 
@@ -25,8 +26,8 @@ absl::Status WritePng(const std::string& path, const cv::Mat& image) {
 }
 
 absl::Status WriteRosMap(const std::string& path_stem, const cv::Mat& occupancy,
-                         const double resolution,
-                         const Eigen::Vector2d& origin) {
+                         const double resolution, const Eigen::Vector2d& origin,
+                         const std::string& comment) {
   if (occupancy.empty() || occupancy.type() != CV_8UC1) {
     return absl::InvalidArgumentError(absl::StrCat(
         "WriteRosMap(", path_stem, "): expected an 8-bit grey image"));
@@ -41,7 +42,14 @@ absl::Status WriteRosMap(const std::string& path_stem, const cv::Mat& occupancy,
   if (!status.ok()) return status;
   const std::string image_name =
       std::filesystem::path(path_stem).filename().string();
-  const std::string yaml = absl::StrFormat(
+  std::string yaml;
+  if (!comment.empty()) {
+    for (const absl::string_view line : absl::StrSplit(comment, '\n')) {
+      absl::StrAppend(&yaml, "# ", line, "\n");
+    }
+  }
+  absl::StrAppendFormat(
+      &yaml,
       "image: %s.pgm\nresolution: %.6f\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"
       "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
       image_name, resolution, origin.x(), origin.y());

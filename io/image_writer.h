@@ -16,10 +16,12 @@ absl::Status WritePng(const std::string& path, const cv::Mat& image);
 
 // Writes an occupancy image in ROS map_server's format: 'path_stem'.pgm (binary
 // P5, 254 free, 0 occupied, 205 unknown) and 'path_stem'.yaml with the
-// resolution (m/pixel) and the origin (world coordinates of the lower-left
-// pixel).
+// resolution (m/pixel) and the origin ([x, y, yaw] of the lower-left pixel in
+// the world). Each line of 'comment' (may be empty) goes first into the YAML
+// as a "# " comment line (map_server ignores them).
 absl::Status WriteRosMap(const std::string& path_stem, const cv::Mat& occupancy,
-                         double resolution, const Eigen::Vector2d& origin);
+                         double resolution, const Eigen::Vector2d& origin,
+                         const std::string& comment = "");
 
 }  // namespace io
 }  // namespace thermal_slam

@@ -50,6 +50,20 @@ TEST(ImageWriterTest, RosMapFiles) {
             std::string::npos);
   EXPECT_NE(yaml_contents.str().find("origin: [-1.500000, 2.000000, 0.0]"),
             std::string::npos);
+  EXPECT_EQ(yaml_contents.str().find('#'), std::string::npos);
+}
+
+TEST(ImageWriterTest, RosMapYamlStartsWithTheCommentLines) {
+  const cv::Mat occupancy(2, 2, CV_8UC1, cv::Scalar(205));
+  const std::string stem = TempPath("image_writer_commented_map");
+  ASSERT_TRUE(WriteRosMap(stem, occupancy, 0.05, Eigen::Vector2d(1., 2.),
+                          "frame: map\nsecond line")
+                  .ok());
+  std::ifstream yaml(stem + ".yaml");
+  std::stringstream contents;
+  contents << yaml.rdbuf();
+  EXPECT_EQ(contents.str().rfind("# frame: map\n# second line\nimage: ", 0), 0u)
+      << contents.str();
 }
 
 }  // namespace

@@ -7,7 +7,10 @@
 #include <optional>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "io/image_writer.h"
+#include "mapping/map_frame.h"
 #include "mapping/pose_graph_state.h"
 #include "thermal_slam/map_rendering.h"
 #include "thermal_slam/thermal/thermal_map_builder.h"
@@ -41,6 +44,34 @@ absl::StatusOr<std::map<int, NodePoses>> TrajectoryNodes(
         NodePoses{common::FromNanoseconds(node.time_ns()), *local, *global};
   }
   return nodes;
+}
+
+// map.yaml's comment: the map frame, and the height of the laser plane the
+// grid is a slice of (each trajectory's, where they differ).
+std::string MapYamlComment(const SavedState& state) {
+  std::map<double, std::vector<int>> trajectories_by_height;
+  for (const proto::TrajectoryState& trajectory : state.trajectories) {
+    const double height = mapping::LaserPlaneToMapFrame(
+                              common::Rigid3d::Identity(), trajectory.sensors())
+                              .translation()
+                              .z();
+    trajectories_by_height[height].push_back(trajectory.trajectory_id());
+  }
+  std::string heights;
+  for (const auto& [height, ids] : trajectories_by_height) {
+    if (!heights.empty()) heights += ", ";
+    absl::StrAppendFormat(&heights, "%g", height);
+    if (trajectories_by_height.size() > 1) {
+      absl::StrAppend(&heights, " (trajectory ", absl::StrJoin(ids, ", "), ")");
+    }
+  }
+  return absl::StrCat(
+      "frame: the map frame of trajectory.tum and thermal_map.ply, z up, the "
+      "floor at z = 0\n"
+      "this grid: the laser plane, the laser at z = ",
+      heights,
+      " (sensors.laser_height_above_floor; 0: unknown); origin: [x, y, yaw] "
+      "of its lower-left pixel");
 }
 
 }  // namespace
@@ -162,7 +193,7 @@ absl::Status WriteStateOutputs(const SavedState& state,
   status = io::WritePng((out / "map.png").string(), DrawTrajectory(map, path));
   if (!status.ok()) return status;
   status = io::WriteRosMap((out / "map").string(), map.pixels, map.resolution,
-                           map.origin);
+                           map.origin, MapYamlComment(state));
   if (!status.ok()) return status;
 
   const proto::ThermalOptions& thermal = state.options.thermal();

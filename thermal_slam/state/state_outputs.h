@@ -31,12 +31,14 @@ absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
     const std::vector<proto::NodeState>& nodes,
     const proto::ThermalSlamOptions& options);
 
-// Writes into 'output_dir' (which must exist):
+// Writes into 'output_dir' (which must exist), everything in the one map
+// frame (the floor at z = 0; no offset between the files):
 //   trajectory.tum            the scan poses of the newest trajectory
 //   trajectory_<ID>.tum       every trajectory's, when there are several
 //   map.png, map.pgm, map.yaml  every node's scan placed with its global pose
-//                             (ROS map_server format), the newest trajectory
-//                             drawn on map.png
+//                             (ROS map_server format; map.yaml's comment
+//                             names the frame and the laser plane's height),
+//                             the newest trajectory drawn on map.png
 //   thermal_map.ply/.pcd, thermal_top_view.png, thermal_wall_NN.png
 //                             from the state's thermal map, when the options
 //                             have the thermal plugin enabled; with

@@ -107,6 +107,11 @@ std::array<uint8_t, 3> RainbowColour(const double celsius, const double min,
   return {byte(r), byte(g), byte(b)};
 }
 
+// The frame of both files' points, in their header comments.
+constexpr char kFrameComment[] =
+    "map frame, z up, the floor at z = 0 (x, y: those of the poses the clouds "
+    "were placed with, trajectory.tum's for thermal_map.ply)";
+
 absl::Status WriteThermalMapPly(const std::string& path,
                                 const std::vector<ThermalMapPoint>& points,
                                 const proto::ThermalOutputOptions& options) {
@@ -140,9 +145,10 @@ absl::Status WriteThermalMapPly(const std::string& path,
   }
   return io::WritePly(
       path, vertices,
-      absl::StrFormat("thermal_slam thermal map: temperature in degC, colours "
-                      "on a fixed %g-%g degC rainbow",
-                      options.colour_scale_min(), options.colour_scale_max()));
+      absl::StrFormat("thermal_slam thermal map: %s; temperature in degC, "
+                      "colours on a fixed %g-%g degC rainbow",
+                      kFrameComment, options.colour_scale_min(),
+                      options.colour_scale_max()));
 }
 
 absl::Status WriteThermalMapPcd(const std::string& path,
@@ -150,6 +156,9 @@ absl::Status WriteThermalMapPcd(const std::string& path,
                                 const proto::ThermalOutputOptions& options) {
   std::string bytes = absl::StrCat(
       "# .PCD v0.7 - thermal_slam thermal map (temperature in degC)\n"
+      "# ",
+      kFrameComment,
+      "\n"
       "VERSION 0.7\n"
       "FIELDS x y z temperature rgb view_count temperature_std\n"
       "SIZE 4 4 4 4 4 4 4\n"

@@ -20,6 +20,9 @@ namespace thermal {
 // cyan, green, yellow to red at 'max' (clamped outside). {red, green, blue}.
 std::array<uint8_t, 3> RainbowColour(double celsius, double min, double max);
 
+// Both files are in the map frame (z up, the floor at z = 0; with SLAM poses
+// the frame of trajectory.tum) and say so in a header comment.
+//
 // OUT/thermal_map.ply: binary little endian; float x, y, z, float temperature
 // (degC), uchar red, green, blue (rainbow on the output scale), float
 // view_count, float temperature_std (degC).
