@@ -12,6 +12,12 @@ prints a summary of the records (proto/state.proto).
   scripts/read_state.py --json --cloud=0,12 FILE     # also node (0, 12)'s
                                                      # thermal cloud, decoded
 
+Frames (proto/state.proto): node and submap global poses are in the map frame
+of every output (the floor at z = 0, the laser at z = its trajectory's
+sensors.laser_height_above_floor) from content version 3 on, in the laser plane
+(z = 0) in version 2. A decoded cloud is in its node frame (the laser at the
+origin): the node's global_pose places it in the map frame, with no offset.
+
 Exit code 0 for an intact file, 1 (with the reason on stderr) otherwise.
 """
 
