@@ -14,14 +14,18 @@
 #include "absl/strings/str_cat.h"
 #include "common/lua_configuration.h"
 #include "common/math.h"
+#include "common/testing/shared_data.h"
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
 namespace io {
 namespace {
 
-const std::string kData = std::string(THERMAL_SLAM_SHARED_DIR) + "/data";
-const std::string kMitCsail = kData + "/mit-csail/mit-csail.clf";
+using common::testing::DataFileExists;
+
+const std::string kData = common::testing::SharedDataPath("");
+const std::string kMitCsail = kData + "mit-csail/mit-csail.clf";
+const std::string kRadish = kData + "radish-corrected/";
 
 proto::ThermalSlamOptions MakeOptions(const std::string& laser_topic,
                                       const std::string& odometry_topic,
@@ -93,8 +97,9 @@ int64_t CountLines(const std::string& path, const std::string& prefix) {
 std::vector<std::string> AllLogs() {
   std::vector<std::string> logs = {kMitCsail};
   std::vector<std::string> radish;
+  std::error_code error;  // a missing folder gives no logs
   for (const auto& entry :
-       std::filesystem::directory_iterator(kData + "/radish-corrected")) {
+       std::filesystem::directory_iterator(kRadish, error)) {
     const std::string name = entry.path().filename().string();
     if (name.size() > 7 && name.substr(name.size() - 7) == ".log.gz") {
       radish.push_back(entry.path().string());
@@ -129,6 +134,8 @@ void ExpectStrictlyIncreasingPerSensor(const ReadResult& result) {
 }
 
 TEST(CarmenLogSourceTest, EveryLogParsesWithTheCountsOfTheShell) {
+  ASSERT_TRUE(DataFileExists(kMitCsail));
+  ASSERT_TRUE(DataFileExists(kRadish));
   ASSERT_EQ(AllLogs().size(), 14u);
   double total_seconds = 0.;
   double total_cpu_seconds = 0.;
@@ -190,6 +197,7 @@ TEST(CarmenLogSourceTest, EveryLogParsesWithTheCountsOfTheShell) {
 }
 
 TEST(CarmenLogSourceTest, MitCsailHas1988ScansOver424SecondsWithExactStamps) {
+  ASSERT_TRUE(DataFileExists(kMitCsail));
   std::unique_ptr<CarmenLogSource> source =
       MakeSource(MakeOptions("FLASER", "FLASER/odometry"), {kMitCsail});
   ASSERT_NE(source, nullptr);
@@ -235,7 +243,8 @@ TEST(CarmenLogSourceTest, MitCsailHas1988ScansOver424SecondsWithExactStamps) {
 TEST(CarmenLogSourceTest, LowPrecisionStampsBecomeStrictlyIncreasing) {
   // csail-corrected has 3 distinct stamps (1.13486e+09, ...) over 2800
   // messages.
-  const std::string path = kData + "/radish-corrected/csail-corrected.log.gz";
+  const std::string path = kRadish + "csail-corrected.log.gz";
+  ASSERT_TRUE(DataFileExists(path));
   std::unique_ptr<CarmenLogSource> source =
       MakeSource(MakeOptions("FLASER", "ODOM"), {path});
   ASSERT_NE(source, nullptr);
@@ -494,8 +503,8 @@ std::string ReadBytes(const std::string& path) {
 }
 
 TEST(CarmenLogSourceTest, TruncatedGzipEndsWithAnErrorAndKeepsWhatCameBefore) {
-  const std::string original =
-      kData + "/radish-corrected/intel-corrected.log.gz";
+  const std::string original = kRadish + "intel-corrected.log.gz";
+  ASSERT_TRUE(DataFileExists(original));
   const std::string bytes = ReadBytes(original);
   ASSERT_GT(bytes.size(), 100000u);
   const std::string path =
@@ -530,8 +539,8 @@ TEST(CarmenLogSourceTest, TruncatedGzipEndsWithAnErrorAndKeepsWhatCameBefore) {
 }
 
 TEST(CarmenLogSourceTest, FlippedBytesInGzipEndWithAnError) {
-  const std::string bytes =
-      ReadBytes(kData + "/radish-corrected/aces-corrected.log.gz");
+  ASSERT_TRUE(DataFileExists(kRadish + "aces-corrected.log.gz"));
+  const std::string bytes = ReadBytes(kRadish + "aces-corrected.log.gz");
   std::string damaged = bytes;
   for (size_t i = damaged.size() / 2; i < damaged.size() / 2 + 64; ++i) {
     damaged[i] = static_cast<char>(~damaged[i]);
@@ -589,8 +598,9 @@ TEST(CarmenLogSourceTest, NonExistentFileIsNotFound) {
 }
 
 TEST(CarmenLogSourceTest, SeveralLogsAreReadInSequence) {
-  const std::string radish =
-      kData + "/radish-corrected/orebro-corrected.log.gz";
+  const std::string radish = kRadish + "orebro-corrected.log.gz";
+  ASSERT_TRUE(DataFileExists(radish));
+  ASSERT_TRUE(DataFileExists(kMitCsail));
   std::unique_ptr<CarmenLogSource> source =
       MakeSource(MakeOptions("FLASER", "ODOM"), {radish, kMitCsail, radish});
   ASSERT_NE(source, nullptr);
@@ -612,6 +622,7 @@ TEST(CarmenLogSourceTest, SeveralLogsAreReadInSequence) {
 }
 
 TEST(CarmenLogSourceTest, OptionsAreChecked) {
+  ASSERT_TRUE(DataFileExists(kMitCsail));
   // The robot file's laser topic selects the laser; laser_message may agree...
   proto::ThermalSlamOptions options = MakeOptions("RLASER", "");
   options.mutable_source()->mutable_carmen()->set_laser_message("");
@@ -642,11 +653,11 @@ TEST(CarmenLogSourceTest, OptionsAreChecked) {
 TEST(CarmenLogSourceTest, RegisteredAsCarmen) {
   RegisterCarmenLogSource();
   RegisterCarmenLogSource();  // twice is harmless
+  ASSERT_TRUE(DataFileExists(kRadish + "aces-corrected.log.gz"));
   const auto types = sensor::RegisteredSensorSources();
   EXPECT_NE(std::find(types.begin(), types.end(), "carmen"), types.end());
   auto source = sensor::CreateSensorSource(MakeOptions("FLASER", ""),
-                                           {kData + "/radish-corrected/"
-                                                    "aces-corrected.log.gz"});
+                                           {kRadish + "aces-corrected.log.gz"});
   ASSERT_TRUE(source.ok()) << source.status();
   const ReadResult result = ReadAll(source->get());
   EXPECT_TRUE(result.end.ok());
@@ -671,8 +682,9 @@ TEST(CarmenLogSourceTest, ShippedDefaultsLoadAndWork) {
   EXPECT_TRUE(options.source().carmen().order_by_line());
   EXPECT_DOUBLE_EQ(options.source().carmen().stamp_step_seconds(), 0.001);
   EXPECT_DOUBLE_EQ(options.source().carmen().max_stamp_jump_seconds(), 60.);
-  std::unique_ptr<CarmenLogSource> source = MakeSource(
-      options, {kData + "/radish-corrected/freiburg-101-corrected.log.gz"});
+  ASSERT_TRUE(DataFileExists(kRadish + "freiburg-101-corrected.log.gz"));
+  std::unique_ptr<CarmenLogSource> source =
+      MakeSource(options, {kRadish + "freiburg-101-corrected.log.gz"});
   ASSERT_NE(source, nullptr);
   const ReadResult result = ReadAll(source.get());
   EXPECT_TRUE(result.end.ok()) << result.end;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/testing/shared_data.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -11,9 +12,10 @@ namespace io {
 namespace {
 
 TEST(RelationsFileTest, ReadsTheMitCsailRelations) {
-  const auto relations =
-      ReadRelationsFile(std::string(THERMAL_SLAM_SHARED_DIR) +
-                        "/data/mit-csail/mit-csail.relations");
+  const std::string path =
+      common::testing::SharedDataPath("mit-csail/mit-csail.relations");
+  ASSERT_TRUE(common::testing::DataFileExists(path));
+  const auto relations = ReadRelationsFile(path);
   ASSERT_TRUE(relations.ok()) << relations.status();
   EXPECT_EQ(relations->size(), 1172u);  // as the data README says
   for (const Relation& relation : *relations) {

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/testing/scratch_directory.h"
+#include "common/testing/shared_data.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/rosbag_file.h"
@@ -18,10 +19,10 @@ namespace thermal_slam {
 namespace io {
 namespace {
 
+using common::testing::DataFileExists;
 using ::testing::HasSubstr;
 
-const std::string kBags =
-    std::string(THERMAL_SLAM_SHARED_DIR) + "/data/rosbags/";
+const std::string kBags = common::testing::SharedDataPath("rosbags/");
 const std::string kPython = "/usr/bin/python3";
 const std::string kScripts =
     std::string(THERMAL_SLAM_SOURCE_DIR) + "/tests/python/";
@@ -256,6 +257,7 @@ TEST(RosbagSourceTest, SeveralBagsInSequence) {
 
 TEST(RosbagSourceTest, HokuyoBagWithWrongIndexDataLengths) {
   const std::string bag = kBags + "laser_scan_matcher_demo.bag";
+  ASSERT_TRUE(DataFileExists(bag));
   auto options = Options();
   const ReadResult result = ReadAll(options, {bag});
   ASSERT_TRUE(result.status.ok()) << result.status;
@@ -296,6 +298,7 @@ TEST(RosbagSourceTest, RealImuBags) {
   };
   for (const auto& bag : bags) {
     SCOPED_TRACE(bag.file);
+    ASSERT_TRUE(DataFileExists(kBags + bag.file));
     auto options = Options();
     options.mutable_sensors()->mutable_imu()->set_topic(bag.topic);
     const ReadResult result = ReadAll(options, {kBags + bag.file});
@@ -317,6 +320,7 @@ TEST(RosbagSourceTest, RealImuBags) {
 
 TEST(RosbagSourceTest, OldFormatIsUnsupported) {
   const std::string bag = kBags + "laser_scan_sparsifier_demo.bag";
+  ASSERT_TRUE(DataFileExists(bag));
   auto options = Options();
   options.mutable_sensors()->mutable_laser()->set_topic("scan");
   const ReadResult result = ReadAll(options, {bag});
@@ -349,6 +353,8 @@ TEST(RosbagSourceTest, NotABag) {
 }
 
 TEST(RosbagSourceTest, TruncatedBagKeepsTheIntactChunks) {
+  ASSERT_TRUE(DataFileExists(kBags + "laser_scan_matcher_demo.bag"));
+  ASSERT_TRUE(DataFileExists(kBags + "sparkfun_razor.bag"));
   const std::string original = Slurp(kBags + "laser_scan_matcher_demo.bag");
   ASSERT_EQ(original.size(), 1031557u);
   // The file: bag header, chunk 1 (278 scans, bytes 4117..792650) and its
@@ -385,6 +391,7 @@ TEST(RosbagSourceTest, TruncatedBagKeepsTheIntactChunks) {
 TEST(RosbagSourceTest, DamagedIndexEntryIsCaughtBeforeLibrosbag) {
   // Pointing an index entry outside its chunk made librosbag read out of
   // bounds (SIGBUS); it must be an error after the chunk's good messages.
+  ASSERT_TRUE(DataFileExists(kBags + "laser_scan_matcher_demo.bag"));
   std::string bytes = Slurp(kBags + "laser_scan_matcher_demo.bag");
   // Index record of chunk 1 at byte 792650: 4 + 47 header bytes + 4, then
   // entries of (sec, nsec, offset).
@@ -406,6 +413,7 @@ TEST(RosbagSourceTest, FlippedBytesNeverCrash) {
                                "sparkfun_razor.bag"};
   std::mt19937 random(42);
   for (const std::string& file : files) {
+    ASSERT_TRUE(DataFileExists(kBags + file));
     const std::string original = Slurp(kBags + file);
     auto options = Options();
     options.mutable_sensors()->mutable_imu()->set_topic("/imu/data_raw");

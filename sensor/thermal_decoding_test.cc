@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/testing/shared_data.h"
 #include "gtest/gtest.h"
 #include "opencv2/core.hpp"
 #include "opencv2/imgcodecs.hpp"
@@ -11,8 +12,9 @@ namespace thermal_slam {
 namespace sensor {
 namespace {
 
-const std::string kThermalDir =
-    std::string(THERMAL_SLAM_SHARED_DIR) + "/data/thermal/";
+using common::testing::DataFileExists;
+
+const std::string kThermalDir = common::testing::SharedDataPath("thermal/");
 
 proto::ThermalEncodingOptions Planck(double r1, double r2, double b, double f,
                                      double o, double emissivity) {
@@ -57,6 +59,7 @@ TEST(ThermalDecodingTest, RealFlirFramesSpanTheDocumentedRanges) {
   };
   for (const RealFrame& frame : frames) {
     SCOPED_TRACE(frame.path);
+    ASSERT_TRUE(DataFileExists(kThermalDir + frame.path));
     const cv::Mat raw =
         cv::imread(kThermalDir + frame.path, cv::IMREAD_UNCHANGED);
     ASSERT_FALSE(raw.empty());
@@ -88,6 +91,7 @@ TEST(ThermalDecodingTest, DuoProRHandComputedPixel) {
 }
 
 TEST(ThermalDecodingTest, LzwTiffDecodes) {
+  ASSERT_TRUE(DataFileExists(kThermalDir + "flirpy/example_radiometric.tiff"));
   const cv::Mat raw = cv::imread(
       kThermalDir + "flirpy/example_radiometric.tiff", cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(raw.empty());

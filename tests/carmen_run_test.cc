@@ -12,6 +12,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/str_cat.h"
 #include "common/math.h"
+#include "common/testing/shared_data.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/tum_trajectory.h"
@@ -21,7 +22,14 @@
 namespace thermal_slam {
 namespace {
 
+using common::testing::DataFileExists;
 using ::testing::HasSubstr;
+
+// The Radish log NAME-corrected.log.gz of the shared data.
+std::string RadishLog(const std::string& name) {
+  return common::testing::SharedDataPath("radish-corrected/" + name +
+                                         "-corrected.log.gz");
+}
 
 // Copies 'num_lines' lines of the Radish log NAME-corrected.log.gz, from line
 // 'first_line' (1-based), to DIR/head.log and maps them with the shipped
@@ -31,11 +39,10 @@ testing::ProgramResult MapPartOfRadishLog(const std::string& name,
                                           const int num_lines,
                                           const std::string& dir) {
   const std::string log = dir + "/head.log";
-  const testing::ProgramResult copied = testing::RunCommand(
-      std::string("zcat '") + THERMAL_SLAM_SHARED_DIR +
-      "/data/radish-corrected/" + name + "-corrected.log.gz' | tail -n +" +
-      std::to_string(first_line) + " | head -n " + std::to_string(num_lines) +
-      " > '" + log + "'");
+  const testing::ProgramResult copied =
+      testing::RunCommand("zcat '" + RadishLog(name) + "' | tail -n +" +
+                          std::to_string(first_line) + " | head -n " +
+                          std::to_string(num_lines) + " > '" + log + "'");
   if (copied.exit_code != 0) return copied;
   return testing::RunThermalSlam(
       std::string("run --configuration_directory=") + THERMAL_SLAM_SOURCE_DIR +
@@ -56,6 +63,7 @@ constexpr int kHeadScans = 109;
 constexpr double kMaxDistanceFromStartM = 200.;
 
 TEST(CarmenRunTest, GarbageStampsInARealLogMapWithoutCrashing) {
+  ASSERT_TRUE(DataFileExists(RadishLog("infinite-corridor")));
   const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
   const testing::ProgramResult result = MapPartOfRadishLog(
       "infinite-corridor", /*first_line=*/1, kHeadLines, dir);
@@ -151,6 +159,7 @@ absl::StatusOr<PathErrors> CompareWithCorrectedPath(const std::string& dir) {
 void MapAndCompareWithCorrectedPath(const std::string& name,
                                     const int first_line, const int num_lines,
                                     std::string* output, PathErrors* errors) {
+  ASSERT_TRUE(DataFileExists(RadishLog(name)));
   const std::string dir = testing::MakeTemporaryDirectory("carmen_run");
   const testing::ProgramResult result =
       MapPartOfRadishLog(name, first_line, num_lines, dir);
