@@ -262,6 +262,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
     thermal_map = std::move(built.points);
     const thermal::ThermalPlugin::Statistics stats =
         thermal_plugin->statistics();
+    result.thermal = stats;
     LOG(INFO) << "thermal plugin: " << stats.num_images << " images ("
               << stats.num_images_decoded << " decoded, "
               << stats.num_decode_errors << " bad), " << stats.num_nodes

@@ -14,6 +14,7 @@
 #include "mapping/pose_graph_2d.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "sensor/source_report.h"
+#include "thermal_slam/thermal/thermal_plugin.h"
 
 namespace thermal_slam {
 
@@ -58,6 +59,8 @@ struct OfflineRunResult {
   // Saving the state (state.pbstream), and its size.
   double state_save_seconds = 0.;
   uint64_t state_file_bytes = 0;
+  // The thermal plugin's counters (with thermal.enabled).
+  std::optional<thermal::ThermalPlugin::Statistics> thermal;
   // Reading and loading --load_state.
   double state_load_seconds = 0.;
   // OK, or the error that ended reading (outputs were still written from what

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Writes a small ROS 1 bag with Python's rosbag for the ROS bag source tests.
 
-usage: write_test_bag.py OUT.bag [none|bz2|lz4] [START_SECONDS]
+usage: write_test_bag.py OUT.bag [none|bz2|lz4] [START_SECONDS] [--rgb8_images]
 
 Contents (times relative to START, default 100 s; bag time = header stamp
 except for the IMU reading going back in time, received at 0.095 s):
@@ -12,7 +12,8 @@ except for the IMU reading going back in time, received at 0.095 s):
            (covariance[0] = -1), one going back in time (0.05 s), one with an
            orientation at 0.20 s
   /thermal/image_raw  sensor_msgs/Image  a 4x3 16UC1 image (centikelvin
-           29815 + row * 10 + col) at 0.15 s, an rgb8 image at 0.25 s
+           29815 + row * 10 + col) at 0.15 s, an rgb8 image at 0.25 s; with
+           --rgb8_images both are rgb8 (a camera with no usable image)
   /thermal/camera_info  sensor_msgs/CameraInfo  plumb_bob at 0.15 s,
            rational_polynomial at 0.25 s
   /odom    nav_msgs/Odometry  2 poses at 0.0 and 0.3 s
@@ -33,10 +34,26 @@ def stamp(seconds):
     return rospy.Time.from_sec(seconds)
 
 
+def color_image(seconds):
+    color = Image()
+    color.header.stamp = stamp(seconds)
+    color.header.frame_id = "thermal"
+    color.height, color.width = 1, 2
+    color.encoding = "rgb8"
+    color.step = 6
+    color.data = bytes(6)
+    return color
+
+
 def main():
-    out = sys.argv[1]
-    compression = sys.argv[2] if len(sys.argv) > 2 else "none"
-    start = float(sys.argv[3]) if len(sys.argv) > 3 else 100.0
+    flags = [a for a in sys.argv[1:] if a.startswith("--")]
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    if any(f != "--rgb8_images" for f in flags):
+        sys.exit(__doc__)
+    rgb8_images = "--rgb8_images" in flags
+    out = args[0]
+    compression = args[1] if len(args) > 1 else "none"
+    start = float(args[2]) if len(args) > 2 else 100.0
     messages = []  # (topic, message, time)
 
     for k in range(6):
@@ -89,14 +106,10 @@ def main():
     image.step = 8
     image.data = b"".join(struct.pack("<H", 29815 + r * 10 + c)
                           for r in range(3) for c in range(4))
+    if rgb8_images:
+        image = color_image(start + 0.15)
     messages.append(("/thermal/image_raw", image, image.header.stamp))
-    color = Image()
-    color.header.stamp = stamp(start + 0.25)
-    color.header.frame_id = "thermal"
-    color.height, color.width = 1, 2
-    color.encoding = "rgb8"
-    color.step = 6
-    color.data = bytes(6)
+    color = color_image(start + 0.25)
     messages.append(("/thermal/image_raw", color, color.header.stamp))
 
     for t, model, d in [(0.15, "plumb_bob", [-0.1, 0.01, 0., 0., 0.]),

@@ -44,10 +44,10 @@ const std::vector<Command>& AllCommands() {
        "thermal_slam run [--configuration_directory=DIR] "
        "--configuration_basename=ROBOT.lua --input=FILE [--input=FILE2 ...] "
        "--output_dir=OUT [--load_state=FILE [--localize_only]] "
-       "[--site_name=NAME] [--hours_since_pour=H]",
+       "[--site_name=NAME] [--hours_since_pour=H] [--allow_missing_thermal]",
        {"configuration_directory", "configuration_basename", "input",
         "output_dir", "progress", "load_state", "localize_only", "site_name",
-        "hours_since_pour"},
+        "hours_since_pour", "allow_missing_thermal"},
        &RunRunCommand},
       {"export",
        "Write the outputs `run` wrote (trajectory, maps, thermal map) from a "

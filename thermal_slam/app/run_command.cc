@@ -20,6 +20,11 @@ DEFINE_string(load_state, "",
 DEFINE_bool(localize_only, false,
             "run --load_state: only localise in the loaded map; the new "
             "trajectory's submaps are not kept in the new state.");
+DEFINE_bool(allow_missing_thermal, false,
+            "run: exit 0 even when thermal.enabled is true but the thermal "
+            "camera gave no usable image (no thermal map); the warning that "
+            "ends the summary is printed either way. Without it such a run "
+            "exits 1 (its outputs are written).");
 DEFINE_string(site_name, "",
               "run: site name for the state's session metadata (default: the "
               "loaded state's, else the first input's file name).");
@@ -90,6 +95,13 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       FLAGS_output_dir, result->state_file_bytes, result->state_save_seconds);
   std::cout << "wrote " << FLAGS_output_dir
             << "/{state.pbstream,trajectory.tum,map.png,map.pgm,map.yaml}\n";
+  // Last, where it is seen: a thermal run without a thermal map.
+  const std::string thermal_warning =
+      result->thermal.has_value()
+          ? MissingThermalCameraWarning(*options, result->report,
+                                        *result->thermal)
+          : "";
+  std::cout << thermal_warning;
   if (!result->input_status.ok()) {
     std::cerr
         << "run: input ended with an error (outputs hold what was read before "
@@ -97,6 +109,7 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
         << result->input_status.message() << "\n";
     return 1;
   }
+  if (!thermal_warning.empty() && !FLAGS_allow_missing_thermal) return 1;
   return 0;
 }
 

@@ -1,9 +1,13 @@
 #include "thermal_slam/app/run_summary.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 
 namespace thermal_slam {
 namespace app {
@@ -17,7 +21,118 @@ std::string CountAndPercent(const int64_t count, const int64_t total) {
                 : 0.);
 }
 
+// The report of 'topic' (nullptr if the source saw nothing on it).
+const sensor::TopicReport* FindTopic(const sensor::SourceReport& report,
+                                     const std::string& topic) {
+  const auto it = report.topics.find(topic);
+  return it == report.topics.end() ? nullptr : &it->second;
+}
+
+// "2 unsupported encoding 'rgb8' (...), 1 header stamp zero".
+std::string RejectedReasons(const sensor::TopicReport& topic) {
+  std::vector<std::string> reasons;
+  for (const auto& [reason, count] : topic.rejected_reasons) {
+    reasons.push_back(absl::StrCat(count, " ", reason));
+  }
+  return absl::StrJoin(reasons, ", ");
+}
+
+bool AnyReasonStartsWith(const sensor::TopicReport& topic,
+                         const std::string& prefix) {
+  for (const auto& [reason, count] : topic.rejected_reasons) {
+    if (absl::StartsWith(reason, prefix)) return true;
+  }
+  return false;
+}
+
+// Why the camera gave no usable image and what to set; an empty 'why' when
+// it is not the camera's fault.
+struct MissingThermalCause {
+  std::string why;
+  std::string fix;
+};
+
+MissingThermalCause FindMissingThermalCause(
+    const proto::ThermalSlamOptions& options,
+    const sensor::SourceReport& report,
+    const thermal::ThermalPlugin::Statistics& statistics) {
+  const proto::ThermalCameraOptions& camera =
+      options.sensors().thermal_camera();
+  const std::string& topic = camera.image_topic();
+  const sensor::TopicReport* images = FindTopic(report, topic);
+  // A host's own source may not report: the plugin counts what reached it.
+  const int64_t delivered = std::max<int64_t>(
+      images != nullptr ? images->messages : 0, statistics.num_images);
+  const int64_t rejected = images != nullptr ? images->rejected : 0;
+  const std::string arrived =
+      absl::StrCat(delivered + rejected, " images arrived on ", topic);
+  if (delivered + rejected == 0) {
+    return {absl::StrCat("no message arrived on ", topic),
+            "Set sensors.thermal_camera.image_topic to the topic of the "
+            "camera's images"};
+  }
+  if (delivered == 0) {
+    return {
+        absl::StrCat(arrived, ", none usable (", RejectedReasons(*images), ")"),
+        AnyReasonStartsWith(*images, "unsupported encoding")
+            ? "Record the camera's radiometric image (16UC1/mono16 "
+              "centikelvin, 32FC1 degrees Celsius, or mono8/8UC1 counts "
+              "scaled by sensors.thermal_camera.encoding), not a colour "
+              "rendering"
+            : absl::StrCat("Check that ", topic,
+                           " carries the thermal camera's "
+                           "sensor_msgs/Image")};
+  }
+  if (statistics.num_nodes == 0) return {};
+  if (statistics.num_decode_errors > 0) {
+    return {absl::StrCat(arrived, ", none decoded (first error: ",
+                         statistics.first_error.message(), ")"),
+            "Check sensors.thermal_camera.encoding and that the calibration's "
+            "image size is the camera's"};
+  }
+  if (statistics.num_nodes_without_calibration > 0) {
+    std::string why = absl::StrCat(arrived,
+                                   ", none used: no usable camera "
+                                   "calibration arrived on ",
+                                   camera.camera_info_topic());
+    const sensor::TopicReport* info =
+        FindTopic(report, camera.camera_info_topic());
+    if (info != nullptr && info->rejected > 0) {
+      absl::StrAppend(&why, " (", RejectedReasons(*info), ")");
+    }
+    return {why,
+            "Set sensors.thermal_camera.camera_info_topic to the camera's "
+            "CameraInfo topic, or leave it empty and set "
+            "sensors.thermal_camera.intrinsics"};
+  }
+  return {
+      absl::StrFormat("%s, none within "
+                      "thermal.projection.max_image_time_offset_s "
+                      "(%g s) of a node",
+                      arrived,
+                      options.thermal().projection().max_image_time_offset_s()),
+      "Check the camera's clock against the laser's, or raise "
+      "thermal.projection.max_image_time_offset_s"};
+}
+
 }  // namespace
+
+std::string MissingThermalCameraWarning(
+    const proto::ThermalSlamOptions& options,
+    const sensor::SourceReport& report,
+    const thermal::ThermalPlugin::Statistics& statistics) {
+  if (!options.thermal().enabled() || statistics.num_images_decoded > 0) {
+    return "";
+  }
+  const MissingThermalCause cause =
+      FindMissingThermalCause(options, report, statistics);
+  if (cause.why.empty()) return "";
+  return absl::StrCat(
+      "warning: thermal camera: ", cause.why, ", so there is no thermal map. ",
+      cause.fix,
+      "; or set thermal.enabled = false for a robot without a thermal camera. "
+      "--allow_missing_thermal lets such a run exit 0.\n");
+}
 
 std::string LocalSlamSummary(
     const mapping::LocalTrajectoryBuilder2D::Statistics& statistics) {

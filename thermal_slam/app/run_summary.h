@@ -5,6 +5,9 @@
 
 #include "mapping/local_trajectory_builder_2d.h"
 #include "mapping/pose_graph_2d.h"
+#include "proto/thermal_slam_options.pb.h"
+#include "sensor/source_report.h"
+#include "thermal_slam/thermal/thermal_plugin.h"
 
 namespace thermal_slam {
 namespace app {
@@ -29,6 +32,21 @@ std::string LocalSlamSummary(
 // pace.
 std::string GlobalSlamSummary(
     const mapping::PoseGraph2D::Statistics& statistics);
+
+// The warning line `run` ends its summary with when the thermal plugin is on
+// (thermal.enabled) but the camera gave no usable image, so the run has no
+// thermal map: the topic, how many images arrived, why none was used and what
+// to set, e.g.
+//   warning: thermal camera: 2 images arrived on /thermal/image_raw, none
+//   usable (2 unsupported encoding 'rgb8' (...)), so there is no thermal
+//   map. Record the camera's radiometric image ...
+// Empty when the plugin is off or used an image, and when images were
+// delivered but no scan became a node (nothing to colour: not the camera's
+// fault).
+std::string MissingThermalCameraWarning(
+    const proto::ThermalSlamOptions& options,
+    const sensor::SourceReport& report,
+    const thermal::ThermalPlugin::Statistics& statistics);
 
 }  // namespace app
 }  // namespace thermal_slam

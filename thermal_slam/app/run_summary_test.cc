@@ -1,5 +1,6 @@
 #include "thermal_slam/app/run_summary.h"
 
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -122,6 +123,113 @@ TEST(RunSummaryTest, GlobalSlamTimings) {
             "3.0 s waiting for constraint searches\n"
             "  local SLAM waited 0.4 s for global SLAM (queue up to 37 "
             "nodes)\n");
+}
+
+// A robot with the thermal plugin on and a camera on /thermal/image_raw.
+proto::ThermalSlamOptions ThermalRobot() {
+  proto::ThermalSlamOptions options;
+  options.mutable_thermal()->set_enabled(true);
+  options.mutable_thermal()->mutable_projection()->set_max_image_time_offset_s(
+      0.1);
+  auto* camera = options.mutable_sensors()->mutable_thermal_camera();
+  camera->set_image_topic("/thermal/image_raw");
+  camera->set_camera_info_topic("/thermal/camera_info");
+  return options;
+}
+
+constexpr char kRgb8[] =
+    "unsupported encoding 'rgb8' (expected 16UC1, mono16, 32FC1, mono8 or "
+    "8UC1)";
+
+TEST(MissingThermalCameraWarningTest, NoneWhenAnImageWasUsedOrThePluginIsOff) {
+  thermal::ThermalPlugin::Statistics used;
+  used.num_images = 40;
+  used.num_images_decoded = 1;
+  used.num_nodes = 30;
+  EXPECT_EQ(MissingThermalCameraWarning(ThermalRobot(), {}, used), "");
+  // thermal.enabled = false: nothing is expected of a camera.
+  proto::ThermalSlamOptions off = ThermalRobot();
+  off.mutable_thermal()->set_enabled(false);
+  EXPECT_EQ(MissingThermalCameraWarning(off, {}, {}), "");
+  // Images delivered but no node to colour: the laser's story, not the
+  // camera's.
+  thermal::ThermalPlugin::Statistics no_nodes;
+  no_nodes.num_images = 3;
+  EXPECT_EQ(MissingThermalCameraWarning(ThermalRobot(), {}, no_nodes), "");
+}
+
+TEST(MissingThermalCameraWarningTest, EveryImageOfAnUnsupportedEncoding) {
+  sensor::SourceReport report;
+  report.CountRejected("/thermal/image_raw", kRgb8);
+  report.CountRejected("/thermal/image_raw", kRgb8);
+  EXPECT_EQ(
+      MissingThermalCameraWarning(ThermalRobot(), report, {}),
+      "warning: thermal camera: 2 images arrived on /thermal/image_raw, none "
+      "usable (2 unsupported encoding 'rgb8' (expected 16UC1, mono16, 32FC1, "
+      "mono8 or 8UC1)), so there is no thermal map. Record the camera's "
+      "radiometric image (16UC1/mono16 centikelvin, 32FC1 degrees Celsius, or "
+      "mono8/8UC1 counts scaled by sensors.thermal_camera.encoding), not a "
+      "colour rendering; or set thermal.enabled = false for a robot without a "
+      "thermal camera. --allow_missing_thermal lets such a run exit 0.\n");
+}
+
+TEST(MissingThermalCameraWarningTest, NoMessageOnTheTopic) {
+  // Also with no node at all: the camera sent nothing.
+  EXPECT_EQ(MissingThermalCameraWarning(ThermalRobot(), {}, {}),
+            "warning: thermal camera: no message arrived on "
+            "/thermal/image_raw, so there is no thermal map. Set "
+            "sensors.thermal_camera.image_topic to the topic of the camera's "
+            "images; or set thermal.enabled = false for a robot without a "
+            "thermal camera. --allow_missing_thermal lets such a run exit 0.\n");
+}
+
+TEST(MissingThermalCameraWarningTest, OtherRejectionsSayWhatWasWrong) {
+  sensor::SourceReport report;
+  report.CountRejected("/thermal/image_raw", "header stamp zero");
+  const std::string warning =
+      MissingThermalCameraWarning(ThermalRobot(), report, {});
+  EXPECT_THAT(warning, ::testing::HasSubstr(
+                           "1 images arrived on /thermal/image_raw, none "
+                           "usable (1 header stamp zero)"));
+  EXPECT_THAT(warning, ::testing::HasSubstr("Check that /thermal/image_raw "
+                                            "carries the thermal camera's "
+                                            "sensor_msgs/Image"));
+}
+
+TEST(MissingThermalCameraWarningTest, DeliveredButNotUsed) {
+  sensor::SourceReport report;
+  for (int i = 0; i < 5; ++i) report.CountMessage("/thermal/image_raw");
+  thermal::ThermalPlugin::Statistics statistics;
+  statistics.num_images = 5;
+  statistics.num_nodes = 8;
+  // No frame within the time offset of any node.
+  statistics.num_nodes_without_image = 8;
+  EXPECT_THAT(MissingThermalCameraWarning(ThermalRobot(), report, statistics),
+              ::testing::HasSubstr(
+                  "5 images arrived on /thermal/image_raw, none within "
+                  "thermal.projection.max_image_time_offset_s (0.1 s) of a "
+                  "node, so there is no thermal map. Check the camera's clock "
+                  "against the laser's"));
+  // No calibration: the camera info was rejected.
+  statistics.num_nodes_without_image = 0;
+  statistics.num_nodes_without_calibration = 8;
+  report.CountRejected("/thermal/camera_info",
+                       "unsupported distortion model 'fisheye'");
+  EXPECT_THAT(MissingThermalCameraWarning(ThermalRobot(), report, statistics),
+              ::testing::HasSubstr(
+                  "none used: no usable camera calibration arrived on "
+                  "/thermal/camera_info (1 unsupported distortion model "
+                  "'fisheye'), so there is no thermal map. Set "
+                  "sensors.thermal_camera.camera_info_topic"));
+  // Frames that do not decode.
+  statistics.num_decode_errors = 5;
+  statistics.first_error =
+      absl::InvalidArgumentError("image on /thermal/image_raw is 4x3 but ...");
+  EXPECT_THAT(MissingThermalCameraWarning(ThermalRobot(), report, statistics),
+              ::testing::HasSubstr(
+                  "none decoded (first error: image on /thermal/image_raw is "
+                  "4x3 but ...), so there is no thermal map. Check "
+                  "sensors.thermal_camera.encoding"));
 }
 
 }  // namespace
