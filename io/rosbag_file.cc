@@ -1,8 +1,11 @@
 #include "io/rosbag_file.h"
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <list>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "ros/serialization.h"
@@ -32,6 +35,16 @@ constexpr uint32_t kChunkInfoEntrySize = 8;
 // rosbag writes chunks of about 768 KiB; a chunk claiming more than this when
 // decompressed is damage, not data (and must not make us allocate it).
 constexpr uint32_t kMaxChunkSize = 1u << 30;
+// Record headers hold a few short fields; a longer one is damage.
+constexpr uint32_t kMaxRecordHeaderSize = 1u << 20;
+// The record headers searched for after damage: "op=" and its byte with its
+// length at least, a connection record's topic at most.
+constexpr uint32_t kMinSearchedHeaderSize = 8;
+constexpr uint32_t kMaxSearchedHeaderSize = 4096;
+// Bytes examined per read while searching for the next record.
+constexpr uint64_t kSearchWindow = 1u << 20;
+// Decompressed chunks the recovery reader keeps while it merges them by time.
+constexpr size_t kCachedChunks = 4;
 
 using Fields = std::map<std::string, std::string>;
 
@@ -83,6 +96,12 @@ bool GetOp(const Fields& fields, uint8_t* op) {
   return GetField(fields, "op", op);
 }
 
+bool IsKnownCompression(const std::string& compression) {
+  return compression == rosbag::COMPRESSION_NONE ||
+         compression == rosbag::COMPRESSION_BZ2 ||
+         compression == rosbag::COMPRESSION_LZ4;
+}
+
 // A record read from the file: its header fields and where its data is.
 struct FileRecord {
   uint64_t position = 0;
@@ -90,19 +109,22 @@ struct FileRecord {
   uint8_t op = 0;
   uint64_t data_position = 0;
   uint32_t data_size = 0;
+  uint64_t end() const { return data_position + data_size; }
 };
 
+// Reads byte ranges and records of one file, with bounds checks. Its errors
+// give the position but not the file: the caller names it.
 class FileReader {
  public:
   FileReader(const std::string& path, uint64_t size)
-      : path_(path), file_(path, std::ios::binary), size_(size) {}
+      : file_(path, std::ios::binary), size_(size) {}
   bool is_open() const { return file_.is_open(); }
   uint64_t size() const { return size_; }
 
   absl::Status Read(uint64_t position, uint64_t length, std::string* out) {
     if (position > size_ || length > size_ - position) {
       return absl::DataLossError(
-          absl::StrCat(path_, ": truncated: ", length, " bytes needed at byte ",
+          absl::StrCat("truncated: ", length, " bytes needed at byte ",
                        position, " but the file ends at byte ", size_));
     }
     out->resize(length);
@@ -110,8 +132,7 @@ class FileReader {
     file_.seekg(static_cast<std::streamoff>(position));
     file_.read(out->data(), static_cast<std::streamsize>(length));
     if (!file_) {
-      return absl::DataLossError(
-          absl::StrCat(path_, ": read error at byte ", position));
+      return absl::DataLossError(absl::StrCat("read error at byte ", position));
     }
     return absl::OkStatus();
   }
@@ -125,6 +146,11 @@ class FileReader {
     if (absl::Status s = Read(position, 4, &bytes); !s.ok()) return s;
     uint32_t header_size;
     std::memcpy(&header_size, bytes.data(), 4);
+    if (header_size > kMaxRecordHeaderSize) {
+      return absl::DataLossError(absl::StrCat("damaged record header at byte ",
+                                              position, ": ", header_size,
+                                              " header bytes"));
+    }
     if (absl::Status s = Read(position + 4, header_size, &bytes); !s.ok()) {
       return s;
     }
@@ -133,7 +159,7 @@ class FileReader {
     if (!ParseFields(header, &record.fields) ||
         !GetOp(record.fields, &record.op)) {
       return absl::DataLossError(
-          absl::StrCat(path_, ": damaged record header at byte ", position));
+          absl::StrCat("damaged record header at byte ", position));
     }
     std::string size_bytes;
     if (absl::Status s = Read(position + 4 + header_size, 4, &size_bytes);
@@ -143,22 +169,19 @@ class FileReader {
     std::memcpy(&record.data_size, size_bytes.data(), 4);
     record.data_position = position + 4 + header_size + 4;
     if (record.data_size > size_ - std::min(size_, record.data_position)) {
-      return absl::DataLossError(
-          absl::StrCat(path_, ": truncated: the record at byte ", position,
-                       " has ", record.data_size,
-                       " bytes of data but the file ends at byte ", size_));
+      return absl::DataLossError(absl::StrCat(
+          "truncated: the record at byte ", position, " has ", record.data_size,
+          " bytes of data but the file ends at byte ", size_));
     }
     return record;
   }
 
  private:
-  std::string path_;
   std::ifstream file_;
   uint64_t size_;
 };
 
-absl::StatusOr<BagConnection> ParseConnection(const std::string& path,
-                                              uint64_t position,
+absl::StatusOr<BagConnection> ParseConnection(uint64_t position,
                                               const Fields& record_fields,
                                               ByteRange data) {
   Fields connection_header;
@@ -167,7 +190,7 @@ absl::StatusOr<BagConnection> ParseConnection(const std::string& path,
   if (topic == record_fields.end() || !ParseFields(data, &connection_header) ||
       !connection_header.count("type") || !connection_header.count("md5sum")) {
     return absl::DataLossError(
-        absl::StrCat(path, ": damaged connection record at byte ", position));
+        absl::StrCat("damaged connection record at byte ", position));
   }
   connection.topic = topic->second;
   connection.datatype = connection_header["type"];
@@ -175,15 +198,18 @@ absl::StatusOr<BagConnection> ParseConnection(const std::string& path,
   return connection;
 }
 
-// Parses the records inside a decompressed chunk: connections and messages.
-absl::Status ParseChunkRecords(const std::string& path, uint64_t chunk_position,
+// Parses the records inside a decompressed chunk: connections (into
+// 'connections') and messages. Messages may name connections that are not
+// known yet (their record can be in an earlier, damaged chunk).
+absl::Status ParseChunkRecords(uint64_t chunk_position,
                                const std::vector<uint8_t>& data,
-                               BagFileScan* scan, BagChunk* chunk) {
+                               std::map<uint32_t, BagConnection>* connections,
+                               BagChunk* chunk) {
   uint64_t pos = 0;
   const auto damaged = [&](const std::string& what) {
     return absl::DataLossError(absl::StrCat(
-        path, ": damaged chunk at byte ", chunk_position, ": ", what,
-        " at offset ", pos, " of its ", data.size(), " decompressed bytes"));
+        "damaged chunk at byte ", chunk_position, ": ", what, " at offset ",
+        pos, " of its ", data.size(), " decompressed bytes"));
   };
   while (pos < data.size()) {
     const uint64_t record_offset = pos;
@@ -211,10 +237,9 @@ absl::Status ParseChunkRecords(const std::string& path, uint64_t chunk_position,
       return damaged("record without a connection id");
     }
     if (op == kOpConnection) {
-      auto connection =
-          ParseConnection(path, chunk_position, fields, record_data);
+      auto connection = ParseConnection(chunk_position, fields, record_data);
       if (!connection.ok()) return damaged("unreadable connection record");
-      scan->connections[connection_id] = *connection;
+      (*connections)[connection_id] = *connection;
     } else if (op == kOpMessageData) {
       BagMessageRecord message;
       message.connection = connection_id;
@@ -222,10 +247,6 @@ absl::Status ParseChunkRecords(const std::string& path, uint64_t chunk_position,
       message.size = data_size;
       if (!GetTimeField(fields, "time", &message.time)) {
         return damaged("message record without a valid time");
-      }
-      if (!scan->connections.count(connection_id)) {
-        return damaged(
-            absl::StrCat("message on unknown connection ", connection_id));
       }
       chunk->messages.push_back(message);
     } else {
@@ -236,18 +257,15 @@ absl::Status ParseChunkRecords(const std::string& path, uint64_t chunk_position,
   return absl::OkStatus();
 }
 
-absl::StatusOr<std::vector<uint8_t>> Decompress(const std::string& path,
-                                                const BagChunk& chunk,
+absl::StatusOr<std::vector<uint8_t>> Decompress(const BagChunk& chunk,
                                                 const std::string& compressed) {
-  std::vector<uint8_t> data(chunk.uncompressed_size);
   if (chunk.compression == rosbag::COMPRESSION_NONE) {
     if (compressed.size() != chunk.uncompressed_size) {
       return absl::DataLossError(
-          absl::StrCat(path, ": damaged chunk at byte ", chunk.position,
+          absl::StrCat("damaged chunk at byte ", chunk.position,
                        ": uncompressed but its size fields disagree"));
     }
-    std::memcpy(data.data(), compressed.data(), compressed.size());
-    return data;
+    return std::vector<uint8_t>(compressed.begin(), compressed.end());
   }
   rosbag::CompressionType type;
   if (chunk.compression == rosbag::COMPRESSION_BZ2) {
@@ -255,10 +273,11 @@ absl::StatusOr<std::vector<uint8_t>> Decompress(const std::string& path,
   } else if (chunk.compression == rosbag::COMPRESSION_LZ4) {
     type = rosbag::compression::LZ4;
   } else {
-    return absl::DataLossError(
-        absl::StrCat(path, ": chunk at byte ", chunk.position,
-                     " has unknown compression '", chunk.compression, "'"));
+    return absl::DataLossError(absl::StrCat("chunk at byte ", chunk.position,
+                                            " has unknown compression '",
+                                            chunk.compression, "'"));
   }
+  std::vector<uint8_t> data(chunk.uncompressed_size);
   try {
     rosbag::ChunkedFile decompressor;
     std::string source = compressed;
@@ -266,225 +285,682 @@ absl::StatusOr<std::vector<uint8_t>> Decompress(const std::string& path,
                             reinterpret_cast<uint8_t*>(source.data()),
                             static_cast<unsigned int>(source.size()));
   } catch (const std::exception& e) {
-    return absl::DataLossError(
-        absl::StrCat(path, ": damaged ", chunk.compression, " chunk at byte ",
-                     chunk.position, ": ", e.what()));
+    return absl::DataLossError(absl::StrCat("damaged ", chunk.compression,
+                                            " chunk at byte ", chunk.position,
+                                            ": ", e.what()));
   }
   return data;
 }
 
-// What the index records following a chunk say: per connection, its entries'
-// offsets.
-struct ChunkIndex {
-  std::map<uint32_t, std::vector<uint32_t>> offsets;
+// The chunk record 'record' read and checked whole: header fields, data
+// (decompressed) and the records inside. Connections defined inside are added
+// to 'connections' only when the whole chunk is intact.
+absl::StatusOr<BagChunk> ReadChunk(
+    FileReader& file, const FileRecord& record,
+    std::map<uint32_t, BagConnection>* connections) {
+  BagChunk chunk;
+  chunk.position = record.position;
+  chunk.data_position = record.data_position;
+  chunk.compressed_size = record.data_size;
+  const auto compression = record.fields.find("compression");
+  if (compression == record.fields.end() ||
+      !GetField(record.fields, "size", &chunk.uncompressed_size) ||
+      chunk.uncompressed_size > kMaxChunkSize) {
+    return absl::DataLossError(
+        absl::StrCat("damaged chunk header at byte ", record.position));
+  }
+  chunk.compression = compression->second;
+  std::string compressed;
+  if (absl::Status s =
+          file.Read(chunk.data_position, chunk.compressed_size, &compressed);
+      !s.ok()) {
+    return s;
+  }
+  absl::StatusOr<std::vector<uint8_t>> data = Decompress(chunk, compressed);
+  if (!data.ok()) return data.status();
+  std::map<uint32_t, BagConnection> defined;
+  if (absl::Status s =
+          ParseChunkRecords(record.position, *data, &defined, &chunk);
+      !s.ok()) {
+    return s;
+  }
+  connections->insert(defined.begin(), defined.end());
+  return chunk;
+}
+
+// One entry of an index data record: a message's time and its offset in the
+// chunk's data.
+struct IndexEntry {
+  common::Time time;
+  uint32_t offset = 0;
 };
 
-absl::Status CheckIndexAgainstChunk(const std::string& path,
-                                    const BagChunk& chunk,
+// An index data record after a chunk: one connection's entries.
+struct IndexRecord {
+  uint32_t connection = 0;
+  std::vector<IndexEntry> entries;
+  uint64_t end = 0;  // where the next record starts
+};
+
+absl::StatusOr<IndexRecord> ReadIndexRecord(FileReader& file,
+                                            const FileRecord& record) {
+  uint32_t version = 0, count = 0;
+  IndexRecord index;
+  if (!GetField(record.fields, "ver", &version) || version != 1 ||
+      !GetField(record.fields, "conn", &index.connection) ||
+      !GetField(record.fields, "count", &count) ||
+      count > record.data_size / kIndexEntrySize) {
+    return absl::DataLossError(
+        absl::StrCat("damaged index record at byte ", record.position));
+  }
+  // librosbag reads 'count' entries and goes on after them, whatever the
+  // stored data length says (laser_scan_matcher_demo.bag stores 20 bytes per
+  // entry but holds 12): do the same.
+  std::string entries;
+  const uint32_t entries_size = count * kIndexEntrySize;
+  if (absl::Status s = file.Read(record.data_position, entries_size, &entries);
+      !s.ok()) {
+    return s;
+  }
+  for (uint32_t i = 0; i < count; ++i) {
+    uint32_t sec, nsec;
+    IndexEntry entry;
+    std::memcpy(&sec, entries.data() + i * kIndexEntrySize, 4);
+    std::memcpy(&nsec, entries.data() + i * kIndexEntrySize + 4, 4);
+    std::memcpy(&entry.offset, entries.data() + i * kIndexEntrySize + 8, 4);
+    if (nsec >= 1000000000u) {
+      return absl::DataLossError(absl::StrCat(
+          "damaged index record at byte ", record.position, ": entry ", i,
+          " has a time of ", nsec, " ns past the second"));
+    }
+    entry.time = common::FromRos(sec, nsec);
+    index.entries.push_back(entry);
+  }
+  index.end = record.data_position + entries_size;
+  return index;
+}
+
+// What the index records following a chunk say: per connection, its
+// entries; and where those records are.
+struct ChunkIndex {
+  std::map<uint32_t, std::vector<IndexEntry>> entries;
+  uint64_t begin = 0, end = 0;
+};
+
+// librosbag reads a message at the offset its index entry gives and reports
+// the entry's time: both must be those of a message record of the chunk.
+absl::Status CheckIndexAgainstChunk(const BagChunk& chunk,
                                     const ChunkIndex& index) {
-  std::map<uint32_t, uint32_t> connection_of_offset;
+  std::map<uint32_t, const BagMessageRecord*> message_at;
   for (const BagMessageRecord& message : chunk.messages) {
-    connection_of_offset[message.offset] = message.connection;
+    message_at[message.offset] = &message;
   }
   size_t entries = 0;
-  for (const auto& [connection, offsets] : index.offsets) {
-    for (uint32_t offset : offsets) {
-      const auto it = connection_of_offset.find(offset);
-      if (it == connection_of_offset.end() || it->second != connection) {
+  for (const auto& [connection, connection_entries] : index.entries) {
+    for (const IndexEntry& entry : connection_entries) {
+      const auto it = message_at.find(entry.offset);
+      if (it == message_at.end() || it->second->connection != connection ||
+          it->second->time != entry.time) {
         return absl::DataLossError(absl::StrCat(
-            path, ": damaged index of the chunk at byte ", chunk.position,
-            ": an entry points at offset ", offset,
-            ", which is not a message of connection ", connection));
+            "damaged index of the chunk at byte ", chunk.position,
+            ": an entry points at offset ", entry.offset, " at time ",
+            common::ToString(entry.time),
+            ", which is not a message of connection ", connection, " then"));
       }
     }
-    entries += offsets.size();
+    entries += connection_entries.size();
   }
   if (entries != chunk.messages.size()) {
     return absl::DataLossError(absl::StrCat(
-        path, ": damaged index of the chunk at byte ", chunk.position, ": ",
-        entries, " index entries for ", chunk.messages.size(), " messages"));
+        "damaged index of the chunk at byte ", chunk.position, ": ", entries,
+        " index entries for ", chunk.messages.size(), " messages"));
   }
   return absl::OkStatus();
 }
 
-absl::Status ScanRecords(FileReader& file, BagFileScan* scan) {
-  const std::string& path = scan->path;
-  absl::StatusOr<FileRecord> header = file.ReadRecord(kVersionLineSize);
-  if (!header.ok()) return header.status();
-  uint64_t index_position = 0;
-  uint32_t connection_count = 0, chunk_count = 0;
-  if (header->op != kOpBagHeader ||
-      !GetField(header->fields, "index_pos", &index_position) ||
-      !GetField(header->fields, "conn_count", &connection_count) ||
-      !GetField(header->fields, "chunk_count", &chunk_count)) {
-    return absl::DataLossError(absl::StrCat(
-        path, ": damaged bag header record at byte ", kVersionLineSize));
+// A chunk info record of the index section.
+struct ChunkInfo {
+  uint64_t record_position = 0;
+  common::Time start_time, end_time;    // of the chunk's messages
+  std::map<uint32_t, uint32_t> counts;  // messages per connection
+  int64_t total = 0;
+};
+
+// The index section (connection and chunk info records up to the end of the
+// file) as far as its records are intact.
+struct IndexSection {
+  uint64_t position = 0;
+  int records = 0;  // intact ones
+  uint32_t connection_records = 0;
+  std::map<uint32_t, BagConnection> connections;
+  std::map<uint64_t, ChunkInfo> chunk_infos;  // by chunk position
+  // OK when every record up to the end of the file is intact; else the
+  // first damage, at 'damage_position'.
+  absl::Status status;
+  uint64_t damage_position = 0;
+};
+
+absl::Status ParseChunkInfo(const FileRecord& record, const std::string& data,
+                            IndexSection* index) {
+  uint32_t version = 0, count = 0;
+  uint64_t chunk_position = 0;
+  ChunkInfo info;
+  info.record_position = record.position;
+  if (!GetField(record.fields, "ver", &version) || version != 1 ||
+      !GetField(record.fields, "chunk_pos", &chunk_position) ||
+      !GetTimeField(record.fields, "start_time", &info.start_time) ||
+      !GetTimeField(record.fields, "end_time", &info.end_time) ||
+      !GetField(record.fields, "count", &count) ||
+      uint64_t{count} * kChunkInfoEntrySize != record.data_size ||
+      chunk_position >= index->position) {
+    return absl::DataLossError(
+        absl::StrCat("damaged chunk info record at byte ", record.position));
   }
-  uint64_t position = header->data_position + header->data_size;
-  // Chunks, each followed by its index records, up to the index section.
-  std::map<uint64_t, ChunkIndex> chunk_indexes;
-  std::optional<BagChunk> pending;  // chunk whose index is being read
-  const auto finish_chunk = [&]() -> absl::Status {
-    if (!pending) return absl::OkStatus();
-    absl::Status status = CheckIndexAgainstChunk(
-        path, *pending, chunk_indexes[pending->position]);
-    // The chunk's records are intact either way: keep its messages.
-    scan->message_count += pending->messages.size();
-    scan->chunks.push_back(std::move(*pending));
-    pending.reset();
-    return status;
-  };
-  // On damage after a chunk whose records were all intact, its messages are
-  // kept (its index is not needed to read them).
-  const auto keep_pending = [&](absl::Status status) {
-    if (pending) finish_chunk().IgnoreError();
-    return status;
-  };
-  while (position < file.size() && position != index_position) {
-    absl::StatusOr<FileRecord> record = file.ReadRecord(position);
-    if (!record.ok()) return keep_pending(record.status());
-    if (record->op == kOpChunk) {
-      if (absl::Status s = finish_chunk(); !s.ok()) return keep_pending(s);
-      BagChunk chunk;
-      chunk.position = position;
-      chunk.data_position = record->data_position;
-      chunk.compressed_size = record->data_size;
-      const auto compression = record->fields.find("compression");
-      if (compression == record->fields.end() ||
-          !GetField(record->fields, "size", &chunk.uncompressed_size) ||
-          chunk.uncompressed_size > kMaxChunkSize) {
-        return keep_pending(absl::DataLossError(
-            absl::StrCat(path, ": damaged chunk header at byte ", position)));
-      }
-      chunk.compression = compression->second;
-      std::string compressed;
-      if (absl::Status s = file.Read(chunk.data_position, chunk.compressed_size,
-                                     &compressed);
-          !s.ok()) {
-        return keep_pending(s);
-      }
-      absl::StatusOr<std::vector<uint8_t>> data =
-          Decompress(path, chunk, compressed);
-      if (!data.ok()) return keep_pending(data.status());
-      if (absl::Status s =
-              ParseChunkRecords(path, position, *data, scan, &chunk);
-          !s.ok()) {
-        return keep_pending(s);
-      }
-      pending = std::move(chunk);
-      position = record->data_position + record->data_size;
-    } else if (record->op == kOpIndexData) {
-      uint32_t version = 0, connection = 0, count = 0;
-      if (!pending || !GetField(record->fields, "ver", &version) ||
-          version != 1 || !GetField(record->fields, "conn", &connection) ||
-          !GetField(record->fields, "count", &count) ||
-          count > record->data_size / kIndexEntrySize) {
-        return keep_pending(absl::DataLossError(
-            absl::StrCat(path, ": damaged index record at byte ", position)));
-      }
-      // librosbag reads 'count' entries and goes on after them, whatever the
-      // stored data length says (laser_scan_matcher_demo.bag stores 20 bytes
-      // per entry but holds 12): do the same.
-      std::string entries;
-      const uint32_t entries_size = count * kIndexEntrySize;
-      if (absl::Status s =
-              file.Read(record->data_position, entries_size, &entries);
-          !s.ok()) {
-        return keep_pending(s);
-      }
-      std::vector<uint32_t>& offsets =
-          chunk_indexes[pending->position].offsets[connection];
-      for (uint32_t i = 0; i < count; ++i) {
-        uint32_t offset;
-        std::memcpy(&offset, entries.data() + i * kIndexEntrySize + 8, 4);
-        offsets.push_back(offset);
-      }
-      position = record->data_position + entries_size;
-    } else {
-      return keep_pending(absl::DataLossError(
-          absl::StrCat(path, ": unexpected record (op ", int{record->op},
-                       ") at byte ", position, " among the chunks")));
+  for (uint32_t i = 0; i < count; ++i) {
+    uint32_t connection, messages;
+    std::memcpy(&connection, data.data() + i * kChunkInfoEntrySize, 4);
+    std::memcpy(&messages, data.data() + i * kChunkInfoEntrySize + 4, 4);
+    info.counts[connection] = messages;
+    info.total += messages;
+  }
+  index->chunk_infos[chunk_position] = std::move(info);
+  return absl::OkStatus();
+}
+
+absl::Status ParseIndexRecord(FileReader& file, const FileRecord& record,
+                              IndexSection* index) {
+  std::string data;
+  if (absl::Status s = file.Read(record.data_position, record.data_size, &data);
+      !s.ok()) {
+    return s;
+  }
+  const ByteRange range{reinterpret_cast<const uint8_t*>(data.data()),
+                        data.size()};
+  if (record.op == kOpConnection) {
+    uint32_t id = 0;
+    auto connection = ParseConnection(record.position, record.fields, range);
+    if (!connection.ok()) return connection.status();
+    if (!GetField(record.fields, "conn", &id)) {
+      return absl::DataLossError(
+          absl::StrCat("damaged connection record at byte ", record.position));
     }
+    index->connections[id] = *connection;
+    ++index->connection_records;
+    return absl::OkStatus();
   }
-  if (absl::Status s = finish_chunk(); !s.ok()) return s;
-  if (position != index_position) {
-    return absl::DataLossError(absl::StrCat(
-        path, ": truncated: the bag header puts the index at byte ",
-        index_position, " but the file ends at byte ", file.size()));
-  }
-  // The index section: connection records, then chunk info records.
-  uint32_t connections_seen = 0, chunk_infos_seen = 0;
-  std::map<uint64_t, const BagChunk*> chunk_at;
-  for (const BagChunk& chunk : scan->chunks) chunk_at[chunk.position] = &chunk;
+  if (record.op == kOpChunkInfo) return ParseChunkInfo(record, data, index);
+  return absl::DataLossError(
+      absl::StrCat("unexpected record (op ", int{record.op}, ") at byte ",
+                   record.position, " in the index section"));
+}
+
+IndexSection ParseIndexSection(FileReader& file, uint64_t position) {
+  IndexSection index;
+  index.position = position;
   while (position < file.size()) {
     absl::StatusOr<FileRecord> record = file.ReadRecord(position);
-    if (!record.ok()) return record.status();
-    std::string data;
-    if (absl::Status s =
-            file.Read(record->data_position, record->data_size, &data);
-        !s.ok()) {
-      return s;
+    absl::Status status = record.status();
+    if (status.ok()) status = ParseIndexRecord(file, *record, &index);
+    if (!status.ok()) {
+      index.status = status;
+      index.damage_position = position;
+      return index;
     }
-    const ByteRange range{reinterpret_cast<const uint8_t*>(data.data()),
-                          data.size()};
-    if (record->op == kOpConnection) {
-      uint32_t id = 0;
-      auto connection = ParseConnection(path, position, record->fields, range);
-      if (!connection.ok()) return connection.status();
-      if (!GetField(record->fields, "conn", &id)) {
-        return absl::DataLossError(absl::StrCat(
-            path, ": damaged connection record at byte ", position));
-      }
-      scan->connections[id] = *connection;
-      ++connections_seen;
-    } else if (record->op == kOpChunkInfo) {
-      uint32_t version = 0, count = 0;
-      uint64_t chunk_position = 0;
-      if (!GetField(record->fields, "ver", &version) || version != 1 ||
-          !GetField(record->fields, "chunk_pos", &chunk_position) ||
-          !GetField(record->fields, "count", &count) ||
-          uint64_t{count} * kChunkInfoEntrySize != record->data_size ||
-          !chunk_at.count(chunk_position)) {
-        return absl::DataLossError(absl::StrCat(
-            path, ": damaged chunk info record at byte ", position));
-      }
-      const ChunkIndex& index = chunk_indexes[chunk_position];
-      for (uint32_t i = 0; i < count; ++i) {
-        uint32_t connection, messages;
-        std::memcpy(&connection, data.data() + i * kChunkInfoEntrySize, 4);
-        std::memcpy(&messages, data.data() + i * kChunkInfoEntrySize + 4, 4);
-        const auto it = index.offsets.find(connection);
-        if (it == index.offsets.end() || it->second.size() != messages) {
-          return absl::DataLossError(absl::StrCat(
-              path, ": damaged chunk info record at byte ", position,
-              ": it disagrees with the index of the chunk at byte ",
-              chunk_position));
-        }
-      }
-      if (count != index.offsets.size()) {
-        return absl::DataLossError(absl::StrCat(
-            path, ": damaged chunk info record at byte ", position));
-      }
-      ++chunk_infos_seen;
-    } else {
-      return absl::DataLossError(
-          absl::StrCat(path, ": unexpected record (op ", int{record->op},
-                       ") at byte ", position, " in the index section"));
-    }
-    position = record->data_position + record->data_size;
+    ++index.records;
+    position = record->end();
   }
-  if (connections_seen != connection_count || chunk_infos_seen != chunk_count ||
-      chunk_count != scan->chunks.size()) {
-    return absl::DataLossError(absl::StrCat(
-        path, ": the bag header announces ", connection_count,
-        " connections and ", chunk_count, " chunks, the index holds ",
-        connections_seen, " and ", chunk_infos_seen, " (", scan->chunks.size(),
-        " chunks in the file); truncated or damaged index"));
-  }
-  return absl::OkStatus();
+  return index;
 }
 
-std::string TimeString(common::Time time) { return common::ToString(time); }
+// Whether 'bytes' start with the header of a record rosbag could have written
+// at file position 'position': fields that parse, an op of 'ops', fields of
+// the right sizes and data within the file. Damage has to be cut out by such
+// a record before it is read and checked whole.
+bool IsPlausibleRecord(const uint8_t* bytes, uint64_t available,
+                       uint64_t position, uint64_t file_size,
+                       const std::vector<uint8_t>& ops) {
+  if (available < 4) return false;
+  uint32_t header_size;
+  std::memcpy(&header_size, bytes, 4);
+  if (header_size < kMinSearchedHeaderSize ||
+      header_size > kMaxSearchedHeaderSize || available < 8 + header_size) {
+    return false;
+  }
+  Fields fields;
+  uint8_t op = 0;
+  if (!ParseFields({bytes + 4, header_size}, &fields) || !GetOp(fields, &op) ||
+      std::find(ops.begin(), ops.end(), op) == ops.end()) {
+    return false;
+  }
+  uint32_t data_size;
+  std::memcpy(&data_size, bytes + 4 + header_size, 4);
+  const uint64_t data_position = position + 8 + header_size;
+  if (data_position > file_size || data_size > file_size - data_position) {
+    return false;
+  }
+  uint32_t u32 = 0;
+  uint64_t u64 = 0;
+  switch (op) {
+    case kOpChunk:
+      return fields.count("compression") &&
+             IsKnownCompression(fields["compression"]) &&
+             GetField(fields, "size", &u32) && u32 <= kMaxChunkSize &&
+             (fields["compression"] != rosbag::COMPRESSION_NONE ||
+              u32 == data_size);
+    case kOpIndexData:
+      return GetField(fields, "ver", &u32) && u32 == 1 &&
+             GetField(fields, "conn", &u32) &&
+             GetField(fields, "count", &u32) &&
+             u32 <= data_size / kIndexEntrySize;
+    case kOpConnection:
+      return GetField(fields, "conn", &u32) && fields.count("topic");
+    case kOpChunkInfo:
+      return GetField(fields, "ver", &u32) && u32 == 1 &&
+             GetField(fields, "chunk_pos", &u64) && u64 < position &&
+             GetField(fields, "count", &u32) &&
+             uint64_t{u32} * kChunkInfoEntrySize == data_size;
+    default:
+      return false;
+  }
+}
+
+// The first position in [from, end) where a plausible record with one of
+// 'ops' starts, or 'end'.
+uint64_t FindPlausibleRecord(FileReader& file, uint64_t from, uint64_t end,
+                             const std::vector<uint8_t>& ops) {
+  std::string window;
+  for (uint64_t start = from; start < end; start += kSearchWindow) {
+    const uint64_t length = std::min<uint64_t>(
+        file.size() - start,
+        std::min(end - start, kSearchWindow) + kMaxSearchedHeaderSize + 8);
+    if (!file.Read(start, length, &window).ok()) return end;
+    const auto* bytes = reinterpret_cast<const uint8_t*>(window.data());
+    const uint64_t last = std::min(end - start, kSearchWindow);
+    for (uint64_t offset = 0; offset < last; ++offset) {
+      if (IsPlausibleRecord(bytes + offset, length - offset, start + offset,
+                            file.size(), ops)) {
+        return start + offset;
+      }
+    }
+  }
+  return end;
+}
+
+// Walks the records of a bag, skipping damaged parts, and fills a
+// BagFileScan: its intact chunks, connections and damaged parts.
+class BagScanner {
+ public:
+  BagScanner(FileReader* file, BagFileScan* scan)
+      : file_(*file), scan_(*scan) {}
+
+  void Scan() {
+    chunk_area_end_ = file_.size();
+    const uint64_t first_chunk = ReadBagHeader();
+    if (index_position_.has_value()) {
+      IndexSection index = ParseIndexSection(file_, *index_position_);
+      if (index.records > 0) UseIndex(std::move(index));
+    }
+    ScanChunks(first_chunk);
+    CheckIndexSection();
+    if (scan_.damage.empty()) CheckIndexAgainstChunks();
+    DropMessagesOnUnknownConnections();
+    CountLostMessages();
+    std::stable_sort(scan_.damage.begin(), scan_.damage.end(),
+                     [](const BagDamage& a, const BagDamage& b) {
+                       return a.position < b.position;
+                     });
+  }
+
+ private:
+  // Reads the bag header record; returns where the chunks start.
+  uint64_t ReadBagHeader() {
+    absl::StatusOr<FileRecord> header = file_.ReadRecord(kVersionLineSize);
+    uint64_t index_position = 0;
+    if (!header.ok() || header->op != kOpBagHeader ||
+        !GetField(header->fields, "index_pos", &index_position) ||
+        !GetField(header->fields, "conn_count", &connection_count_) ||
+        !GetField(header->fields, "chunk_count", &chunk_count_)) {
+      no_index_reason_ = "the bag header is damaged";
+      return SkipDamage(
+          kVersionLineSize,
+          header.ok() ? std::optional<uint64_t>(header->end()) : std::nullopt,
+          header.ok()
+              ? absl::DataLossError(absl::StrCat(
+                    "damaged bag header record at byte ", kVersionLineSize))
+              : header.status());
+    }
+    header_intact_ = true;
+    if (index_position == 0) {
+      no_index_reason_ =
+          "the bag header's index position is 0 (a recording that was not "
+          "closed; `rosbag reindex` rebuilds the index)";
+    } else if (index_position < header->end() ||
+               index_position >= file_.size()) {
+      no_index_reason_ = absl::StrCat(
+          "truncated: the bag header puts the index at byte ", index_position,
+          " but the file ends at byte ", file_.size());
+    } else {
+      index_position_ = index_position;
+      no_index_reason_ =
+          absl::StrCat("the bag header puts the index at byte ", index_position,
+                       " but no intact index record is there");
+    }
+    return header->end();
+  }
+
+  void UseIndex(IndexSection index) {
+    chunk_area_end_ = index.position;
+    for (const auto& [id, connection] : index.connections) {
+      scan_.connections[id] = connection;
+    }
+    index_ = std::move(index);
+  }
+
+  // Chunks, each followed by its index records, up to the index section.
+  void ScanChunks(uint64_t position) {
+    // The last intact chunk and the damaged part after it, if any, that
+    // index records can belong to (indices in scan_.chunks and scan_.damage;
+    // -1: none).
+    int64_t chunk = -1, damage = -1;
+    while (position < chunk_area_end_) {
+      absl::StatusOr<FileRecord> record = file_.ReadRecord(position);
+      if (!record.ok()) {
+        position = SkipDamage(position, std::nullopt, record.status());
+      } else if (record->op == kOpChunk) {
+        absl::StatusOr<BagChunk> read = ReadIntactChunk(*record);
+        if (!read.ok()) {
+          position = SkipDamage(position, record->end(), read.status());
+        } else {
+          scan_.message_count += read->messages.size();
+          chunk_indexes_[read->position].begin = record->end();
+          chunk_indexes_[read->position].end = record->end();
+          scan_.chunks.push_back(std::move(*read));
+          chunk = static_cast<int64_t>(scan_.chunks.size()) - 1;
+          damage = -1;
+          position = record->end();
+          continue;
+        }
+      } else if (record->op == kOpIndexData && (chunk >= 0 || damage >= 0)) {
+        absl::StatusOr<IndexRecord> index = ReadIndexRecord(file_, *record);
+        if (index.ok() && index->end <= chunk_area_end_) {
+          AddIndexRecord(*index, chunk, damage);
+          position = index->end;
+          continue;
+        }
+        position =
+            SkipDamage(position, std::nullopt,
+                       index.ok() ? absl::DataLossError(absl::StrCat(
+                                        "the index record at byte ", position,
+                                        " overruns the index section"))
+                                  : index.status());
+      } else if ((record->op == kOpConnection || record->op == kOpChunkInfo) &&
+                 !index_.has_value() && AcceptIndexSectionAt(position)) {
+        return;
+      } else {
+        position =
+            SkipDamage(position, std::nullopt,
+                       absl::DataLossError(absl::StrCat(
+                           "unexpected record (op ", int{record->op},
+                           ") at byte ", position, " among the chunks")));
+      }
+      damage = static_cast<int64_t>(scan_.damage.size()) - 1;
+    }
+  }
+
+  // The chunk record 'record', read and checked whole, within the chunks.
+  absl::StatusOr<BagChunk> ReadIntactChunk(const FileRecord& record) {
+    if (record.end() > chunk_area_end_) {
+      return absl::DataLossError(absl::StrCat(
+          "damaged chunk at byte ", record.position, ": its ", record.data_size,
+          " bytes of data overrun the index at byte ", chunk_area_end_));
+    }
+    return ReadChunk(file_, record, &scan_.connections);
+  }
+
+  // An index record after a damaged part is the intact chunk's before it if
+  // its entries are that chunk's messages; else it counts the messages of the
+  // damaged chunk.
+  void AddIndexRecord(const IndexRecord& index, int64_t chunk, int64_t damage) {
+    if (chunk >= 0 &&
+        (damage < 0 || IndexesChunk(index, scan_.chunks[chunk]))) {
+      ChunkIndex& chunk_index = chunk_indexes_[scan_.chunks[chunk].position];
+      std::vector<IndexEntry>& entries = chunk_index.entries[index.connection];
+      entries.insert(entries.end(), index.entries.begin(), index.entries.end());
+      chunk_index.end = index.end;
+    } else {
+      // Counts the messages of the damaged chunk before it.
+      indexed_lost_[damage] += index.entries.size();
+    }
+  }
+
+  static bool IndexesChunk(const IndexRecord& index, const BagChunk& chunk) {
+    for (const IndexEntry& entry : index.entries) {
+      const auto same = [&](const BagMessageRecord& message) {
+        return message.offset == entry.offset && message.time == entry.time &&
+               message.connection == index.connection;
+      };
+      if (std::none_of(chunk.messages.begin(), chunk.messages.end(), same)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // With the index position unknown: a connection or chunk info record at
+  // 'position' starts the index section if every record from there to the
+  // end of the file is intact (inside an uncompressed chunk a connection
+  // record is followed by messages).
+  bool AcceptIndexSectionAt(uint64_t position) {
+    IndexSection index = ParseIndexSection(file_, position);
+    if (!index.status.ok()) return false;
+    UseIndex(std::move(index));
+    return true;
+  }
+
+  // Records damage from 'position' to the next intact-looking record (the
+  // end the damaged record claims if a record starts there, a chunk the index
+  // names, a plausible record header found searching) and returns where that
+  // is.
+  uint64_t SkipDamage(uint64_t position, std::optional<uint64_t> claimed_end,
+                      const absl::Status& why) {
+    uint64_t bound = chunk_area_end_;
+    if (index_.has_value()) {
+      const auto next = index_->chunk_infos.upper_bound(position);
+      if (next != index_->chunk_infos.end()) {
+        bound = std::min(bound, next->first);
+      }
+    }
+    std::vector<uint8_t> ops = {kOpChunk, kOpIndexData};
+    if (!index_.has_value()) {
+      ops.push_back(kOpConnection);
+      ops.push_back(kOpChunkInfo);
+    }
+    uint64_t next = 0;
+    if (claimed_end.has_value() && *claimed_end > position &&
+        *claimed_end <= bound &&
+        (*claimed_end == bound ||
+         NextRecord(*claimed_end, *claimed_end + 1, ops) == *claimed_end)) {
+      next = *claimed_end;
+    } else {
+      next = NextRecord(position + 1, bound, ops);
+    }
+    BagDamage damage;
+    damage.position = position;
+    damage.size = next - position;
+    damage.reason = std::string(why.message());
+    scan_.damage.push_back(std::move(damage));
+    return next;
+  }
+
+  // The first plausible record with one of 'ops' in [from, bound), or
+  // 'bound'. With the index position unknown, a connection or chunk info
+  // record counts only where an intact index section starts (one inside an
+  // uncompressed chunk is followed by message records).
+  uint64_t NextRecord(uint64_t from, uint64_t bound,
+                      const std::vector<uint8_t>& ops) {
+    while (from < bound) {
+      const uint64_t next = FindPlausibleRecord(file_, from, bound, ops);
+      if (next == bound || index_.has_value()) return next;
+      absl::StatusOr<FileRecord> record = file_.ReadRecord(next);
+      if (record.ok() && record->op != kOpConnection &&
+          record->op != kOpChunkInfo) {
+        return next;
+      }
+      if (ParseIndexSection(file_, next).status.ok()) return next;
+      from = next + 1;
+    }
+    return bound;
+  }
+
+  void AddDamage(uint64_t position, uint64_t end, int64_t messages_lost,
+                 std::string reason) {
+    BagDamage damage;
+    damage.position = position;
+    damage.size = end > position ? end - position : 0;
+    damage.messages_lost = messages_lost;
+    damage.reason = std::move(reason);
+    known_lost_.insert(scan_.damage.size());
+    scan_.damage.push_back(std::move(damage));
+  }
+
+  // A missing or damaged index section loses no message (the chunks hold
+  // them), but librosbag cannot be given the file.
+  void CheckIndexSection() {
+    if (!index_.has_value()) {
+      AddDamage(
+          file_.size(), file_.size(), 0,
+          absl::StrCat("no index section: ", no_index_reason_.empty()
+                                                 ? std::string("none found")
+                                                 : no_index_reason_));
+      return;
+    }
+    if (!index_->status.ok()) {
+      AddDamage(
+          index_->damage_position, file_.size(), 0,
+          absl::StrCat("damaged index section: ", index_->status.message()));
+    }
+  }
+
+  // What librosbag relies on: each chunk's index records point at its
+  // messages, the index section names every chunk with its counts, and the
+  // bag header's counts agree.
+  void CheckIndexAgainstChunks() {
+    for (const BagChunk& chunk : scan_.chunks) {
+      const ChunkIndex& index = chunk_indexes_[chunk.position];
+      if (absl::Status s = CheckIndexAgainstChunk(chunk, index); !s.ok()) {
+        AddDamage(index.begin, index.end, 0, std::string(s.message()));
+        return;
+      }
+      const auto info = index_->chunk_infos.find(chunk.position);
+      if (info == index_->chunk_infos.end() ||
+          !ChunkInfoAgrees(info->second, chunk, index)) {
+        AddDamage(info == index_->chunk_infos.end()
+                      ? index_->position
+                      : info->second.record_position,
+                  file_.size(), 0,
+                  absl::StrCat("damaged index section: its chunk info "
+                               "disagrees with the index of the chunk at "
+                               "byte ",
+                               chunk.position));
+        return;
+      }
+    }
+    if (!header_intact_ || index_->connection_records != connection_count_ ||
+        index_->chunk_infos.size() != chunk_count_ ||
+        chunk_count_ != scan_.chunks.size()) {
+      AddDamage(
+          index_->position, file_.size(), 0,
+          absl::StrCat("the bag header announces ", connection_count_,
+                       " connections and ", chunk_count_,
+                       " chunks, the index holds ", index_->connection_records,
+                       " and ", index_->chunk_infos.size(), " (",
+                       scan_.chunks.size(),
+                       " chunks in the file); truncated or damaged "
+                       "index"));
+    }
+  }
+
+  // The chunk info's counts are the index's, and its time span the chunk's
+  // (librosbag's View skips chunks outside the span it is asked for).
+  static bool ChunkInfoAgrees(const ChunkInfo& info, const BagChunk& chunk,
+                              const ChunkIndex& index) {
+    if (info.counts.size() != index.entries.size()) return false;
+    for (const auto& [connection, count] : info.counts) {
+      const auto it = index.entries.find(connection);
+      if (it == index.entries.end() || it->second.size() != count) {
+        return false;
+      }
+    }
+    if (chunk.messages.empty()) return true;
+    const auto [first, last] = std::minmax_element(
+        chunk.messages.begin(), chunk.messages.end(),
+        [](const BagMessageRecord& a, const BagMessageRecord& b) {
+          return a.time < b.time;
+        });
+    return info.start_time == first->time && info.end_time == last->time;
+  }
+
+  // A message whose connection record was lost with a damaged part cannot
+  // be read (no topic, no type): it is lost too.
+  void DropMessagesOnUnknownConnections() {
+    for (BagChunk& chunk : scan_.chunks) {
+      const auto unknown = [this](const BagMessageRecord& message) {
+        return scan_.connections.count(message.connection) == 0;
+      };
+      const auto first =
+          std::remove_if(chunk.messages.begin(), chunk.messages.end(), unknown);
+      const int64_t dropped = chunk.messages.end() - first;
+      if (dropped == 0) continue;
+      chunk.messages.erase(first, chunk.messages.end());
+      scan_.message_count -= dropped;
+      AddDamage(chunk.position, chunk.position, dropped,
+                absl::StrCat("chunk at byte ", chunk.position, ": ", dropped,
+                             " messages on connections whose connection "
+                             "record was in a damaged part"));
+    }
+  }
+
+  // Messages lost with each damaged part: those of the chunks the index
+  // names inside it, else those its chunk's index records counted.
+  void CountLostMessages() {
+    const bool complete_index = index_.has_value() && index_->status.ok();
+    for (size_t i = 0; i < scan_.damage.size(); ++i) {
+      if (known_lost_.count(i)) continue;
+      BagDamage& damage = scan_.damage[i];
+      int64_t from_index = 0;
+      bool named = false;
+      if (index_.has_value()) {
+        for (auto it = index_->chunk_infos.lower_bound(damage.position);
+             it != index_->chunk_infos.end() &&
+             it->first < damage.position + std::max<uint64_t>(damage.size, 1);
+             ++it) {
+          from_index += it->second.total;
+          named = true;
+        }
+      }
+      if (named || complete_index) {
+        damage.messages_lost = from_index;
+      } else if (indexed_lost_.count(i)) {
+        damage.messages_lost = indexed_lost_[i];
+      }
+    }
+  }
+
+  FileReader& file_;
+  BagFileScan& scan_;
+  bool header_intact_ = false;
+  uint32_t connection_count_ = 0, chunk_count_ = 0;
+  // Where the bag header puts the index section, if that is in the file.
+  std::optional<uint64_t> index_position_;
+  std::string no_index_reason_;
+  std::optional<IndexSection> index_;
+  uint64_t chunk_area_end_ = 0;
+  std::map<uint64_t, ChunkIndex> chunk_indexes_;  // by chunk position
+  // Per damaged part (index in scan_.damage): messages the index records
+  // after it count, and the parts whose loss is known already.
+  std::map<size_t, int64_t> indexed_lost_;
+  std::set<size_t> known_lost_;
+};
 
 // Reads an intact bag through librosbag.
 class ViewReader : public BagMessageReader {
@@ -524,6 +1000,7 @@ class ViewReader : public BagMessageReader {
     }
   }
   int64_t total_messages() const override { return total_; }
+  const std::vector<BagDamage>& damage() const override { return no_damage_; }
 
  private:
   std::string path_;
@@ -532,75 +1009,83 @@ class ViewReader : public BagMessageReader {
   rosbag::View::iterator it_;
   int64_t index_ = 0;
   int64_t total_ = 0;
+  const std::vector<BagDamage> no_damage_;
 };
 
-// Reads the intact chunks of a damaged bag in file order, then returns the
-// damage.
+// Reads the intact chunks of a damaged bag: their messages merged in time
+// order (ties in file order), as librosbag's View gives an intact bag's.
 class RecoveryReader : public BagMessageReader {
  public:
   RecoveryReader(BagFileScan scan, const TopicFilter& topic_filter)
-      : scan_(std::move(scan)), topic_filter_(topic_filter) {
-    for (const BagChunk& chunk : scan_.chunks) {
-      for (const BagMessageRecord& message : chunk.messages) {
-        if (Accepts(message)) ++total_;
+      : scan_(std::move(scan)) {
+    for (uint32_t c = 0; c < scan_.chunks.size(); ++c) {
+      const BagChunk& chunk = scan_.chunks[c];
+      for (uint32_t m = 0; m < chunk.messages.size(); ++m) {
+        const BagConnection& connection =
+            scan_.connections.at(chunk.messages[m].connection);
+        if (topic_filter(connection.topic)) {
+          order_.push_back({chunk.messages[m].time, c, m});
+        }
       }
     }
+    std::stable_sort(
+        order_.begin(), order_.end(),
+        [](const Entry& a, const Entry& b) { return a.time < b.time; });
   }
 
   absl::StatusOr<std::optional<RawBagMessage>> Next() override {
-    while (chunk_index_ < scan_.chunks.size()) {
-      const BagChunk& chunk = scan_.chunks[chunk_index_];
-      if (chunk_data_.empty() && !chunk.messages.empty() &&
-          message_index_ == 0) {
-        absl::StatusOr<std::vector<uint8_t>> data = ReadChunkData(scan_, chunk);
-        if (!data.ok()) return data.status();
-        chunk_data_ = std::move(*data);
-      }
-      while (message_index_ < chunk.messages.size()) {
-        const BagMessageRecord& record = chunk.messages[message_index_++];
-        if (!Accepts(record)) continue;
-        const BagConnection& connection =
-            scan_.connections.at(record.connection);
-        RawBagMessage message;
-        message.topic = connection.topic;
-        message.datatype = connection.datatype;
-        message.md5sum = connection.md5sum;
-        message.bag_time = record.time;
-        const uint8_t* begin =
-            chunk_data_.data() + record.offset + 0;  // record start
-        // Skip the record header to the serialized message.
-        uint32_t header_size;
-        std::memcpy(&header_size, begin, 4);
-        const uint8_t* payload = begin + 4 + header_size + 4;
-        message.bytes.assign(payload, payload + record.size);
-        last_time_ = record.time;
-        ++delivered_;
-        return message;
-      }
-      ++chunk_index_;
-      message_index_ = 0;
-      chunk_data_.clear();
-    }
-    return absl::DataLossError(
-        absl::StrCat(scan_.damage.message(), " (", delivered_,
-                     " messages read before it, the last at bag time ",
-                     TimeString(last_time_), ")"));
+    if (next_ == order_.size()) return std::nullopt;
+    const Entry& entry = order_[next_];
+    absl::StatusOr<const std::vector<uint8_t>*> data = ChunkData(entry.chunk);
+    if (!data.ok()) return data.status();
+    const BagMessageRecord& record =
+        scan_.chunks[entry.chunk].messages[entry.message];
+    const BagConnection& connection = scan_.connections.at(record.connection);
+    RawBagMessage message;
+    message.topic = connection.topic;
+    message.datatype = connection.datatype;
+    message.md5sum = connection.md5sum;
+    message.bag_time = record.time;
+    // The record at 'offset' was checked by the scan: skip its header to the
+    // serialized message.
+    const uint8_t* begin = (*data)->data() + record.offset;
+    uint32_t header_size;
+    std::memcpy(&header_size, begin, 4);
+    const uint8_t* payload = begin + 4 + header_size + 4;
+    message.bytes.assign(payload, payload + record.size);
+    ++next_;
+    return message;
   }
-  int64_t total_messages() const override { return total_; }
+  int64_t total_messages() const override { return order_.size(); }
+  const std::vector<BagDamage>& damage() const override { return scan_.damage; }
 
  private:
-  bool Accepts(const BagMessageRecord& record) const {
-    return topic_filter_(scan_.connections.at(record.connection).topic);
+  struct Entry {
+    common::Time time;
+    uint32_t chunk;    // in scan_.chunks
+    uint32_t message;  // in its messages
+  };
+
+  // The decompressed data of chunk 'index', from the last few used.
+  absl::StatusOr<const std::vector<uint8_t>*> ChunkData(uint32_t index) {
+    for (auto it = cache_.begin(); it != cache_.end(); ++it) {
+      if (it->first == index) {
+        cache_.splice(cache_.begin(), cache_, it);
+        return &cache_.front().second;
+      }
+    }
+    absl::StatusOr<std::vector<uint8_t>> data =
+        ReadChunkData(scan_, scan_.chunks[index]);
+    if (!data.ok()) return data.status();
+    cache_.emplace_front(index, std::move(*data));
+    if (cache_.size() > kCachedChunks) cache_.pop_back();
+    return &cache_.front().second;
   }
 
   BagFileScan scan_;
-  TopicFilter topic_filter_;
-  size_t chunk_index_ = 0;
-  size_t message_index_ = 0;
-  std::vector<uint8_t> chunk_data_;
-  int64_t total_ = 0;
-  int64_t delivered_ = 0;
-  common::Time last_time_;
+  std::vector<Entry> order_;
+  size_t next_ = 0;
+  std::list<std::pair<uint32_t, std::vector<uint8_t>>> cache_;
 };
 
 }  // namespace
@@ -621,7 +1106,7 @@ absl::StatusOr<BagFileScan> ScanBagFile(const std::string& path) {
   if (absl::Status s = file.Read(
           0, std::min<uint64_t>(scan.file_size, kVersionProbeSize), &version);
       !s.ok()) {
-    return s;
+    return absl::DataLossError(absl::StrCat(path, ": ", s.message()));
   }
   if (version.rfind("#ROSRECORD", 0) == 0) {
     return absl::UnimplementedError(absl::StrCat(
@@ -634,33 +1119,64 @@ absl::StatusOr<BagFileScan> ScanBagFile(const std::string& path) {
     return absl::InvalidArgumentError(absl::StrCat(
         path, ": not a ROS bag (it does not start with \"#ROSBAG V2.0\")"));
   }
-  scan.damage = ScanRecords(file, &scan);
+  BagScanner(&file, &scan).Scan();
   return scan;
+}
+
+absl::Status DamageStatus(const BagFileScan& scan) {
+  if (scan.damage.empty()) return absl::OkStatus();
+  uint64_t bytes = 0;
+  int64_t lost = 0;
+  int unknown = 0;
+  for (const BagDamage& damage : scan.damage) {
+    bytes += damage.size;
+    if (damage.messages_lost < 0) {
+      ++unknown;
+    } else {
+      lost += damage.messages_lost;
+    }
+  }
+  std::string message = absl::StrCat(
+      scan.path, ": damaged: ", scan.damage.size(), " part",
+      scan.damage.size() == 1 ? "" : "s", " skipped (", bytes, " bytes, ", lost,
+      " messages lost", unknown > 0 ? " and an unknown number" : "", "); ",
+      scan.message_count, " intact messages read");
+  for (const BagDamage& damage : scan.damage) {
+    absl::StrAppend(&message, "; byte ", damage.position, " (", damage.size,
+                    " bytes): ", damage.reason);
+  }
+  return absl::DataLossError(message);
 }
 
 absl::StatusOr<std::vector<uint8_t>> ReadChunkData(const BagFileScan& scan,
                                                    const BagChunk& chunk) {
   FileReader file(scan.path, scan.file_size);
   std::string compressed;
-  if (absl::Status s =
-          file.Read(chunk.data_position, chunk.compressed_size, &compressed);
-      !s.ok()) {
-    return s;
+  absl::Status status =
+      file.Read(chunk.data_position, chunk.compressed_size, &compressed);
+  absl::StatusOr<std::vector<uint8_t>> data =
+      status.ok() ? Decompress(chunk, compressed)
+                  : absl::StatusOr<std::vector<uint8_t>>(status);
+  if (!data.ok()) {
+    return absl::DataLossError(
+        absl::StrCat(scan.path, ": ", data.status().message()));
   }
-  return Decompress(scan.path, chunk, compressed);
+  return data;
 }
 
 absl::StatusOr<std::unique_ptr<BagMessageReader>> OpenBagMessageReader(
     const std::string& path, const TopicFilter& topic_filter) {
   absl::StatusOr<BagFileScan> scan = ScanBagFile(path);
   if (!scan.ok()) return scan.status();
-  if (scan->damage.ok()) {
+  if (scan->damage.empty()) {
     try {
       return std::unique_ptr<BagMessageReader>(
           std::make_unique<ViewReader>(path, topic_filter));
     } catch (const std::exception& e) {
-      scan->damage = absl::DataLossError(
-          absl::StrCat(path, ": librosbag cannot open it: ", e.what()));
+      BagDamage damage;
+      damage.messages_lost = 0;
+      damage.reason = absl::StrCat("librosbag cannot open it: ", e.what());
+      scan->damage.push_back(std::move(damage));
     }
   }
   return std::unique_ptr<BagMessageReader>(

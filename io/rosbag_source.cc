@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/strip.h"
 #include "io/rosbag_message_conversion.h"
 #include "ros/serialization.h"
 
@@ -51,6 +52,35 @@ absl::StatusOr<std::optional<T>> Decode(const RawBagMessage& raw,
                      " does not decode (", e.what(), ")"));
   }
   return message;
+}
+
+// "2 damaged parts skipped (B bytes, M messages lost), every other message
+// read; the first: FILE: byte P (S bytes, N messages lost): REASON (and K
+// more)".
+absl::Status DamagedInputError(const std::vector<sensor::DamagedPart>& parts) {
+  int64_t bytes = 0, lost = 0;
+  bool unknown = false;
+  for (const sensor::DamagedPart& part : parts) {
+    bytes += part.size;
+    if (part.messages_lost < 0) {
+      unknown = true;
+    } else {
+      lost += part.messages_lost;
+    }
+  }
+  const sensor::DamagedPart& first = parts.front();
+  return absl::DataLossError(absl::StrCat(
+      "damaged input: ", parts.size(), " damaged part",
+      parts.size() == 1 ? "" : "s", " skipped (", bytes, " bytes, ", lost,
+      unknown ? "+" : "", " messages lost), every other message read; the ",
+      "first: ", first.path, ": ",
+      first.position >= 0 ? absl::StrCat("byte ", first.position, " (") : "(",
+      first.size, " bytes, ",
+      first.messages_lost >= 0 ? absl::StrCat(first.messages_lost)
+                               : std::string("unknown"),
+      " messages lost): ", first.reason,
+      parts.size() > 1 ? absl::StrCat(" (and ", parts.size() - 1, " more)")
+                       : std::string()));
 }
 
 }  // namespace
@@ -197,6 +227,11 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
     if (reader_ == nullptr) {
       if (bag_index_ >= bag_paths_.size()) {
         finished_ = true;
+        // Damage ends the input with an error, after everything else.
+        if (!report_.damaged_parts.empty()) {
+          error_ = DamagedInputError(report_.damaged_parts);
+          return error_;
+        }
         break;
       }
       const bool ignore_unknown =
@@ -213,6 +248,12 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
       }
       reader_ = std::move(*reader);
       read_in_bag_ = 0;
+      for (const BagDamage& damage : reader_->damage()) {
+        report_.damaged_parts.push_back({bag_paths_[bag_index_],
+                                         static_cast<int64_t>(damage.position),
+                                         static_cast<int64_t>(damage.size),
+                                         damage.messages_lost, damage.reason});
+      }
     }
     absl::StatusOr<std::optional<RawBagMessage>> raw = reader_->Next();
     if (!raw.ok()) {
@@ -228,8 +269,13 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
     absl::StatusOr<std::optional<sensor::SensorMessage>> message =
         Convert(**raw);
     if (!message.ok()) {
-      error_ = message.status();
-      return error_;
+      // A message that does not decode is lost alone.
+      const std::string& path = bag_paths_[bag_index_];
+      report_.damaged_parts.push_back(
+          {path, -1, static_cast<int64_t>((*raw)->bytes.size()), 1,
+           std::string(
+               absl::StripPrefix(message.status().message(), path + ": "))});
+      continue;
     }
     if (message->has_value()) return message;
   }

@@ -33,10 +33,13 @@ namespace io {
 // without a valid beam, images of other encodings, unsupported distortion
 // models. Beams dropped from delivered scans are counted per reason.
 //
-// A damaged bag (truncated, flipped bytes, a message that does not decode)
-// ends the source with a DataLoss error naming the file and the position;
-// the messages before the damage are delivered first. A file that is not a
-// ROS bag, or one of format 1.2, is an error naming the file.
+// A damaged part of a bag (a chunk, its index, a truncated tail, a message
+// that does not decode) is skipped and listed in the report's damaged_parts
+// (file, byte offset, size, messages lost, why); reading goes on at the next
+// intact chunk and with the next bag, and once everything else was delivered
+// the source ends with a DataLoss error naming the first damaged part. A file
+// that is not a ROS bag, or one of format 1.2, is an error naming the file
+// where it comes.
 class RosbagSource : public sensor::SensorSource {
  public:
   static absl::StatusOr<std::unique_ptr<RosbagSource>> Create(

@@ -14,6 +14,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/rosbag_file.h"
+#include "io/testing/chunked_test_bag.h"
 
 namespace thermal_slam {
 namespace io {
@@ -390,7 +391,8 @@ TEST(RosbagSourceTest, TruncatedBagKeepsTheIntactChunks) {
 
 TEST(RosbagSourceTest, DamagedIndexEntryIsCaughtBeforeLibrosbag) {
   // Pointing an index entry outside its chunk made librosbag read out of
-  // bounds (SIGBUS); it must be an error after the chunk's good messages.
+  // bounds (SIGBUS). It must not reach librosbag; the chunks' records are
+  // intact, so every message is read, and the input ends with the error.
   ASSERT_TRUE(DataFileExists(kBags + "laser_scan_matcher_demo.bag"));
   std::string bytes = Slurp(kBags + "laser_scan_matcher_demo.bag");
   // Index record of chunk 1 at byte 792650: 4 + 47 header bytes + 4, then
@@ -404,8 +406,95 @@ TEST(RosbagSourceTest, DamagedIndexEntryIsCaughtBeforeLibrosbag) {
   EXPECT_THAT(std::string(result.status.message()), HasSubstr("index"));
   EXPECT_THAT(std::string(result.status.message()),
               HasSubstr("chunk at byte 4117"));
-  // Chunk 1's records are intact; the damage stops the scan after it.
-  EXPECT_EQ(result.messages.size(), 278u);
+  EXPECT_EQ(result.messages.size(), 360u);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  const sensor::DamagedPart& part = result.report.damaged_parts[0];
+  EXPECT_EQ(part.path, path);
+  EXPECT_EQ(part.position, 792650);  // the chunk's index records
+  EXPECT_EQ(part.messages_lost, 0);
+}
+
+// A bag of many chunks (io/testing/chunked_test_bag.h) with one chunk's data
+// flipped, then an intact bag: only that chunk's messages are lost, the next
+// bag is read, and the input ends with an error naming the damaged part.
+TEST(RosbagSourceTest, DamagedChunkIsSkippedAndReadingGoesOn) {
+  const std::string intact = TempDir() + "chunked.bag";
+  testing::WriteChunkedTestBag(intact, rosbag::compression::LZ4, 1000, 4096);
+  const std::string later = TempDir() + "chunked_later.bag";
+  testing::WriteChunkedTestBag(later, rosbag::compression::LZ4, 1000, 4096,
+                               200.);
+  absl::StatusOr<BagFileScan> scan = ScanBagFile(intact);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  ASSERT_GE(scan->chunks.size(), 10u);
+  const BagChunk& chunk = scan->chunks[scan->chunks.size() / 2];
+  int64_t lost_imu = 0;
+  for (const BagMessageRecord& m : chunk.messages) {
+    lost_imu += scan->connections.at(m.connection).topic == "/imu";
+  }
+  std::string bytes = Slurp(intact);
+  testing::FlipChunkData(&bytes, chunk.data_position, chunk.compressed_size);
+  const std::string damaged = TempDir() + "chunked_damaged.bag";
+  Spit(damaged, bytes);
+  const ReadResult result = ReadAll(Options(), {damaged, later});
+  EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(std::string(result.status.message()),
+              HasSubstr(absl::StrCat(damaged, ": byte ", chunk.position)));
+  EXPECT_EQ(result.counts.at("/imu"), 2000 - lost_imu);
+  EXPECT_EQ(result.counts.at("/scan"),
+            200 - static_cast<int64_t>(chunk.messages.size()) + lost_imu);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  const sensor::DamagedPart& part = result.report.damaged_parts[0];
+  EXPECT_EQ(part.path, damaged);
+  EXPECT_EQ(part.position, static_cast<int64_t>(chunk.position));
+  EXPECT_EQ(part.messages_lost, static_cast<int64_t>(chunk.messages.size()));
+  // Time order per sensor, across the damaged part too.
+  std::map<std::string, common::Time> last;
+  for (const sensor::SensorMessage& message : result.messages) {
+    const common::Time time = sensor::GetTime(message);
+    if (last.count(message.sensor_id)) {
+      EXPECT_GT(time, last[message.sensor_id]);
+    }
+    last[message.sensor_id] = time;
+  }
+}
+
+// Bytes that do not decode inside an intact record (a LaserScan's ranges
+// length) lose that message alone.
+TEST(RosbagSourceTest, MessageThatDoesNotDecodeIsLostAlone) {
+  const std::string intact = TempDir() + "undecodable.bag";
+  testing::WriteChunkedTestBag(intact, rosbag::compression::Uncompressed, 1000,
+                               4096);
+  absl::StatusOr<BagFileScan> scan = ScanBagFile(intact);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  const BagChunk& chunk = scan->chunks[scan->chunks.size() / 2];
+  const BagMessageRecord* scan_record = nullptr;
+  for (const BagMessageRecord& m : chunk.messages) {
+    if (scan->connections.at(m.connection).topic == "/scan") scan_record = &m;
+  }
+  ASSERT_NE(scan_record, nullptr);
+  std::string bytes = Slurp(intact);
+  // The record's header length, then the serialized LaserScan: header (seq,
+  // stamp, frame_id "laser"), seven floats, then the ranges' length.
+  const uint64_t record = chunk.data_position + scan_record->offset;
+  uint32_t header_size;
+  std::memcpy(&header_size, bytes.data() + record, 4);
+  const uint64_t ranges = record + 4 + header_size + 4 + 4 + 8 + 4 + 5 + 28;
+  uint32_t num_ranges;
+  std::memcpy(&num_ranges, bytes.data() + ranges, 4);
+  ASSERT_EQ(num_ranges, 90u);
+  const uint32_t huge = 0x7ffffff0u;
+  std::memcpy(bytes.data() + ranges, &huge, 4);
+  const std::string damaged = TempDir() + "undecodable_damaged.bag";
+  Spit(damaged, bytes);
+  const ReadResult result = ReadAll(Options(), {damaged});
+  EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
+  EXPECT_EQ(result.counts.at("/imu"), 1000);
+  EXPECT_EQ(result.counts.at("/scan"), 99);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  const sensor::DamagedPart& part = result.report.damaged_parts[0];
+  EXPECT_EQ(part.messages_lost, 1);
+  EXPECT_THAT(part.reason, HasSubstr("topic /scan"));
+  EXPECT_THAT(part.reason, HasSubstr("does not decode"));
 }
 
 TEST(RosbagSourceTest, FlippedBytesNeverCrash) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace thermal_slam {
 namespace sensor {
@@ -18,8 +19,20 @@ struct TopicReport {
   std::map<std::string, int64_t> dropped_beams;
 };
 
+// A part of an input that was damaged and skipped (a bag chunk, an index, a
+// truncated tail, a message that does not decode); the source read on after
+// it.
+struct DamagedPart {
+  std::string path;
+  int64_t position = -1;       // byte offset in the file; -1: not known
+  int64_t size = 0;            // bytes skipped
+  int64_t messages_lost = -1;  // on all topics; -1: not known
+  std::string reason;
+};
+
 struct SourceReport {
   std::map<std::string, TopicReport> topics;
+  std::vector<DamagedPart> damaged_parts;  // in the order they were found
 
   void CountMessage(const std::string& topic) { ++topics[topic].messages; }
   void CountRejected(const std::string& topic, const std::string& reason) {

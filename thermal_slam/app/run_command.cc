@@ -95,6 +95,7 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       FLAGS_output_dir, result->state_file_bytes, result->state_save_seconds);
   std::cout << "wrote " << FLAGS_output_dir
             << "/{state.pbstream,trajectory.tum,map.png,map.pgm,map.yaml}\n";
+  std::cout << DamagedInputSummary(result->report);
   // Last, where it is seen: a thermal run without a thermal map.
   const std::string thermal_warning =
       result->thermal.has_value()
@@ -103,10 +104,9 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
           : "";
   std::cout << thermal_warning;
   if (!result->input_status.ok()) {
-    std::cerr
-        << "run: input ended with an error (outputs hold what was read before "
-           "it): "
-        << result->input_status.message() << "\n";
+    std::cerr << "run: input ended with an error (the outputs hold everything "
+                 "read): "
+              << result->input_status.message() << "\n";
     return 1;
   }
   if (!thermal_warning.empty() && !FLAGS_allow_missing_thermal) return 1;

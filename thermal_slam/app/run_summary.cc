@@ -117,6 +117,42 @@ MissingThermalCause FindMissingThermalCause(
 
 }  // namespace
 
+std::string DamagedInputSummary(const sensor::SourceReport& report) {
+  const std::vector<sensor::DamagedPart>& parts = report.damaged_parts;
+  if (parts.empty()) return "";
+  int64_t bytes = 0, lost = 0;
+  bool unknown = false;
+  for (const sensor::DamagedPart& part : parts) {
+    bytes += part.size;
+    if (part.messages_lost < 0) {
+      unknown = true;
+    } else {
+      lost += part.messages_lost;
+    }
+  }
+  std::string out = absl::StrCat(
+      "damaged input: ", parts.size(), parts.size() == 1 ? " part" : " parts",
+      " skipped, ", bytes, " bytes, ", lost, " messages lost",
+      unknown ? " (and an unknown number where no intact index counts them)"
+              : "",
+      ":\n");
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (i == kMaxDamagedPartLines) {
+      absl::StrAppend(&out, "  ... and ", parts.size() - i, " more\n");
+      break;
+    }
+    const sensor::DamagedPart& part = parts[i];
+    absl::StrAppend(
+        &out, "  ", part.path, ": ",
+        part.position >= 0 ? absl::StrCat("byte ", part.position, ", ") : "",
+        part.size, " bytes, ",
+        part.messages_lost >= 0 ? absl::StrCat(part.messages_lost)
+                                : std::string("unknown"),
+        " messages lost: ", part.reason, "\n");
+  }
+  return out;
+}
+
 std::string MissingThermalCameraWarning(
     const proto::ThermalSlamOptions& options,
     const sensor::SourceReport& report,

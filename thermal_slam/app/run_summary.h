@@ -33,6 +33,15 @@ std::string LocalSlamSummary(
 std::string GlobalSlamSummary(
     const mapping::PoseGraph2D::Statistics& statistics);
 
+// The damaged parts of the input the source skipped (SourceReport::
+// damaged_parts), "" when there are none, e.g.
+//   damaged input: 1 part skipped, 788533 bytes, 278 messages lost:
+//     /data/a.bag: byte 4117, 788533 bytes, 278 messages lost: damaged bz2
+//     chunk at byte 4117: ...
+// At most kMaxDamagedPartLines parts are listed, then how many more.
+inline constexpr int kMaxDamagedPartLines = 20;
+std::string DamagedInputSummary(const sensor::SourceReport& report);
+
 // The warning line `run` ends its summary with when the thermal plugin is on
 // (thermal.enabled) but the camera gave no usable image, so the run has no
 // thermal map: the topic, how many images arrived, why none was used and what

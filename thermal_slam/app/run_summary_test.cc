@@ -1,5 +1,7 @@
 #include "thermal_slam/app/run_summary.h"
 
+#include <algorithm>
+
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -175,12 +177,13 @@ TEST(MissingThermalCameraWarningTest, EveryImageOfAnUnsupportedEncoding) {
 
 TEST(MissingThermalCameraWarningTest, NoMessageOnTheTopic) {
   // Also with no node at all: the camera sent nothing.
-  EXPECT_EQ(MissingThermalCameraWarning(ThermalRobot(), {}, {}),
-            "warning: thermal camera: no message arrived on "
-            "/thermal/image_raw, so there is no thermal map. Set "
-            "sensors.thermal_camera.image_topic to the topic of the camera's "
-            "images; or set thermal.enabled = false for a robot without a "
-            "thermal camera. --allow_missing_thermal lets such a run exit 0.\n");
+  EXPECT_EQ(
+      MissingThermalCameraWarning(ThermalRobot(), {}, {}),
+      "warning: thermal camera: no message arrived on "
+      "/thermal/image_raw, so there is no thermal map. Set "
+      "sensors.thermal_camera.image_topic to the topic of the camera's "
+      "images; or set thermal.enabled = false for a robot without a "
+      "thermal camera. --allow_missing_thermal lets such a run exit 0.\n");
 }
 
 TEST(MissingThermalCameraWarningTest, OtherRejectionsSayWhatWasWrong) {
@@ -230,6 +233,48 @@ TEST(MissingThermalCameraWarningTest, DeliveredButNotUsed) {
                   "none decoded (first error: image on /thermal/image_raw is "
                   "4x3 but ...), so there is no thermal map. Check "
                   "sensors.thermal_camera.encoding"));
+}
+
+TEST(DamagedInputSummaryTest, NothingWithoutDamage) {
+  EXPECT_EQ(DamagedInputSummary({}), "");
+}
+
+TEST(DamagedInputSummaryTest, OneLinePerPart) {
+  sensor::SourceReport report;
+  report.damaged_parts.push_back(
+      {"/data/a.bag", 4117, 788533, 278, "damaged bz2 chunk at byte 4117"});
+  report.damaged_parts.push_back(
+      {"/data/a.bag", 1029025, 0, 0, "no index section: truncated"});
+  report.damaged_parts.push_back({"/data/b.bag", -1, 812, 1,
+                                  "message #7 (topic /scan, bag time 3.2): "
+                                  "damaged message: does not decode"});
+  report.damaged_parts.push_back(
+      {"/data/c.bag", 900000, 131557, -1, "truncated: ..."});
+  EXPECT_EQ(DamagedInputSummary(report),
+            "damaged input: 4 parts skipped, 920902 bytes, 279 messages lost "
+            "(and an unknown number where no intact index counts them):\n"
+            "  /data/a.bag: byte 4117, 788533 bytes, 278 messages lost: "
+            "damaged bz2 chunk at byte 4117\n"
+            "  /data/a.bag: byte 1029025, 0 bytes, 0 messages lost: no index "
+            "section: truncated\n"
+            "  /data/b.bag: 812 bytes, 1 messages lost: message #7 (topic "
+            "/scan, bag time 3.2): damaged message: does not decode\n"
+            "  /data/c.bag: byte 900000, 131557 bytes, unknown messages lost: "
+            "truncated: ...\n");
+}
+
+TEST(DamagedInputSummaryTest, LongListsAreCut) {
+  sensor::SourceReport report;
+  for (int i = 0; i < kMaxDamagedPartLines + 5; ++i) {
+    report.damaged_parts.push_back({"/a.bag", 1000 * i, 10, 2, "damaged"});
+  }
+  const std::string summary = DamagedInputSummary(report);
+  EXPECT_THAT(summary, ::testing::StartsWith(
+                           "damaged input: 25 parts skipped, 250 bytes, 50 "
+                           "messages lost:\n"));
+  EXPECT_THAT(summary, ::testing::EndsWith("  ... and 5 more\n"));
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'),
+            kMaxDamagedPartLines + 2);
 }
 
 }  // namespace
