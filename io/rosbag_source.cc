@@ -1,5 +1,6 @@
 #include "io/rosbag_source.h"
 
+#include <cstring>
 #include <filesystem>
 #include <utility>
 
@@ -23,6 +24,79 @@ std::string Position(const std::string& path, int64_t index,
                       ", bag time ", common::ToString(raw.bag_time), ")");
 }
 
+// Walks the length fields of a serialized ROS message. ROS's deserializer
+// resizes a vector to the length it reads before it checks that the bytes are
+// there, so one damaged length asks for gigabytes (8 GB and 27 s for a
+// LaserScan's ranges): the lengths are checked against the bytes first.
+class LengthWalker {
+ public:
+  explicit LengthWalker(const std::vector<uint8_t>& bytes)
+      : data_(bytes.data()), left_(bytes.size()) {}
+
+  bool Skip(uint64_t n) {
+    if (n > left_) return false;
+    data_ += n;
+    left_ -= n;
+    return true;
+  }
+  // A length field, for elements of at least 'element_size' bytes.
+  bool Length(uint64_t element_size, uint32_t* n) {
+    if (left_ < 4) return false;
+    std::memcpy(n, data_, 4);
+    return Skip(4) && *n <= left_ / element_size;
+  }
+  bool Array(uint64_t element_size) {
+    uint32_t n;
+    return Length(element_size, &n) && Skip(n * element_size);
+  }
+  bool String() { return Array(1); }
+  bool Header() { return Skip(4 + 8) && String(); }
+  // A LaserEcho[] (each a float32[]).
+  bool Echoes() {
+    uint32_t n;
+    if (!Length(4, &n)) return false;
+    for (uint32_t i = 0; i < n; ++i) {
+      if (!Array(4)) return false;
+    }
+    return true;
+  }
+
+ private:
+  const uint8_t* data_;
+  uint64_t left_;
+};
+
+// Whether the vector lengths in 'bytes' fit them (types without vectors:
+// true; strings are checked before they are allocated).
+template <typename T>
+bool LengthsFit(const std::vector<uint8_t>&) {
+  return true;
+}
+template <>
+bool LengthsFit<sensor_msgs::LaserScan>(const std::vector<uint8_t>& bytes) {
+  LengthWalker walk(bytes);
+  return walk.Header() && walk.Skip(7 * 4) && walk.Array(4) && walk.Array(4);
+}
+template <>
+bool LengthsFit<sensor_msgs::MultiEchoLaserScan>(
+    const std::vector<uint8_t>& bytes) {
+  LengthWalker walk(bytes);
+  return walk.Header() && walk.Skip(7 * 4) && walk.Echoes() && walk.Echoes();
+}
+template <>
+bool LengthsFit<sensor_msgs::Image>(const std::vector<uint8_t>& bytes) {
+  LengthWalker walk(bytes);
+  // height, width, encoding, is_bigendian, step, data.
+  return walk.Header() && walk.Skip(8) && walk.String() && walk.Skip(1 + 4) &&
+         walk.Array(1);
+}
+template <>
+bool LengthsFit<sensor_msgs::CameraInfo>(const std::vector<uint8_t>& bytes) {
+  LengthWalker walk(bytes);
+  // height, width, distortion_model, D; K, R, P, binning and roi are fixed.
+  return walk.Header() && walk.Skip(8) && walk.String() && walk.Array(8);
+}
+
 // Deserializes 'raw' as a T. A type mismatch is a rejection (nullopt with
 // 'reason' set); bytes that do not decode are damage (an error).
 template <typename T>
@@ -35,6 +109,12 @@ absl::StatusOr<std::optional<T>> Decode(const RawBagMessage& raw,
     *reason = absl::StrCat("type ", raw.datatype, " (md5 ", raw.md5sum,
                            ") is not ", ros::message_traits::datatype<T>());
     return std::nullopt;
+  }
+  if (!LengthsFit<T>(raw.bytes)) {
+    return absl::DataLossError(
+        absl::StrCat(position, ": damaged message: ", raw.datatype,
+                     " does not decode (a length field asks for more than its ",
+                     raw.bytes.size(), " bytes)"));
   }
   T message;
   try {

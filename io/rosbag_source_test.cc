@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -15,6 +16,7 @@
 #include "gtest/gtest.h"
 #include "io/rosbag_file.h"
 #include "io/testing/chunked_test_bag.h"
+#include "sensor_msgs/MultiEchoLaserScan.h"
 
 namespace thermal_slam {
 namespace io {
@@ -495,6 +497,60 @@ TEST(RosbagSourceTest, MessageThatDoesNotDecodeIsLostAlone) {
   EXPECT_EQ(part.messages_lost, 1);
   EXPECT_THAT(part.reason, HasSubstr("topic /scan"));
   EXPECT_THAT(part.reason, HasSubstr("does not decode"));
+}
+
+// Multi-echo scans decode (their nested lengths are walked before ROS's
+// deserializer allocates), and one whose first beam claims 2^30 echoes is
+// lost alone.
+TEST(RosbagSourceTest, MultiEchoScansAndADamagedEchoLength) {
+  const std::string path = TempDir() + "multi_echo.bag";
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    for (int k = 0; k < 3; ++k) {
+      sensor_msgs::MultiEchoLaserScan scan;
+      scan.header.stamp = ros::Time(100. + 0.1 * k);
+      scan.header.frame_id = "laser";
+      scan.angle_min = -0.1f;
+      scan.angle_increment = 0.1f;
+      scan.angle_max = 0.1f;
+      scan.range_min = 0.1f;
+      scan.range_max = 20.f;
+      for (int b = 0; b < 3; ++b) {
+        sensor_msgs::LaserEcho echo;
+        echo.echoes = {1.f + b, 2.f + b};
+        scan.ranges.push_back(echo);
+        scan.intensities.push_back(echo);
+      }
+      bag.write("/scan", scan.header.stamp, scan);
+    }
+  }
+  const ReadResult intact = ReadAll(Options(), {path});
+  ASSERT_TRUE(intact.status.ok()) << intact.status;
+  EXPECT_EQ(intact.counts.at("/scan"), 3);
+  // The second scan's first echo count: after the header (seq, stamp,
+  // "laser"), seven floats and the ranges' length.
+  std::string bytes = Slurp(path);
+  absl::StatusOr<BagFileScan> scan = ScanBagFile(path);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  const BagChunk& chunk = scan->chunks.at(0);
+  ASSERT_EQ(chunk.compression, "none");
+  const uint64_t record = chunk.data_position + chunk.messages.at(1).offset;
+  uint32_t header_size;
+  std::memcpy(&header_size, bytes.data() + record, 4);
+  const uint64_t echoes = record + 4 + header_size + 4 + 12 + 4 + 5 + 28 + 4;
+  uint32_t count;
+  std::memcpy(&count, bytes.data() + echoes, 4);
+  ASSERT_EQ(count, 2u);
+  const uint32_t huge = 1u << 30;
+  std::memcpy(bytes.data() + echoes, &huge, 4);
+  const std::string damaged = TempDir() + "multi_echo_damaged.bag";
+  Spit(damaged, bytes);
+  const ReadResult result = ReadAll(Options(), {damaged});
+  EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
+  EXPECT_EQ(result.counts.at("/scan"), 2);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  EXPECT_THAT(result.report.damaged_parts[0].reason,
+              HasSubstr("a length field asks for more than"));
 }
 
 TEST(RosbagSourceTest, FlippedBytesNeverCrash) {
