@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <ostream>
 #include <random>
 #include <set>
 #include <string>
@@ -129,6 +130,9 @@ struct CompressionCase {
   const char* name;
   rosbag::compression::CompressionType type;
 };
+
+// Test names and CTest's list show the name, not the struct's bytes.
+void PrintTo(const CompressionCase& c, std::ostream* out) { *out << c.name; }
 
 class DamagedChunksTest : public ::testing::TestWithParam<CompressionCase> {
  protected:
