@@ -1123,31 +1123,6 @@ absl::StatusOr<BagFileScan> ScanBagFile(const std::string& path) {
   return scan;
 }
 
-absl::Status DamageStatus(const BagFileScan& scan) {
-  if (scan.damage.empty()) return absl::OkStatus();
-  uint64_t bytes = 0;
-  int64_t lost = 0;
-  int unknown = 0;
-  for (const BagDamage& damage : scan.damage) {
-    bytes += damage.size;
-    if (damage.messages_lost < 0) {
-      ++unknown;
-    } else {
-      lost += damage.messages_lost;
-    }
-  }
-  std::string message = absl::StrCat(
-      scan.path, ": damaged: ", scan.damage.size(), " part",
-      scan.damage.size() == 1 ? "" : "s", " skipped (", bytes, " bytes, ", lost,
-      " messages lost", unknown > 0 ? " and an unknown number" : "", "); ",
-      scan.message_count, " intact messages read");
-  for (const BagDamage& damage : scan.damage) {
-    absl::StrAppend(&message, "; byte ", damage.position, " (", damage.size,
-                    " bytes): ", damage.reason);
-  }
-  return absl::DataLossError(message);
-}
-
 absl::StatusOr<std::vector<uint8_t>> ReadChunkData(const BagFileScan& scan,
                                                    const BagChunk& chunk) {
   FileReader file(scan.path, scan.file_size);

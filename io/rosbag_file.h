@@ -79,10 +79,6 @@ struct BagFileScan {
 // damaged chunks' messages are lost.
 absl::StatusOr<BagFileScan> ScanBagFile(const std::string& path);
 
-// A DataLoss error naming the file and its damaged parts (position, size,
-// messages lost, why); OK for an intact scan.
-absl::Status DamageStatus(const BagFileScan& scan);
-
 // The decompressed data of 'chunk'.
 absl::StatusOr<std::vector<uint8_t>> ReadChunkData(const BagFileScan& scan,
                                                    const BagChunk& chunk);

@@ -89,7 +89,7 @@ TestBag MakeTestBag(const std::string& name,
   absl::StatusOr<BagFileScan> scan = ScanBagFile(bag.path);
   EXPECT_TRUE(scan.ok()) << scan.status();
   if (scan.ok()) bag.scan = std::move(*scan);
-  EXPECT_TRUE(bag.scan.damage.empty()) << DamageStatus(bag.scan);
+  EXPECT_TRUE(bag.scan.damage.empty()) << bag.scan.damage.front().reason;
   EXPECT_EQ(bag.scan.message_count, 1100);
   EXPECT_GE(bag.scan.chunks.size(), 12u);
   const ReadResult read = ReadBag(bag.path);
@@ -316,22 +316,6 @@ TEST_F(DamagedStructureTest, TruncatedBagLosesItsTail) {
   EXPECT_EQ(result.damage[0].position + result.damage[0].size, cut);
   EXPECT_EQ(result.damage[0].messages_lost, -1);  // no index to count them
   EXPECT_THAT(result.damage[0].reason, HasSubstr("truncated"));
-}
-
-TEST(RosbagFileTest, DamageStatusNamesEveryPart) {
-  BagFileScan scan;
-  scan.path = "/data/a.bag";
-  scan.message_count = 900;
-  EXPECT_TRUE(DamageStatus(scan).ok());
-  scan.damage.push_back({4117, 2000, 278, "damaged bz2 chunk at byte 4117"});
-  scan.damage.push_back({9000, 0, -1, "no index section"});
-  const absl::Status status = DamageStatus(scan);
-  EXPECT_EQ(status.code(), absl::StatusCode::kDataLoss);
-  EXPECT_EQ(status.message(),
-            "/data/a.bag: damaged: 2 parts skipped (2000 bytes, 278 messages "
-            "lost and an unknown number); 900 intact messages read; byte 4117 "
-            "(2000 bytes): damaged bz2 chunk at byte 4117; byte 9000 (0 "
-            "bytes): no index section");
 }
 
 // Flipped bytes anywhere: never a crash or a read out of bounds, never more

@@ -63,8 +63,9 @@ struct OfflineRunResult {
   std::optional<thermal::ThermalPlugin::Statistics> thermal;
   // Reading and loading --load_state.
   double state_load_seconds = 0.;
-  // OK, or the error that ended reading (outputs were still written from what
-  // was read before it).
+  // OK, or the error that ended reading (outputs were still written from
+  // everything read; a damaged part of the input is skipped and reported in
+  // report.damaged_parts, and the input then ends with an error).
   absl::Status input_status;
 };
 
