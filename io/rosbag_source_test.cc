@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -10,18 +11,21 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/testing/scratch_directory.h"
+#include "common/testing/shared_data.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/rosbag_file.h"
+#include "io/testing/chunked_test_bag.h"
+#include "sensor_msgs/MultiEchoLaserScan.h"
 
 namespace thermal_slam {
 namespace io {
 namespace {
 
+using common::testing::DataFileExists;
 using ::testing::HasSubstr;
 
-const std::string kBags =
-    std::string(THERMAL_SLAM_SHARED_DIR) + "/data/rosbags/";
+const std::string kBags = common::testing::SharedDataPath("rosbags/");
 const std::string kPython = "/usr/bin/python3";
 const std::string kScripts =
     std::string(THERMAL_SLAM_SOURCE_DIR) + "/tests/python/";
@@ -256,6 +260,7 @@ TEST(RosbagSourceTest, SeveralBagsInSequence) {
 
 TEST(RosbagSourceTest, HokuyoBagWithWrongIndexDataLengths) {
   const std::string bag = kBags + "laser_scan_matcher_demo.bag";
+  ASSERT_TRUE(DataFileExists(bag));
   auto options = Options();
   const ReadResult result = ReadAll(options, {bag});
   ASSERT_TRUE(result.status.ok()) << result.status;
@@ -296,6 +301,7 @@ TEST(RosbagSourceTest, RealImuBags) {
   };
   for (const auto& bag : bags) {
     SCOPED_TRACE(bag.file);
+    ASSERT_TRUE(DataFileExists(kBags + bag.file));
     auto options = Options();
     options.mutable_sensors()->mutable_imu()->set_topic(bag.topic);
     const ReadResult result = ReadAll(options, {kBags + bag.file});
@@ -317,6 +323,7 @@ TEST(RosbagSourceTest, RealImuBags) {
 
 TEST(RosbagSourceTest, OldFormatIsUnsupported) {
   const std::string bag = kBags + "laser_scan_sparsifier_demo.bag";
+  ASSERT_TRUE(DataFileExists(bag));
   auto options = Options();
   options.mutable_sensors()->mutable_laser()->set_topic("scan");
   const ReadResult result = ReadAll(options, {bag});
@@ -349,6 +356,8 @@ TEST(RosbagSourceTest, NotABag) {
 }
 
 TEST(RosbagSourceTest, TruncatedBagKeepsTheIntactChunks) {
+  ASSERT_TRUE(DataFileExists(kBags + "laser_scan_matcher_demo.bag"));
+  ASSERT_TRUE(DataFileExists(kBags + "sparkfun_razor.bag"));
   const std::string original = Slurp(kBags + "laser_scan_matcher_demo.bag");
   ASSERT_EQ(original.size(), 1031557u);
   // The file: bag header, chunk 1 (278 scans, bytes 4117..792650) and its
@@ -384,7 +393,9 @@ TEST(RosbagSourceTest, TruncatedBagKeepsTheIntactChunks) {
 
 TEST(RosbagSourceTest, DamagedIndexEntryIsCaughtBeforeLibrosbag) {
   // Pointing an index entry outside its chunk made librosbag read out of
-  // bounds (SIGBUS); it must be an error after the chunk's good messages.
+  // bounds (SIGBUS). It must not reach librosbag; the chunks' records are
+  // intact, so every message is read, and the input ends with the error.
+  ASSERT_TRUE(DataFileExists(kBags + "laser_scan_matcher_demo.bag"));
   std::string bytes = Slurp(kBags + "laser_scan_matcher_demo.bag");
   // Index record of chunk 1 at byte 792650: 4 + 47 header bytes + 4, then
   // entries of (sec, nsec, offset).
@@ -397,8 +408,149 @@ TEST(RosbagSourceTest, DamagedIndexEntryIsCaughtBeforeLibrosbag) {
   EXPECT_THAT(std::string(result.status.message()), HasSubstr("index"));
   EXPECT_THAT(std::string(result.status.message()),
               HasSubstr("chunk at byte 4117"));
-  // Chunk 1's records are intact; the damage stops the scan after it.
-  EXPECT_EQ(result.messages.size(), 278u);
+  EXPECT_EQ(result.messages.size(), 360u);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  const sensor::DamagedPart& part = result.report.damaged_parts[0];
+  EXPECT_EQ(part.path, path);
+  EXPECT_EQ(part.position, 792650);  // the chunk's index records
+  EXPECT_EQ(part.messages_lost, 0);
+}
+
+// A bag of many chunks (io/testing/chunked_test_bag.h) with one chunk's data
+// flipped, then an intact bag: only that chunk's messages are lost, the next
+// bag is read, and the input ends with an error naming the damaged part.
+TEST(RosbagSourceTest, DamagedChunkIsSkippedAndReadingGoesOn) {
+  const std::string intact = TempDir() + "chunked.bag";
+  testing::WriteChunkedTestBag(intact, rosbag::compression::LZ4, 1000, 4096);
+  const std::string later = TempDir() + "chunked_later.bag";
+  testing::WriteChunkedTestBag(later, rosbag::compression::LZ4, 1000, 4096,
+                               200.);
+  absl::StatusOr<BagFileScan> scan = ScanBagFile(intact);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  ASSERT_GE(scan->chunks.size(), 10u);
+  const BagChunk& chunk = scan->chunks[scan->chunks.size() / 2];
+  int64_t lost_imu = 0;
+  for (const BagMessageRecord& m : chunk.messages) {
+    lost_imu += scan->connections.at(m.connection).topic == "/imu";
+  }
+  std::string bytes = Slurp(intact);
+  testing::FlipChunkData(&bytes, chunk.data_position, chunk.compressed_size);
+  const std::string damaged = TempDir() + "chunked_damaged.bag";
+  Spit(damaged, bytes);
+  const ReadResult result = ReadAll(Options(), {damaged, later});
+  EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
+  EXPECT_THAT(std::string(result.status.message()),
+              HasSubstr(absl::StrCat(damaged, ": byte ", chunk.position)));
+  EXPECT_EQ(result.counts.at("/imu"), 2000 - lost_imu);
+  EXPECT_EQ(result.counts.at("/scan"),
+            200 - static_cast<int64_t>(chunk.messages.size()) + lost_imu);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  const sensor::DamagedPart& part = result.report.damaged_parts[0];
+  EXPECT_EQ(part.path, damaged);
+  EXPECT_EQ(part.position, static_cast<int64_t>(chunk.position));
+  EXPECT_EQ(part.messages_lost, static_cast<int64_t>(chunk.messages.size()));
+  // Time order per sensor, across the damaged part too.
+  std::map<std::string, common::Time> last;
+  for (const sensor::SensorMessage& message : result.messages) {
+    const common::Time time = sensor::GetTime(message);
+    if (last.count(message.sensor_id)) {
+      EXPECT_GT(time, last[message.sensor_id]);
+    }
+    last[message.sensor_id] = time;
+  }
+}
+
+// Bytes that do not decode inside an intact record (a LaserScan's ranges
+// length) lose that message alone.
+TEST(RosbagSourceTest, MessageThatDoesNotDecodeIsLostAlone) {
+  const std::string intact = TempDir() + "undecodable.bag";
+  testing::WriteChunkedTestBag(intact, rosbag::compression::Uncompressed, 1000,
+                               4096);
+  absl::StatusOr<BagFileScan> scan = ScanBagFile(intact);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  const BagChunk& chunk = scan->chunks[scan->chunks.size() / 2];
+  const BagMessageRecord* scan_record = nullptr;
+  for (const BagMessageRecord& m : chunk.messages) {
+    if (scan->connections.at(m.connection).topic == "/scan") scan_record = &m;
+  }
+  ASSERT_NE(scan_record, nullptr);
+  std::string bytes = Slurp(intact);
+  // The record's header length, then the serialized LaserScan: header (seq,
+  // stamp, frame_id "laser"), seven floats, then the ranges' length.
+  const uint64_t record = chunk.data_position + scan_record->offset;
+  uint32_t header_size;
+  std::memcpy(&header_size, bytes.data() + record, 4);
+  const uint64_t ranges = record + 4 + header_size + 4 + 4 + 8 + 4 + 5 + 28;
+  uint32_t num_ranges;
+  std::memcpy(&num_ranges, bytes.data() + ranges, 4);
+  ASSERT_EQ(num_ranges, 90u);
+  const uint32_t huge = 0x7ffffff0u;
+  std::memcpy(bytes.data() + ranges, &huge, 4);
+  const std::string damaged = TempDir() + "undecodable_damaged.bag";
+  Spit(damaged, bytes);
+  const ReadResult result = ReadAll(Options(), {damaged});
+  EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
+  EXPECT_EQ(result.counts.at("/imu"), 1000);
+  EXPECT_EQ(result.counts.at("/scan"), 99);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  const sensor::DamagedPart& part = result.report.damaged_parts[0];
+  EXPECT_EQ(part.messages_lost, 1);
+  EXPECT_THAT(part.reason, HasSubstr("topic /scan"));
+  EXPECT_THAT(part.reason, HasSubstr("does not decode"));
+}
+
+// Multi-echo scans decode (their nested lengths are walked before ROS's
+// deserializer allocates), and one whose first beam claims 2^30 echoes is
+// lost alone.
+TEST(RosbagSourceTest, MultiEchoScansAndADamagedEchoLength) {
+  const std::string path = TempDir() + "multi_echo.bag";
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    for (int k = 0; k < 3; ++k) {
+      sensor_msgs::MultiEchoLaserScan scan;
+      scan.header.stamp = ros::Time(100. + 0.1 * k);
+      scan.header.frame_id = "laser";
+      scan.angle_min = -0.1f;
+      scan.angle_increment = 0.1f;
+      scan.angle_max = 0.1f;
+      scan.range_min = 0.1f;
+      scan.range_max = 20.f;
+      for (int b = 0; b < 3; ++b) {
+        sensor_msgs::LaserEcho echo;
+        echo.echoes = {1.f + b, 2.f + b};
+        scan.ranges.push_back(echo);
+        scan.intensities.push_back(echo);
+      }
+      bag.write("/scan", scan.header.stamp, scan);
+    }
+  }
+  const ReadResult intact = ReadAll(Options(), {path});
+  ASSERT_TRUE(intact.status.ok()) << intact.status;
+  EXPECT_EQ(intact.counts.at("/scan"), 3);
+  // The second scan's first echo count: after the header (seq, stamp,
+  // "laser"), seven floats and the ranges' length.
+  std::string bytes = Slurp(path);
+  absl::StatusOr<BagFileScan> scan = ScanBagFile(path);
+  ASSERT_TRUE(scan.ok()) << scan.status();
+  const BagChunk& chunk = scan->chunks.at(0);
+  ASSERT_EQ(chunk.compression, "none");
+  const uint64_t record = chunk.data_position + chunk.messages.at(1).offset;
+  uint32_t header_size;
+  std::memcpy(&header_size, bytes.data() + record, 4);
+  const uint64_t echoes = record + 4 + header_size + 4 + 12 + 4 + 5 + 28 + 4;
+  uint32_t count;
+  std::memcpy(&count, bytes.data() + echoes, 4);
+  ASSERT_EQ(count, 2u);
+  const uint32_t huge = 1u << 30;
+  std::memcpy(bytes.data() + echoes, &huge, 4);
+  const std::string damaged = TempDir() + "multi_echo_damaged.bag";
+  Spit(damaged, bytes);
+  const ReadResult result = ReadAll(Options(), {damaged});
+  EXPECT_EQ(result.status.code(), absl::StatusCode::kDataLoss);
+  EXPECT_EQ(result.counts.at("/scan"), 2);
+  ASSERT_EQ(result.report.damaged_parts.size(), 1u);
+  EXPECT_THAT(result.report.damaged_parts[0].reason,
+              HasSubstr("a length field asks for more than"));
 }
 
 TEST(RosbagSourceTest, FlippedBytesNeverCrash) {
@@ -406,6 +558,7 @@ TEST(RosbagSourceTest, FlippedBytesNeverCrash) {
                                "sparkfun_razor.bag"};
   std::mt19937 random(42);
   for (const std::string& file : files) {
+    ASSERT_TRUE(DataFileExists(kBags + file));
     const std::string original = Slurp(kBags + file);
     auto options = Options();
     options.mutable_sensors()->mutable_imu()->set_topic("/imu/data_raw");
