@@ -138,22 +138,14 @@ absl::StatusOr<std::optional<T>> Decode(const RawBagMessage& raw,
 // read; the first: FILE: byte P (S bytes, N messages lost): REASON (and K
 // more)".
 absl::Status DamagedInputError(const std::vector<sensor::DamagedPart>& parts) {
-  int64_t bytes = 0, lost = 0;
-  bool unknown = false;
-  for (const sensor::DamagedPart& part : parts) {
-    bytes += part.size;
-    if (part.messages_lost < 0) {
-      unknown = true;
-    } else {
-      lost += part.messages_lost;
-    }
-  }
+  const sensor::DamageTotals totals = sensor::TotalDamage(parts);
   const sensor::DamagedPart& first = parts.front();
   return absl::DataLossError(absl::StrCat(
       "damaged input: ", parts.size(), " damaged part",
-      parts.size() == 1 ? "" : "s", " skipped (", bytes, " bytes, ", lost,
-      unknown ? "+" : "", " messages lost), every other message read; the ",
-      "first: ", first.path, ": ",
+      parts.size() == 1 ? "" : "s", " skipped (", totals.bytes, " bytes, ",
+      totals.messages_lost, totals.some_unknown ? "+" : "",
+      " messages lost), every other message read; the ", "first: ", first.path,
+      ": ",
       first.position >= 0 ? absl::StrCat("byte ", first.position, " (") : "(",
       first.size, " bytes, ",
       first.messages_lost >= 0 ? absl::StrCat(first.messages_lost)

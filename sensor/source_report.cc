@@ -6,6 +6,19 @@
 namespace thermal_slam {
 namespace sensor {
 
+DamageTotals TotalDamage(const std::vector<DamagedPart>& parts) {
+  DamageTotals totals;
+  for (const DamagedPart& part : parts) {
+    totals.bytes += part.size;
+    if (part.messages_lost < 0) {
+      totals.some_unknown = true;
+    } else {
+      totals.messages_lost += part.messages_lost;
+    }
+  }
+  return totals;
+}
+
 std::string ToString(const SourceReport& report) {
   std::string out;
   for (const auto& [topic, counts] : report.topics) {

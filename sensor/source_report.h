@@ -30,6 +30,14 @@ struct DamagedPart {
   std::string reason;
 };
 
+// What the damaged parts of an input lost, summed.
+struct DamageTotals {
+  int64_t bytes = 0;
+  int64_t messages_lost = 0;  // of the parts where it is known
+  bool some_unknown = false;  // a part whose message count is not known
+};
+DamageTotals TotalDamage(const std::vector<DamagedPart>& parts);
+
 struct SourceReport {
   std::map<std::string, TopicReport> topics;
   std::vector<DamagedPart> damaged_parts;  // in the order they were found

@@ -120,21 +120,14 @@ MissingThermalCause FindMissingThermalCause(
 std::string DamagedInputSummary(const sensor::SourceReport& report) {
   const std::vector<sensor::DamagedPart>& parts = report.damaged_parts;
   if (parts.empty()) return "";
-  int64_t bytes = 0, lost = 0;
-  bool unknown = false;
-  for (const sensor::DamagedPart& part : parts) {
-    bytes += part.size;
-    if (part.messages_lost < 0) {
-      unknown = true;
-    } else {
-      lost += part.messages_lost;
-    }
-  }
+  const sensor::DamageTotals totals = sensor::TotalDamage(parts);
   std::string out = absl::StrCat(
       "damaged input: ", parts.size(), parts.size() == 1 ? " part" : " parts",
-      " skipped, ", bytes, " bytes, ", lost, " messages lost",
-      unknown ? " (and an unknown number where no intact index counts them)"
-              : "",
+      " skipped, ", totals.bytes, " bytes, ", totals.messages_lost,
+      " messages lost",
+      totals.some_unknown
+          ? " (and an unknown number where no intact index counts them)"
+          : "",
       ":\n");
   for (size_t i = 0; i < parts.size(); ++i) {
     if (i == kMaxDamagedPartLines) {
