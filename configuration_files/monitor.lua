@@ -12,7 +12,8 @@ MONITOR = {
     coarse_blur_cells = 2,
     coarse_branch_and_bound_depth = 7,
     coarse_min_score = 0.35,
-    -- ICP on 5 cm thinned points, correspondence distance 0.5 -> 0.1 m.
+    -- ICP on 5 cm thinned points, the correspondence distance shrinking from
+    -- 0.5 to 0.1 m over its rounds.
     icp_voxel_size = 0.05,
     icp_max_correspondence_distances = { 0.5, 0.25, 0.10 },
     huber_scale = 0.03,

@@ -46,8 +46,7 @@ POSE_GRAPH = {
     max_num_iterations = 50,
     num_threads = 1,
     -- Keep consecutive nodes where local SLAM put them: loop closures then move
-    -- whole stretches instead of bending single nodes (MIT CSAIL: short
-    -- relations mean 0.071 -> 0.031 m, all relations 0.123 -> 0.070 m).
+    -- whole stretches instead of bending single nodes.
     local_slam_pose_translation_weight = 100.,
     local_slam_pose_rotation_weight = 4000.,
     function_tolerance = 1e-6,

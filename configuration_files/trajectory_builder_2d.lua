@@ -26,8 +26,7 @@ TRAJECTORY_BUILDER_2D = {
   use_online_correlative_scan_matching = true,
   real_time_correlative_scan_matcher = REAL_TIME_CORRELATIVE_SCAN_MATCHER_2D,
   -- Light regularisation: the constant-velocity prediction and the cell-quantised
-  -- correlative result are weak guesses, let the grid decide (MIT CSAIL: short
-  -- relations mean 0.041 -> 0.030 m, local SLAM only).
+  -- correlative result are weak guesses, let the grid decide.
   regularize_towards_prediction = false,
   ceres_scan_matcher = {
     occupied_space_weight = CERES_SCAN_MATCHER_2D.occupied_space_weight,
