@@ -2,18 +2,14 @@
 
 #include <filesystem>
 #include <utility>
+#include <variant>
 
 #include "absl/strings/str_cat.h"
-#include "io/rosbag_message_conversion.h"
 #include "ros/serialization.h"
 
 namespace thermal_slam {
 namespace io {
 namespace {
-
-std::string Normalize(const std::string& topic) {
-  return !topic.empty() && topic[0] == '/' ? topic.substr(1) : topic;
-}
 
 // The position of a message in errors: file, number, topic and bag time.
 std::string Position(const std::string& path, int64_t index,
@@ -22,24 +18,22 @@ std::string Position(const std::string& path, int64_t index,
                       ", bag time ", common::ToString(raw.bag_time), ")");
 }
 
-// Deserializes 'raw' as a T. A type mismatch is a rejection (nullopt with
-// 'reason' set); bytes that do not decode are damage (an error).
+// Deserializes 'raw' into 'message'. A type mismatch is a rejection
+// (InvalidArgument with the reason); bytes that do not decode are damage.
 template <typename T>
-absl::StatusOr<std::optional<T>> Decode(const RawBagMessage& raw,
-                                        const std::string& position,
-                                        std::string* reason) {
+absl::Status Decode(const RawBagMessage& raw, const std::string& position,
+                    T* message) {
   const std::string md5 = ros::message_traits::md5sum<T>();
   if (raw.datatype != ros::message_traits::datatype<T>() ||
       (raw.md5sum != md5 && raw.md5sum != "*")) {
-    *reason = absl::StrCat("type ", raw.datatype, " (md5 ", raw.md5sum,
-                           ") is not ", ros::message_traits::datatype<T>());
-    return std::nullopt;
+    return absl::InvalidArgumentError(
+        absl::StrCat("type ", raw.datatype, " (md5 ", raw.md5sum, ") is not ",
+                     ros::message_traits::datatype<T>()));
   }
-  T message;
   try {
     ros::serialization::IStream stream(const_cast<uint8_t*>(raw.bytes.data()),
                                        static_cast<uint32_t>(raw.bytes.size()));
-    ros::serialization::deserialize(stream, message);
+    ros::serialization::deserialize(stream, *message);
     if (stream.getLength() != 0) {
       return absl::DataLossError(absl::StrCat(
           position, ": damaged message: ", stream.getLength(), " of its ",
@@ -50,7 +44,7 @@ absl::StatusOr<std::optional<T>> Decode(const RawBagMessage& raw,
         absl::StrCat(position, ": damaged message: ", raw.datatype,
                      " does not decode (", e.what(), ")"));
   }
-  return message;
+  return absl::OkStatus();
 }
 
 }  // namespace
@@ -74,7 +68,7 @@ absl::StatusOr<std::unique_ptr<RosbagSource>> RosbagSource::Create(
   }
   auto source =
       std::unique_ptr<RosbagSource>(new RosbagSource(options, bag_paths));
-  if (source->topics_.empty()) {
+  if (source->converter_.empty()) {
     return absl::InvalidArgumentError(
         "rosbag source: the sensor setup names no topic (sensors.laser.topic, "
         "sensors.imu.topic, ...)");
@@ -84,111 +78,22 @@ absl::StatusOr<std::unique_ptr<RosbagSource>> RosbagSource::Create(
 
 RosbagSource::RosbagSource(const proto::ThermalSlamOptions& options,
                            std::vector<std::string> bag_paths)
-    : options_(options), bag_paths_(std::move(bag_paths)) {
-  const proto::SensorSetupOptions& sensors = options_.sensors();
-  const std::pair<Role, std::string> roles[] = {
-      {Role::kLaser, sensors.laser().topic()},
-      {Role::kImu, sensors.imu().topic()},
-      {Role::kOdometry, sensors.odometry().topic()},
-      {Role::kImage, sensors.thermal_camera().image_topic()},
-      {Role::kCameraInfo, sensors.thermal_camera().camera_info_topic()},
-  };
-  for (const auto& [role, topic] : roles) {
-    if (!topic.empty())
-      topics_.emplace(Normalize(topic), std::pair(role, topic));
-  }
-}
-
-std::optional<std::pair<RosbagSource::Role, std::string>> RosbagSource::Lookup(
-    const std::string& topic) const {
-  const auto it = topics_.find(Normalize(topic));
-  if (it == topics_.end()) return std::nullopt;
-  return it->second;
-}
+    : options_(options),
+      bag_paths_(std::move(bag_paths)),
+      converter_(options) {}
 
 absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Convert(
     const RawBagMessage& raw) {
-  const std::string& path = bag_paths_[bag_index_];
-  const std::string position = Position(path, read_in_bag_, raw);
-  const auto role = Lookup(raw.topic);
-  if (!role) {
-    report_.CountRejected(raw.topic, "topic not in the sensor setup");
-    return std::nullopt;
-  }
-  const std::string& sensor_id = role->second;
-  const double tolerance =
-      options_.source().rosbag().orientation_norm_tolerance();
-  std::string reason;
-  std::optional<sensor::SensorData> data;
-  absl::Status rejection;
-  // Decodes as T and converts with 'convert'; damage returns from Convert().
-  const auto run = [&](auto type_tag, auto convert) -> absl::Status {
-    using T = decltype(type_tag);
-    absl::StatusOr<std::optional<T>> message =
-        Decode<T>(raw, position, &reason);
-    if (!message.ok()) return message.status();
-    if (!message->has_value()) return absl::OkStatus();
-    auto converted = convert(**message);
-    if (!converted.ok()) {
-      reason = std::string(converted.status().message());
-    } else {
-      data = std::move(*converted);
-    }
-    return absl::OkStatus();
-  };
-  std::map<std::string, int64_t> dropped;
-  absl::Status damage;
-  switch (role->first) {
-    case Role::kLaser:
-      if (raw.datatype ==
-          ros::message_traits::datatype<sensor_msgs::MultiEchoLaserScan>()) {
-        damage = run(sensor_msgs::MultiEchoLaserScan(), [&](const auto& m) {
-          return ConvertMultiEchoLaserScan(m, options_.sensors().laser(),
-                                           &dropped);
-        });
-      } else {
-        damage = run(sensor_msgs::LaserScan(), [&](const auto& m) {
-          return ConvertLaserScan(m, options_.sensors().laser(), &dropped);
-        });
-      }
-      break;
-    case Role::kImu:
-      damage = run(sensor_msgs::Imu(),
-                   [&](const auto& m) { return ConvertImu(m, tolerance); });
-      break;
-    case Role::kOdometry:
-      damage = run(nav_msgs::Odometry(), [&](const auto& m) {
-        return ConvertOdometry(m, tolerance);
+  const std::string position =
+      Position(bag_paths_[bag_index_], read_in_bag_, raw);
+  const bool multi_echo =
+      raw.datatype ==
+      ros::message_traits::datatype<sensor_msgs::MultiEchoLaserScan>();
+  return converter_.Convert(
+      raw.topic, multi_echo, [&](RosTopicConverter::MessagePointer message) {
+        return std::visit(
+            [&](auto* typed) { return Decode(raw, position, typed); }, message);
       });
-      break;
-    case Role::kImage:
-      damage = run(sensor_msgs::Image(),
-                   [&](const auto& m) { return ConvertImage(m); });
-      break;
-    case Role::kCameraInfo:
-      damage = run(sensor_msgs::CameraInfo(),
-                   [&](const auto& m) { return ConvertCameraInfo(m); });
-      break;
-  }
-  if (!damage.ok()) return damage;
-  for (const auto& [why, count] : dropped) {
-    report_.CountDroppedBeams(sensor_id, why, count);
-  }
-  if (!data) {
-    report_.CountRejected(sensor_id, reason);
-    return std::nullopt;
-  }
-  if (role->first != Role::kCameraInfo) {
-    const common::Time time = sensor::GetTime(*data);
-    const auto last = last_time_.find(sensor_id);
-    if (last != last_time_.end() && time < last->second) {
-      report_.CountRejected(sensor_id, "time went backwards");
-      return std::nullopt;
-    }
-    last_time_[sensor_id] = time;
-  }
-  report_.CountMessage(sensor_id);
-  return sensor::SensorMessage{sensor_id, std::move(*data)};
 }
 
 absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
@@ -203,7 +108,7 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
           options_.source().rosbag().ignore_unknown_topics();
       const TopicFilter filter = [this,
                                   ignore_unknown](const std::string& topic) {
-        return !ignore_unknown || Lookup(topic).has_value();
+        return !ignore_unknown || converter_.Lookup(topic).has_value();
       };
       absl::StatusOr<std::unique_ptr<BagMessageReader>> reader =
           OpenBagMessageReader(bag_paths_[bag_index_], filter);

@@ -9,6 +9,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "io/ros_topic_converter.h"
 #include "io/rosbag_file.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "sensor/sensor_source.h"
@@ -45,17 +46,14 @@ class RosbagSource : public sensor::SensorSource {
 
   absl::StatusOr<std::optional<sensor::SensorMessage>> Next() override;
   double Progress() const override;
-  const sensor::SourceReport& report() const override { return report_; }
+  const sensor::SourceReport& report() const override {
+    return converter_.report();
+  }
 
  private:
-  enum class Role { kLaser, kImu, kOdometry, kImage, kCameraInfo };
-
   RosbagSource(const proto::ThermalSlamOptions& options,
                std::vector<std::string> bag_paths);
 
-  // The role and configured name of a bag topic, if the setup names it.
-  std::optional<std::pair<Role, std::string>> Lookup(
-      const std::string& topic) const;
   // Converts one message; nullopt when it was rejected (and counted), an
   // error when the bag is damaged.
   absl::StatusOr<std::optional<sensor::SensorMessage>> Convert(
@@ -63,15 +61,12 @@ class RosbagSource : public sensor::SensorSource {
 
   proto::ThermalSlamOptions options_;
   std::vector<std::string> bag_paths_;
-  // Normalized topic (no leading '/') -> role and configured topic name.
-  std::map<std::string, std::pair<Role, std::string>> topics_;
+  RosTopicConverter converter_;
   size_t bag_index_ = 0;
   std::unique_ptr<BagMessageReader> reader_;
   int64_t read_in_bag_ = 0;
-  std::map<std::string, common::Time> last_time_;
   absl::Status error_;
   bool finished_ = false;
-  sensor::SourceReport report_;
 };
 
 // Registers RosbagSource as the source type "rosbag" (source.type in Lua).
