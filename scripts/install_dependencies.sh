@@ -10,6 +10,8 @@ PACKAGES=(
   libeigen3-dev libceres-dev libprotobuf-dev protobuf-compiler libabsl-dev
   libgflags-dev libgoogle-glog-dev liblua5.3-dev libnanoflann-dev
   libsqlite3-dev zlib1g-dev
+  # MCAP chunk compression (io/chunk_compression.cc).
+  libzstd-dev liblz4-dev
   libopencv-dev
   # The Bazel build (scripts/bazel_test.sh), offline with Bazel 4.2.3.
   bazel-bootstrap
