@@ -94,11 +94,10 @@ absl::Status RosbagWriter::Write(const std::string& topic,
   return absl::OkStatus();
 }
 
-absl::Status RosbagWriter::WriteLaserScan(
-    const std::string& topic,
-    const sensor::simulation::SimulatedLaserScan& scan) {
+sensor_msgs::LaserScan ToLaserScanMessage(
+    const sensor::simulation::SimulatedLaserScan& scan, uint32_t seq) {
   sensor_msgs::LaserScan message;
-  message.header = MakeHeader(scan.time, scan.frame_id, NextSeq(topic));
+  message.header = MakeHeader(scan.time, scan.frame_id, seq);
   message.angle_min = scan.angle_min;
   message.angle_max = scan.angle_max;
   message.angle_increment = scan.angle_increment;
@@ -107,13 +106,12 @@ absl::Status RosbagWriter::WriteLaserScan(
   message.range_min = scan.range_min;
   message.range_max = scan.range_max;
   message.ranges = scan.ranges;
-  return Write(topic, message);
+  return message;
 }
 
-absl::Status RosbagWriter::WriteImu(const std::string& topic,
-                                    const sensor::ImuData& imu) {
+sensor_msgs::Imu ToImuMessage(const sensor::ImuData& imu, uint32_t seq) {
   sensor_msgs::Imu message;
-  message.header = MakeHeader(imu.time, imu.frame_id, NextSeq(topic));
+  message.header = MakeHeader(imu.time, imu.frame_id, seq);
   if (imu.orientation.has_value()) {
     message.orientation.x = imu.orientation->x();
     message.orientation.y = imu.orientation->y();
@@ -129,13 +127,13 @@ absl::Status RosbagWriter::WriteImu(const std::string& topic,
   message.linear_acceleration.x = imu.linear_acceleration.x();
   message.linear_acceleration.y = imu.linear_acceleration.y();
   message.linear_acceleration.z = imu.linear_acceleration.z();
-  return Write(topic, message);
+  return message;
 }
 
-absl::Status RosbagWriter::WriteThermalImage(
-    const std::string& topic, const sensor::ThermalImage& image) {
+absl::StatusOr<sensor_msgs::Image> ToImageMessage(
+    const std::string& topic, const sensor::ThermalImage& image, uint32_t seq) {
   sensor_msgs::Image message;
-  message.header = MakeHeader(image.time, image.frame_id, NextSeq(topic));
+  message.header = MakeHeader(image.time, image.frame_id, seq);
   const cv::Mat& pixels = image.pixels;
   int bytes_per_pixel = 0;
   switch (pixels.type()) {
@@ -165,14 +163,13 @@ absl::Status RosbagWriter::WriteThermalImage(
     std::memcpy(message.data.data() + static_cast<size_t>(row) * message.step,
                 pixels.ptr(row), message.step);
   }
-  return Write(topic, message);
+  return message;
 }
 
-absl::Status RosbagWriter::WriteCameraInfo(
-    const std::string& topic, const sensor::CameraCalibration& calibration) {
+sensor_msgs::CameraInfo ToCameraInfoMessage(
+    const sensor::CameraCalibration& calibration, uint32_t seq) {
   sensor_msgs::CameraInfo message;
-  message.header =
-      MakeHeader(calibration.time, calibration.frame_id, NextSeq(topic));
+  message.header = MakeHeader(calibration.time, calibration.frame_id, seq);
   message.width = calibration.width;
   message.height = calibration.height;
   switch (calibration.distortion_model) {
@@ -195,14 +192,14 @@ absl::Status RosbagWriter::WriteCameraInfo(
       message.P[4 * r + c] = calibration.K(r, c);
     }
   }
-  return Write(topic, message);
+  return message;
 }
 
-absl::Status RosbagWriter::WriteOdometry(const std::string& topic,
-                                         const sensor::OdometryData& odometry,
-                                         const std::string& child_frame_id) {
+nav_msgs::Odometry ToOdometryMessage(const sensor::OdometryData& odometry,
+                                     const std::string& child_frame_id,
+                                     uint32_t seq) {
   nav_msgs::Odometry message;
-  message.header = MakeHeader(odometry.time, odometry.frame_id, NextSeq(topic));
+  message.header = MakeHeader(odometry.time, odometry.frame_id, seq);
   message.child_frame_id = child_frame_id;
   const Eigen::Vector3d& t = odometry.pose.translation();
   const Eigen::Quaterniond& q = odometry.pose.rotation();
@@ -213,7 +210,38 @@ absl::Status RosbagWriter::WriteOdometry(const std::string& topic,
   message.pose.pose.orientation.y = q.y();
   message.pose.pose.orientation.z = q.z();
   message.pose.pose.orientation.w = q.w();
-  return Write(topic, message);
+  return message;
+}
+
+absl::Status RosbagWriter::WriteLaserScan(
+    const std::string& topic,
+    const sensor::simulation::SimulatedLaserScan& scan) {
+  return Write(topic, ToLaserScanMessage(scan, NextSeq(topic)));
+}
+
+absl::Status RosbagWriter::WriteImu(const std::string& topic,
+                                    const sensor::ImuData& imu) {
+  return Write(topic, ToImuMessage(imu, NextSeq(topic)));
+}
+
+absl::Status RosbagWriter::WriteThermalImage(
+    const std::string& topic, const sensor::ThermalImage& image) {
+  absl::StatusOr<sensor_msgs::Image> message =
+      ToImageMessage(topic, image, NextSeq(topic));
+  if (!message.ok()) return message.status();
+  return Write(topic, *message);
+}
+
+absl::Status RosbagWriter::WriteCameraInfo(
+    const std::string& topic, const sensor::CameraCalibration& calibration) {
+  return Write(topic, ToCameraInfoMessage(calibration, NextSeq(topic)));
+}
+
+absl::Status RosbagWriter::WriteOdometry(const std::string& topic,
+                                         const sensor::OdometryData& odometry,
+                                         const std::string& child_frame_id) {
+  return Write(topic,
+               ToOdometryMessage(odometry, child_frame_id, NextSeq(topic)));
 }
 
 absl::Status RosbagWriter::Close() {

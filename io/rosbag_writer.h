@@ -8,11 +8,16 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "nav_msgs/Odometry.h"
 #include "sensor/camera_calibration.h"
 #include "sensor/imu_data.h"
 #include "sensor/odometry_data.h"
 #include "sensor/simulation/laser_model.h"
 #include "sensor/thermal_image.h"
+#include "sensor_msgs/CameraInfo.h"
+#include "sensor_msgs/Image.h"
+#include "sensor_msgs/Imu.h"
+#include "sensor_msgs/LaserScan.h"
 
 namespace rosbag {
 class Bag;
@@ -63,6 +68,19 @@ class RosbagWriter {
   std::map<std::string, uint32_t> seq_;
   int64_t messages_written_ = 0;
 };
+
+// The messages RosbagWriter writes (and io/ros2_bag_writer.h, the same ones as
+// ROS 2 messages), stamped with the data's time; 'seq' goes into the header.
+sensor_msgs::LaserScan ToLaserScanMessage(
+    const sensor::simulation::SimulatedLaserScan& scan, uint32_t seq);
+sensor_msgs::Imu ToImuMessage(const sensor::ImuData& imu, uint32_t seq);
+absl::StatusOr<sensor_msgs::Image> ToImageMessage(
+    const std::string& topic, const sensor::ThermalImage& image, uint32_t seq);
+sensor_msgs::CameraInfo ToCameraInfoMessage(
+    const sensor::CameraCalibration& calibration, uint32_t seq);
+nav_msgs::Odometry ToOdometryMessage(const sensor::OdometryData& odometry,
+                                     const std::string& child_frame_id,
+                                     uint32_t seq);
 
 }  // namespace io
 }  // namespace thermal_slam
