@@ -30,13 +30,15 @@ const std::vector<Command>& AllCommands() {
        {"configuration_directory", "configuration_basename", "as_lua"},
        &RunConfigCommand},
       {"simulate",
-       "Simulate a construction-site scenario: a ROS bag, its ground truth "
-       "trajectory and the true wall temperatures.",
+       "Simulate a construction-site scenario: a recording (ROS 1 bag, MCAP "
+       "or rosbag2), its ground truth trajectory and the true wall "
+       "temperatures.",
        "thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR "
-       "[--duration_s=S] [--hours_since_pour=H] [--start_waypoint=K] "
-       "[--configuration_directory=DIR]",
-       {"scenario", "seed", "output_dir", "duration_s", "hours_since_pour",
-        "start_waypoint", "simulation_threads", "configuration_directory"},
+       "[--format=ros1|mcap|db3] [--duration_s=S] [--hours_since_pour=H] "
+       "[--start_waypoint=K] [--configuration_directory=DIR]",
+       {"scenario", "seed", "output_dir", "format", "duration_s",
+        "hours_since_pour", "start_waypoint", "simulation_threads",
+        "configuration_directory"},
        &RunSimulateCommand},
       {"run",
        "Run SLAM over recorded inputs; writes state.pbstream, trajectory.tum "

@@ -10,6 +10,7 @@
 #include "common/lua_configuration.h"
 #include "gflags/gflags.h"
 #include "io/ply_writer.h"
+#include "io/ros2_bag_writer.h"
 #include "io/rosbag_writer.h"
 #include "io/tum_trajectory.h"
 #include "sensor/simulation/scenario.h"
@@ -37,6 +38,11 @@ DEFINE_double(
     "simulate: hours since the concrete was poured (default: the scenario's); "
     "the run starts that much later and sees the site's later thermal state.");
 
+DEFINE_string(format, "ros1",
+              "simulate: the recording's format: ros1 (NAME.bag), mcap "
+              "(NAME.mcap, ROS 2 messages, zstd chunks) or db3 (the rosbag2 "
+              "folder NAME/ with NAME_0.db3 and metadata.yaml).");
+
 DEFINE_int32(start_waypoint, 0,
              "simulate: the robot starts at this waypoint of the scenario's "
              "path (0-based) and drives the rest of it (default: the "
@@ -48,10 +54,12 @@ namespace {
 
 using sensor::simulation::SimulatedLaserScan;
 
-// Writes the sensor streams into the bag and keeps the ground truth.
+// Writes the sensor streams into the bag and keeps the ground truth. Writer:
+// io::RosbagWriter or io::Ros2BagWriter (the same methods).
+template <typename Writer>
 class BagSink : public sensor::simulation::SimulationSink {
  public:
-  BagSink(io::RosbagWriter* writer, const proto::SimTopicsOptions& topics)
+  BagSink(Writer* writer, const proto::SimTopicsOptions& topics)
       : writer_(writer), topics_(topics) {}
 
   absl::Status OnLaserScan(const SimulatedLaserScan& scan) override {
@@ -77,15 +85,37 @@ class BagSink : public sensor::simulation::SimulationSink {
   std::vector<io::TimedPose> poses;
 
  private:
-  io::RosbagWriter* writer_;
+  Writer* writer_;
   const proto::SimTopicsOptions& topics_;
 };
 
+// Runs the simulation into 'writer' and closes it; the ground truth poses.
+template <typename Writer>
+absl::StatusOr<std::vector<io::TimedPose>> Record(
+    sensor::simulation::Simulator* simulator,
+    const proto::SimTopicsOptions& topics, Writer* writer) {
+  BagSink<Writer> sink(writer, topics);
+  absl::Status status = simulator->Run(&sink);
+  if (!status.ok()) return status;
+  status = writer->Close();
+  if (!status.ok()) return status;
+  return std::move(sink.poses);
+}
+
 }  // namespace
+
+absl::StatusOr<SimulationFormat> ParseSimulationFormat(
+    const std::string& name) {
+  if (name == "ros1") return SimulationFormat::kRos1;
+  if (name == "mcap") return SimulationFormat::kMcap;
+  if (name == "db3") return SimulationFormat::kDb3;
+  return absl::InvalidArgumentError(
+      absl::StrCat("--format=", name, ": expected ros1, mcap or db3"));
+}
 
 absl::StatusOr<SimulationSummary> Simulate(
     const proto::SimulationOptions& options, uint64_t seed,
-    const std::string& output_dir, int num_threads) {
+    const std::string& output_dir, int num_threads, SimulationFormat format) {
   const auto start = std::chrono::steady_clock::now();
   std::error_code error;
   std::filesystem::create_directories(output_dir, error);
@@ -97,22 +127,40 @@ absl::StatusOr<SimulationSummary> Simulate(
       sensor::simulation::Simulator::Create(options, seed, num_threads);
   if (!simulator.ok()) return simulator.status();
   SimulationSummary summary;
-  summary.bag_path =
-      (std::filesystem::path(output_dir) / (options.name() + ".bag")).string();
-  summary.ground_truth_path =
-      (std::filesystem::path(output_dir) / "ground_truth.tum").string();
-  summary.wall_truth_path =
-      (std::filesystem::path(output_dir) / "wall_truth.ply").string();
-  absl::StatusOr<std::unique_ptr<io::RosbagWriter>> writer =
-      io::RosbagWriter::Open(summary.bag_path,
-                             io::RosbagWriter::Compression::kNone);
-  if (!writer.ok()) return writer.status();
-  BagSink sink(writer->get(), options.topics());
-  absl::Status status = (*simulator)->Run(&sink);
-  if (!status.ok()) return status;
-  status = (*writer)->Close();
-  if (!status.ok()) return status;
-  status = io::WriteTumTrajectory(summary.ground_truth_path, sink.poses);
+  const std::filesystem::path directory(output_dir);
+  switch (format) {
+    case SimulationFormat::kRos1:
+      summary.bag_path = (directory / (options.name() + ".bag")).string();
+      break;
+    case SimulationFormat::kMcap:
+      summary.bag_path = (directory / (options.name() + ".mcap")).string();
+      break;
+    case SimulationFormat::kDb3:
+      summary.bag_path = (directory / options.name()).string();
+      std::filesystem::remove_all(summary.bag_path, error);
+      break;
+  }
+  summary.ground_truth_path = (directory / "ground_truth.tum").string();
+  summary.wall_truth_path = (directory / "wall_truth.ply").string();
+  absl::StatusOr<std::vector<io::TimedPose>> poses;
+  if (format == SimulationFormat::kRos1) {
+    absl::StatusOr<std::unique_ptr<io::RosbagWriter>> writer =
+        io::RosbagWriter::Open(summary.bag_path,
+                               io::RosbagWriter::Compression::kNone);
+    if (!writer.ok()) return writer.status();
+    poses = Record(simulator->get(), options.topics(), writer->get());
+  } else {
+    absl::StatusOr<std::unique_ptr<io::Ros2BagWriter>> writer =
+        io::Ros2BagWriter::Open(summary.bag_path,
+                                format == SimulationFormat::kMcap
+                                    ? io::Ros2BagWriter::Format::kMcap
+                                    : io::Ros2BagWriter::Format::kDb3);
+    if (!writer.ok()) return writer.status();
+    poses = Record(simulator->get(), options.topics(), writer->get());
+  }
+  if (!poses.ok()) return poses.status();
+  absl::Status status =
+      io::WriteTumTrajectory(summary.ground_truth_path, *poses);
   if (!status.ok()) return status;
 
   const std::vector<sensor::simulation::WallTruthPoint> truth =
@@ -199,9 +247,15 @@ int RunSimulateCommand(const std::vector<std::string>& arguments) {
       return 1;
     }
   }
+  const absl::StatusOr<SimulationFormat> format =
+      ParseSimulationFormat(FLAGS_format);
+  if (!format.ok()) {
+    std::cerr << format.status().message() << "\n";
+    return 1;
+  }
   const absl::StatusOr<SimulationSummary> summary =
       Simulate(*options, FLAGS_seed, FLAGS_output_dir,
-               std::max(0, FLAGS_simulation_threads));
+               std::max(0, FLAGS_simulation_threads), *format);
   if (!summary.ok()) {
     std::cerr << summary.status().message() << "\n";
     return 1;

@@ -10,8 +10,17 @@
 namespace thermal_slam {
 namespace app {
 
+// The container of the simulated recording: a ROS 1 bag (NAME.bag), an MCAP
+// file of ROS 2 messages with zstd chunks (NAME.mcap) or a rosbag2 bag folder
+// with one SQLite file (NAME/NAME_0.db3 + NAME/metadata.yaml). The same
+// messages at the same stamps in each.
+enum class SimulationFormat { kRos1, kMcap, kDb3 };
+
+// "ros1", "mcap", "db3"; InvalidArgument naming them otherwise.
+absl::StatusOr<SimulationFormat> ParseSimulationFormat(const std::string& name);
+
 struct SimulationSummary {
-  std::string bag_path;
+  std::string bag_path;  // the .bag, the .mcap or the rosbag2 folder
   std::string ground_truth_path;
   std::string wall_truth_path;
   int64_t laser_scans = 0;
@@ -25,12 +34,13 @@ struct SimulationSummary {
   double wall_time_s = 0.;
 };
 
-// Runs a scenario and writes DIR/NAME.bag, DIR/ground_truth.tum and
-// DIR/wall_truth.ply (see `thermal_slam help simulate`), casting rays on
-// 'num_threads' worker threads.
+// Runs a scenario and writes the recording (DIR/NAME.bag by default),
+// DIR/ground_truth.tum and DIR/wall_truth.ply (see `thermal_slam help
+// simulate`), casting rays on 'num_threads' worker threads.
 absl::StatusOr<SimulationSummary> Simulate(
     const proto::SimulationOptions& options, uint64_t seed,
-    const std::string& output_dir, int num_threads);
+    const std::string& output_dir, int num_threads,
+    SimulationFormat format = SimulationFormat::kRos1);
 
 // `thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR
 // [--duration_s=S] [--hours_since_pour=H]`.
