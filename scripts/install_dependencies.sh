@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package ThermalSLAM needs to build, test and run.
 # Idempotent: when every package is already installed it returns in well under a second.
+# Also installs the npm packages of tests/interop (npm ci, from its package-lock.json).
 set -euo pipefail
 
 PACKAGES=(
@@ -22,22 +23,42 @@ PACKAGES=(
   # ROS 1 bags (C++ storage API and message headers) and Python's rosbag for tests.
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev
   python3-rosbag python3-sensor-msgs python3-nav-msgs python3-numpy python3-protobuf
+  # Interoperability tests against independent MCAP/CDR implementations in Node
+  # (tests/interop; its npm packages are installed below).
+  nodejs npm
 )
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+
+# Names that installed packages provide (e.g. npm, which a nodejs package
+# that bundles it provides and conflicts with).
+provided=" $(dpkg-query -W -f='${Status} ${Provides}\n' 2>/dev/null |
+  sed -n 's/^install ok installed //p' | tr ',' '\n' | sed 's/ (.*//' |
+  tr -d ' ' | tr '\n' ' ') "
 
 missing=()
 for p in "${PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" &&
+     [[ "$provided" != *" $p "* ]]; then
     missing+=("$p")
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing ${#missing[@]} missing Debian packages: ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-echo "Installing ${#missing[@]} missing Debian packages: ${missing[*]}"
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# The npm packages of the interoperability tests, exactly as package-lock.json
+# pins them, into tests/interop/node_modules; skipped when that lock file was
+# installed already.
+interop="$root/tests/interop"
+if ! cmp -s "$interop/package-lock.json" "$interop/node_modules/.installed-lock.json"; then
+  echo "Installing the npm packages of tests/interop"
+  npm ci --prefix "$interop" --no-audit --no-fund --loglevel=error
+  cp "$interop/package-lock.json" "$interop/node_modules/.installed-lock.json"
+fi
