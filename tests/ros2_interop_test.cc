@@ -155,5 +155,67 @@ TEST(Ros2InteropTest, TheNodeLibrariesReadTheSimulatorsMcap) {
   testing::ExpectSameFields(node, ours);
 }
 
+TEST(Ros2InteropTest, TheNodeLibrariesReadTheExportedMcap) {
+  ASSERT_TRUE(testing::NodeInteropInstalled()) << testing::kNodeInteropMissing;
+  const std::string data = testing::MakeTemporaryDirectory("interop_export");
+  testing::ProgramResult result = testing::RunThermalSlam(
+      "simulate --scenario=site_floor --seed=1 --duration_s=10 --output_dir=" +
+      data);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = testing::RunThermalSlam(
+      "run --configuration_basename=sim_robot.lua --input=" + data +
+      "/site_floor.bag --output_dir=" + data + "/run");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string out = data + "/export";
+  result = testing::RunThermalSlam("export --state=" + data +
+                                   "/run/state.pbstream --format=mcap "
+                                   "--output_dir=" +
+                                   out);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  // The usual outputs are still the run's, byte for byte.
+  EXPECT_EQ(testing::ReadFileOrEmpty(out + "/trajectory.tum"),
+            testing::ReadFileOrEmpty(data + "/run/trajectory.tum"));
+
+  const std::string path = out + "/outputs.mcap";
+  const testing::McapSummary node = testing::ReadWithNode(path);
+  ASSERT_TRUE(node.error.empty()) << node.error;
+  const testing::McapSummary ours = testing::ReadWithThermalSlam(path);
+  ASSERT_TRUE(ours.error.empty()) << ours.error;
+  EXPECT_EQ(node.topics, ours.topics);
+  testing::ExpectSameFields(node, ours);
+
+  // One pose per line of trajectory.tum, its first line's pose first.
+  const std::string tum = testing::ReadFileOrEmpty(out + "/trajectory.tum");
+  const std::vector<std::string> lines =
+      absl::StrSplit(tum, '\n', absl::SkipEmpty());
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(
+      node.topics.at("/trajectory"),
+      absl::StrCat("geometry_msgs/msg/PoseStamped ros2msg cdr ", lines.size()));
+  const std::vector<std::string> first = absl::StrSplit(lines[0], ' ');
+  double x, node_x;
+  ASSERT_TRUE(absl::SimpleAtod(first[1], &x));
+  ASSERT_TRUE(absl::SimpleAtod(
+      node.fields.at("/trajectory first pose.position.x"), &node_x));
+  EXPECT_NEAR(node_x, x, 1e-6);  // TUM prints 6+ decimals
+  EXPECT_EQ(node.fields.at("/trajectory first header.frame_id"), "map");
+  EXPECT_EQ(node.topics.at("/map"), "nav_msgs/msg/OccupancyGrid ros2msg cdr 1");
+  EXPECT_EQ(node.topics.at("/thermal_map"),
+            "sensor_msgs/msg/PointCloud2 ros2msg cdr 1");
+  EXPECT_EQ(node.fields.at("/thermal_map first fields.3.name"), "temperature");
+  EXPECT_EQ(node.fields.at("/thermal_map first point_step"), "16");
+  double points;
+  ASSERT_TRUE(
+      absl::SimpleAtod(node.fields.at("/thermal_map first width"), &points));
+  EXPECT_GT(points, 1000.);
+  // The map's size is map.pgm's.
+  const std::string pgm = testing::ReadFileOrEmpty(out + "/map.pgm");
+  const std::vector<std::string> pgm_header =
+      absl::StrSplit(pgm.substr(0, 32), absl::ByAnyChar(" \n"));
+  ASSERT_GE(pgm_header.size(), 3u);
+  EXPECT_EQ(node.fields.at("/map first info.width"), pgm_header[1]);
+  EXPECT_EQ(node.fields.at("/map first info.height"), pgm_header[2]);
+}
+
 }  // namespace
 }  // namespace thermal_slam

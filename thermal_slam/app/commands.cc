@@ -54,8 +54,10 @@ const std::vector<Command>& AllCommands() {
       {"export",
        "Write the outputs `run` wrote (trajectory, maps, thermal map) from a "
        "state file, byte for byte.",
-       "thermal_slam export --state=FILE --output_dir=DIR",
-       {"state", "output_dir"},
+       "thermal_slam export --state=FILE --output_dir=DIR [--format=mcap] "
+       "(mcap: also DIR/outputs.mcap with /trajectory, /map, /thermal_map as "
+       "ROS 2 messages)",
+       {"state", "output_dir", "format"},
        &RunExportCommand},
       {"info",
        "Summarise a state file: versions, session, trajectories, "

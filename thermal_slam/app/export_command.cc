@@ -5,9 +5,11 @@
 
 #include "gflags/gflags.h"
 #include "thermal_slam/state/state_file.h"
+#include "thermal_slam/state/state_mcap.h"
 #include "thermal_slam/state/state_outputs.h"
 
 DECLARE_string(output_dir);
+DECLARE_string(format);
 DEFINE_string(state, "", "export, info: the state file (OUT/state.pbstream).");
 
 namespace thermal_slam {
@@ -20,6 +22,14 @@ int RunExportCommand(const std::vector<std::string>& arguments) {
   }
   if (FLAGS_state.empty() || FLAGS_output_dir.empty()) {
     std::cerr << "export: give --state=FILE and --output_dir=DIR\n";
+    return 1;
+  }
+  // --format is shared with simulate (default ros1 there): unset, the usual
+  // outputs; mcap, also DIR/outputs.mcap.
+  const bool mcap = !gflags::GetCommandLineFlagInfoOrDie("format").is_default;
+  if (mcap && FLAGS_format != "mcap") {
+    std::cerr << "export: --format=" << FLAGS_format
+              << ": expected mcap (or no --format)\n";
     return 1;
   }
   const absl::StatusOr<state::SavedState> saved =
@@ -41,8 +51,17 @@ int RunExportCommand(const std::vector<std::string>& arguments) {
     std::cerr << "export: " << FLAGS_state << ": " << status.message() << "\n";
     return 1;
   }
+  if (mcap) {
+    const std::string path =
+        (std::filesystem::path(FLAGS_output_dir) / "outputs.mcap").string();
+    const absl::Status written = state::WriteStateMcap(*saved, path);
+    if (!written.ok()) {
+      std::cerr << "export: " << path << ": " << written.message() << "\n";
+      return 1;
+    }
+  }
   std::cout << "wrote the outputs of " << FLAGS_state << " to "
-            << FLAGS_output_dir << "\n";
+            << FLAGS_output_dir << (mcap ? " (and outputs.mcap)" : "") << "\n";
   return 0;
 }
 
