@@ -30,13 +30,15 @@ const std::vector<Command>& AllCommands() {
        {"configuration_directory", "configuration_basename", "as_lua"},
        &RunConfigCommand},
       {"simulate",
-       "Simulate a construction-site scenario: a ROS bag, its ground truth "
-       "trajectory and the true wall temperatures.",
+       "Simulate a construction-site scenario: a recording (ROS 1 bag, MCAP "
+       "or rosbag2), its ground truth trajectory and the true wall "
+       "temperatures.",
        "thermal_slam simulate --scenario=NAME --seed=N --output_dir=DIR "
-       "[--duration_s=S] [--hours_since_pour=H] [--start_waypoint=K] "
-       "[--configuration_directory=DIR]",
-       {"scenario", "seed", "output_dir", "duration_s", "hours_since_pour",
-        "start_waypoint", "simulation_threads", "configuration_directory"},
+       "[--format=ros1|mcap|db3] [--duration_s=S] [--hours_since_pour=H] "
+       "[--start_waypoint=K] [--configuration_directory=DIR]",
+       {"scenario", "seed", "output_dir", "format", "duration_s",
+        "hours_since_pour", "start_waypoint", "simulation_threads",
+        "configuration_directory"},
        &RunSimulateCommand},
       {"run",
        "Run SLAM over recorded inputs; writes state.pbstream, trajectory.tum "
@@ -52,8 +54,10 @@ const std::vector<Command>& AllCommands() {
       {"export",
        "Write the outputs `run` wrote (trajectory, maps, thermal map) from a "
        "state file, byte for byte.",
-       "thermal_slam export --state=FILE --output_dir=DIR",
-       {"state", "output_dir"},
+       "thermal_slam export --state=FILE --output_dir=DIR [--format=mcap] "
+       "(mcap: also DIR/outputs.mcap with /trajectory, /map, /thermal_map as "
+       "ROS 2 messages)",
+       {"state", "output_dir", "format"},
        &RunExportCommand},
       {"info",
        "Summarise a state file: versions, session, trajectories, "
