@@ -70,7 +70,9 @@ constexpr const char* kTables[] = {"site",    "sessions",
                                    "walls",   "measurement_points",
                                    "samples", "reference_points"};
 
-// Milliseconds a writer waits for another process's lock before failing.
+// Milliseconds a connection waits for another process's lock before failing.
+// In WAL mode readers never wait for a writer; writers wait for each other
+// and everyone waits briefly for a checkpoint or a log recovery.
 constexpr int kBusyTimeoutMs = 10000;
 
 // A prepared statement, finalized on destruction.
@@ -138,6 +140,15 @@ constexpr char kSessionColumns[] =
     "id, time_ns, state_path, state_sha256, site_name, hours_since_pour, "
     "site_from_session_x, site_from_session_y, site_from_session_yaw, "
     "registration_rms, registration_fitness, registration_coarse_score";
+
+// WAL: a session is committed by appending its pages and a commit record to
+// the log, so a process killed at any point leaves either the old state (an
+// incomplete log tail is ignored by the next opener) or the new one, and
+// readers keep reading the last committed state meanwhile. synchronous=FULL
+// syncs the log at every commit: a reported add survives a power cut too
+// (NORMAL would be enough for kill -9; one fsync per session costs nothing).
+constexpr char kJournalSettings[] =
+    "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL";
 
 SiteSampleRow ReadSample(Statement* s) {
   SiteSampleRow row;
@@ -240,7 +251,29 @@ absl::StatusOr<std::unique_ptr<SiteDatabase>> SiteDatabase::Open(
           "site database '", path, "' lacks the table '", table, "'"));
     }
   }
+  // Only now, with the file known to be ours, is its journal mode changed.
+  status = database->UseWriteAheadLog();
+  if (!status.ok()) return status;
   return database;
+}
+
+absl::Status SiteDatabase::UseWriteAheadLog() {
+  absl::Status status = Execute(kJournalSettings);
+  if (!status.ok()) return status;
+  // journal_mode reports the mode it got: a file system without shared
+  // memory (e.g. some network mounts) keeps the old one.
+  Statement mode(db_, "PRAGMA journal_mode");
+  if (!mode.ok() || mode.Step() != SQLITE_ROW) {
+    return Error("cannot read the journal mode");
+  }
+  if (mode.Text(0) != "wal") {
+    return absl::FailedPreconditionError(
+        absl::StrCat("site database '", path_,
+                     "': expected journal mode 'wal' (so that readers work "
+                     "during 'monitor add'), SQLite kept '",
+                     mode.Text(0), "'; is the file on a local file system?"));
+  }
+  return absl::OkStatus();
 }
 
 SiteDatabase::~SiteDatabase() { sqlite3_close(db_); }
@@ -282,6 +315,19 @@ absl::StatusOr<int64_t> SiteDatabase::AddSessionInTransaction(
           session.state_sha256, "); nothing was changed"));
     }
     if (result != SQLITE_DONE) return Error("cannot look up the session");
+  }
+  if (record.based_on_sessions >= 0) {
+    Statement count(db_, "SELECT count(*) FROM sessions");
+    if (!count.ok() || count.Step() != SQLITE_ROW) {
+      return Error("cannot count the sessions");
+    }
+    if (count.Int(0) != record.based_on_sessions) {
+      return absl::AbortedError(absl::StrCat(
+          "site database '", path_,
+          "' changed while the session was being computed (expected ",
+          record.based_on_sessions, " sessions, found ", count.Int(0),
+          ": another add ran meanwhile); nothing was changed, add it again"));
+    }
   }
   {
     Statement site(db_, "INSERT OR IGNORE INTO site (id, name) VALUES (1, ?)");
@@ -488,14 +534,11 @@ absl::StatusOr<std::vector<SitePointRow>> SiteDatabase::Points() const {
 
 namespace {
 
-absl::StatusOr<std::vector<SiteSampleRow>> ReadSamples(Statement* s) {
-  std::vector<SiteSampleRow> rows;
+// False on a read error; the caller names the file (Error()).
+bool ReadSamples(Statement* s, std::vector<SiteSampleRow>* rows) {
   int result;
-  while ((result = s->Step()) == SQLITE_ROW) rows.push_back(ReadSample(s));
-  if (result != SQLITE_DONE) {
-    return absl::InternalError("cannot read the samples");
-  }
-  return rows;
+  while ((result = s->Step()) == SQLITE_ROW) rows->push_back(ReadSample(s));
+  return result == SQLITE_DONE;
 }
 
 constexpr char kSampleQuery[] =
@@ -511,7 +554,9 @@ absl::StatusOr<std::vector<SiteSampleRow>> SiteDatabase::Samples() const {
                                 "sessions.time_ns, sessions.id")
                        .c_str());
   if (!s.ok()) return Error("cannot prepare the sample query");
-  return ReadSamples(&s);
+  std::vector<SiteSampleRow> rows;
+  if (!ReadSamples(&s, &rows)) return Error("cannot read the samples");
+  return rows;
 }
 
 absl::StatusOr<std::vector<SiteSampleRow>> SiteDatabase::SamplesOfPoint(
@@ -522,7 +567,10 @@ absl::StatusOr<std::vector<SiteSampleRow>> SiteDatabase::SamplesOfPoint(
                        .c_str());
   if (!s.ok()) return Error("cannot prepare the sample query");
   s.Bind(1, point_id);
-  return ReadSamples(&s);
+  std::vector<SiteSampleRow> rows;
+  if (!ReadSamples(&s, &rows))
+    return Error("cannot read the samples of a point");
+  return rows;
 }
 
 absl::StatusOr<std::vector<SiteSampleRow>> SiteDatabase::SamplesOfSession(
@@ -533,7 +581,10 @@ absl::StatusOr<std::vector<SiteSampleRow>> SiteDatabase::SamplesOfSession(
                        .c_str());
   if (!s.ok()) return Error("cannot prepare the sample query");
   s.Bind(1, session_id);
-  return ReadSamples(&s);
+  std::vector<SiteSampleRow> rows;
+  if (!ReadSamples(&s, &rows))
+    return Error("cannot read the samples of a session");
+  return rows;
 }
 
 absl::StatusOr<std::vector<SiteReferencePointRow>>
@@ -556,6 +607,18 @@ absl::StatusOr<int64_t> SiteDatabase::CountSamples() const {
   Statement s(db_, "SELECT count(*) FROM samples");
   if (!s.ok() || s.Step() != SQLITE_ROW) return Error("cannot count samples");
   return s.Int(0);
+}
+
+absl::Status SiteDatabase::ReadConsistently(
+    const std::function<absl::Status()>& read) const {
+  // DEFERRED: the snapshot is taken by the first read and kept until COMMIT;
+  // in WAL mode it takes no lock that a writer waits for.
+  absl::Status status = Execute("BEGIN DEFERRED");
+  if (!status.ok()) return status;
+  const absl::Status read_status = read();
+  status = Execute("COMMIT");
+  if (!read_status.ok()) return read_status;
+  return status;
 }
 
 absl::Status SiteDatabase::CheckIntegrity() const {

@@ -2,6 +2,7 @@
 #define THERMAL_SLAM_IO_SITE_DATABASE_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,11 @@ namespace io {
 // Schema version (PRAGMA user_version) kSiteDatabaseSchemaVersion; a newer
 // file is refused. Every write runs in one transaction, so a failure or a
 // killed process leaves the database as it was before the write.
+//
+// The file is in WAL mode (write-ahead log, beside it as '<path>-wal' and
+// '<path>-shm' while a connection is open), so readers work while a session
+// is being added: a read transaction (ReadConsistently) sees the state
+// before or after the add, never a part of it, and never waits for it.
 
 inline constexpr int kSiteDatabaseSchemaVersion = 1;
 
@@ -91,6 +97,12 @@ struct NewSessionRecord {
   };
   std::vector<Sample> samples;
   std::vector<SiteReferencePointRow> reference_points;  // added to the site's
+  // The number of sessions in the database the record was computed from (it
+  // numbers walls and names existing points after them); AddSession refuses
+  // the record (Aborted, nothing written) when another add committed since.
+  // Sessions are never deleted, so the count identifies the state. -1: not
+  // checked.
+  int64_t based_on_sessions = -1;
 };
 
 class SiteDatabase {
@@ -131,10 +143,17 @@ class SiteDatabase {
   // PRAGMA integrity_check and foreign_key_check: OK or the first problem.
   absl::Status CheckIntegrity() const;
 
+  // Runs 'read' in one read transaction: all its queries see the same state
+  // of the database, even while another process adds a session. Returns the
+  // first error of 'read' or of the transaction. Not nested.
+  absl::Status ReadConsistently(
+      const std::function<absl::Status()>& read) const;
+
  private:
   SiteDatabase(std::string path, sqlite3* db)
       : path_(std::move(path)), db_(db) {}
   absl::Status Execute(const std::string& sql) const;
+  absl::Status UseWriteAheadLog();
   absl::Status Error(const std::string& what) const;
   absl::StatusOr<int64_t> AddSessionInTransaction(
       const NewSessionRecord& record);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,9 @@ std::string TemporaryPath(const std::string& name) {
       common::testing::ScratchDirectory("site_database_test");
   const std::filesystem::path path = directory / name;
   std::filesystem::remove(path);
-  std::filesystem::remove(path.string() + "-journal");
+  for (const char* suffix : {"-journal", "-wal", "-shm"}) {
+    std::filesystem::remove(path.string() + suffix);
+  }
   return path.string();
 }
 
@@ -179,6 +182,98 @@ TEST(SiteDatabaseTest, RefusesANewerSchemaVersion) {
       << db.status();
 }
 
+TEST(SiteDatabaseTest, UsesTheWriteAheadLog) {
+  const std::string path = TemporaryPath("wal.db");
+  auto db = SiteDatabase::Open(path, true);
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE((*db)->AddSession(FirstSession("aa", 1, 3)).ok());
+  // Writes go to the log beside the file while a connection is open...
+  EXPECT_TRUE(std::filesystem::exists(path + "-wal"));
+  db->reset();
+  // ... and the last one to close copies them into the file and removes it.
+  EXPECT_FALSE(std::filesystem::exists(path + "-wal"));
+  db = SiteDatabase::Open(path, false);
+  ASSERT_TRUE(db.ok()) << db.status();
+  EXPECT_EQ((*db)->Points()->size(), 3u);
+}
+
+TEST(SiteDatabaseTest, RefusesARecordComputedFromAnOlderState) {
+  const std::string path = TemporaryPath("stale.db");
+  auto db = SiteDatabase::Open(path, true);
+  ASSERT_TRUE(db.ok());
+  NewSessionRecord first = FirstSession("first", 1, 3);
+  first.based_on_sessions = 0;
+  ASSERT_TRUE((*db)->AddSession(first).ok());
+  // Computed when the database was empty, like 'first': another add won.
+  NewSessionRecord late = FirstSession("late", 1, 3);
+  late.session.time_ns = 2000;
+  late.based_on_sessions = 0;
+  const auto id = (*db)->AddSession(late);
+  ASSERT_FALSE(id.ok());
+  EXPECT_EQ(id.status().code(), absl::StatusCode::kAborted);
+  EXPECT_NE(id.status().message().find(path), std::string::npos) << id.status();
+  EXPECT_EQ((*db)->Sessions()->size(), 1u);
+  EXPECT_EQ((*db)->Walls()->size(), 1u);
+  late.based_on_sessions = 1;
+  EXPECT_TRUE((*db)->AddSession(late).ok());
+}
+
+// Starts a child process that adds 'num_sessions' sessions of 'num_walls'
+// walls x 2000 sampled points each to 'path'; returns its pid.
+pid_t StartWriter(const std::string& path, int num_sessions, int num_walls) {
+  const pid_t child = fork();
+  if (child != 0) return child;
+  auto db = SiteDatabase::Open(path, false);
+  if (!db.ok()) _exit(2);
+  for (int i = 0; i < num_sessions; ++i) {
+    NewSessionRecord record =
+        FirstSession("big" + std::to_string(i), num_walls, 2000);
+    record.session.time_ns = 2000 + i;
+    if (!(*db)->AddSession(record).ok()) _exit(3);
+  }
+  _exit(0);
+}
+
+// Readers in this process while a child adds large sessions: no read fails
+// (no SQLITE_BUSY) and each snapshot holds whole sessions only.
+TEST(SiteDatabaseTest, ReadersSeeWholeSessionsWhileAWriterRuns) {
+  const std::string path = TemporaryPath("concurrent.db");
+  {
+    auto db = SiteDatabase::Open(path, true);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE((*db)->AddSession(FirstSession("first", 1, 10)).ok());
+  }
+  constexpr int kSessions = 8, kWalls = 50;
+  const pid_t child = StartWriter(path, kSessions, kWalls);
+  ASSERT_GE(child, 0);
+  int reads = 0, max_sessions_seen = 1;
+  int status = 0;
+  while (waitpid(child, &status, WNOHANG) == 0) {
+    auto db = SiteDatabase::Open(path, false);
+    ASSERT_TRUE(db.ok()) << db.status();
+    int64_t sessions = 0, samples = 0;
+    const absl::Status read = (*db)->ReadConsistently([&]() -> absl::Status {
+      const auto rows = (*db)->Sessions();
+      if (!rows.ok()) return rows.status();
+      sessions = static_cast<int64_t>(rows->size());
+      const auto count = (*db)->CountSamples();
+      if (!count.ok()) return count.status();
+      samples = *count;
+      return absl::OkStatus();
+    });
+    ASSERT_TRUE(read.ok()) << read;
+    EXPECT_EQ(samples, 10 + (sessions - 1) * kWalls * 2000);
+    max_sessions_seen = std::max(max_sessions_seen, static_cast<int>(sessions));
+    ++reads;
+  }
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  // Some reads saw the writer half way through its sessions.
+  EXPECT_GT(reads, kSessions);
+  auto db = SiteDatabase::Open(path, false);
+  ASSERT_TRUE(db.ok());
+  EXPECT_EQ((*db)->Sessions()->size(), 1u + kSessions);
+}
+
 // A child process writes a large session and is killed with SIGKILL while
 // the transaction is open; the reopened database holds the first session only
 // and passes the integrity checks.
@@ -189,31 +284,20 @@ TEST(SiteDatabaseTest, KilledWriterLeavesTheDatabaseConsistent) {
     ASSERT_TRUE(db.ok());
     ASSERT_TRUE((*db)->AddSession(FirstSession("first", 1, 10)).ok());
   }
-  const std::string journal = path + "-journal";
-  const uintmax_t initial_size = std::filesystem::file_size(path);
-  const pid_t child = fork();
+  // Long enough (millions of rows) that the parent kills it half way.
+  const pid_t child = StartWriter(path, 100, 200);
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    auto db = SiteDatabase::Open(path, false);
-    if (!db.ok()) _exit(2);
-    // Long enough (millions of rows) that the parent kills it half way.
-    for (int i = 0; i < 100; ++i) {
-      (*db)
-          ->AddSession(FirstSession("big" + std::to_string(i), 200, 2000))
-          .IgnoreError();
-    }
-    _exit(0);
-  }
-  // Wait until the child's open transaction has spilled pages into the file
-  // (a hot journal exists and the file grew).
+  // Wait until the child's open transaction has spilled pages into the
+  // write-ahead log (more than a megabyte of it).
+  const std::string log = path + "-wal";
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  bool journal_seen = false;
+  bool log_grew = false;
   while (std::chrono::steady_clock::now() < deadline) {
     std::error_code error;
-    if (std::filesystem::exists(journal, error) &&
-        std::filesystem::file_size(path, error) > initial_size + (1u << 20)) {
-      journal_seen = true;
+    if (std::filesystem::exists(log, error) &&
+        std::filesystem::file_size(log, error) > (1u << 20)) {
+      log_grew = true;
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -222,7 +306,7 @@ TEST(SiteDatabaseTest, KilledWriterLeavesTheDatabaseConsistent) {
   kill(child, SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
-  ASSERT_TRUE(journal_seen);
+  ASSERT_TRUE(log_grew);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the child finished before the kill";
 
   auto db = SiteDatabase::Open(path, false);

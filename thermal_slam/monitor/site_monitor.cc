@@ -64,8 +64,26 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
     io::SiteDatabase* database) {
   absl::Status status = ValidateMonitorOptions(options);
   if (!status.ok()) return status;
-  const auto existing = database->FindSessionBySha256(input.state_sha256);
-  if (!existing.ok()) return existing.status();
+  // One snapshot for everything the session is computed from; AddSession
+  // later checks that no other add committed since (based_on_sessions).
+  absl::StatusOr<std::optional<io::SiteSessionRow>> existing;
+  absl::StatusOr<std::vector<io::SiteSessionRow>> sessions;
+  absl::StatusOr<std::vector<io::SiteWallRow>> wall_rows;
+  absl::StatusOr<std::vector<io::SitePointRow>> point_rows;
+  absl::StatusOr<std::vector<io::SiteReferencePointRow>> reference_rows;
+  status = database->ReadConsistently([&]() -> absl::Status {
+    existing = database->FindSessionBySha256(input.state_sha256);
+    if (!existing.ok()) return existing.status();
+    sessions = database->Sessions();
+    if (!sessions.ok()) return sessions.status();
+    wall_rows = database->Walls();
+    if (!wall_rows.ok()) return wall_rows.status();
+    point_rows = database->Points();
+    if (!point_rows.ok()) return point_rows.status();
+    reference_rows = database->ReferencePoints();
+    return reference_rows.status();
+  });
+  if (!status.ok()) return status;
   if (existing->has_value()) {
     return absl::AlreadyExistsError(absl::StrCat(
         "'", input.state_path, "' is already in site database '",
@@ -85,15 +103,6 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
         "'", input.state_path,
         "' has an empty thermal map: no wall was seen, nothing to add"));
   }
-  const auto sessions = database->Sessions();
-  if (!sessions.ok()) return sessions.status();
-  const auto wall_rows = database->Walls();
-  if (!wall_rows.ok()) return wall_rows.status();
-  const auto point_rows = database->Points();
-  if (!point_rows.ok()) return point_rows.status();
-  const auto reference_rows = database->ReferencePoints();
-  if (!reference_rows.ok()) return reference_rows.status();
-
   for (const io::SiteSessionRow& row : *sessions) {
     if (row.time_ns == common::ToNanoseconds(time)) {
       return absl::FailedPreconditionError(absl::StrCat(
@@ -129,6 +138,7 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
       TransformSurfacePoints(input.map_points, site_from_session);
 
   io::NewSessionRecord record;
+  record.based_on_sessions = static_cast<int64_t>(sessions->size());
   record.session.time_ns = common::ToNanoseconds(time);
   record.session.state_path = input.state_path;
   record.session.state_sha256 = input.state_sha256;
@@ -227,14 +237,23 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
 absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     const io::SiteDatabase& database) {
   curing::SiteSeries series;
-  const auto sessions = database.Sessions();
-  if (!sessions.ok()) return sessions.status();
-  const auto walls = database.Walls();
-  if (!walls.ok()) return walls.status();
-  const auto points = database.Points();
-  if (!points.ok()) return points.status();
-  const auto samples = database.Samples();
-  if (!samples.ok()) return samples.status();
+  // One snapshot: a session added meanwhile is wholly in it or not at all
+  // (separate reads could see its samples but not its session row).
+  absl::StatusOr<std::vector<io::SiteSessionRow>> sessions;
+  absl::StatusOr<std::vector<io::SiteWallRow>> walls;
+  absl::StatusOr<std::vector<io::SitePointRow>> points;
+  absl::StatusOr<std::vector<io::SiteSampleRow>> samples;
+  const absl::Status status = database.ReadConsistently([&]() -> absl::Status {
+    sessions = database.Sessions();
+    if (!sessions.ok()) return sessions.status();
+    walls = database.Walls();
+    if (!walls.ok()) return walls.status();
+    points = database.Points();
+    if (!points.ok()) return points.status();
+    samples = database.Samples();
+    return samples.status();
+  });
+  if (!status.ok()) return status;
   if (!sessions->empty()) series.site_name = (*sessions)[0].site_name;
   std::map<int64_t, common::Time> time_of_session;
   for (const io::SiteSessionRow& row : *sessions) {

@@ -48,13 +48,15 @@ absl::Status ValidateMonitorOptions(const proto::MonitorOptions& options);
 // FailedPrecondition and the reason, nothing written, when it does not
 // register), extends the site with walls on surface no wall covers, and
 // samples every measurement point. AlreadyExists when the state file (by
-// SHA-256) was added before.
+// SHA-256) was added before; Aborted, nothing written, when another process
+// added a session between this one's reads and its write.
 absl::StatusOr<AddSessionReport> AddSessionToSite(
     const SessionInput& input, const proto::MonitorOptions& options,
     io::SiteDatabase* database);
 
 // The whole site for the curing analytics: walls, sessions in time order,
-// points with their samples in time order.
+// points with their samples in time order. Read in one snapshot, so a
+// concurrent add is wholly in it or not at all.
 absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     const io::SiteDatabase& database);
 
