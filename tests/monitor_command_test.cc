@@ -5,34 +5,17 @@
 // are refused with the database unchanged.
 
 #include <filesystem>
-#include <fstream>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/testing/run_program.h"
+#include "tests/testing/simulated_session.h"
 
 namespace thermal_slam {
 namespace {
 
 using ::testing::HasSubstr;
-
-// Simulates 'scenario' and maps it; returns the state file.
-std::string SimulateAndMap(const std::string& scenario, int seed,
-                           double hours_since_pour) {
-  const std::string name = "monitor_" + scenario + "_" + std::to_string(seed);
-  const std::string data = testing::MakeTemporaryDirectory(name + "_sim");
-  const std::string out = testing::MakeTemporaryDirectory(name + "_out");
-  auto result = testing::RunThermalSlam(
-      "simulate --scenario=" + scenario + " --seed=" + std::to_string(seed) +
-      " --duration_s=15 --hours_since_pour=" +
-      std::to_string(hours_since_pour) + " --output_dir=" + data);
-  EXPECT_EQ(result.exit_code, 0) << result.output;
-  result = testing::RunThermalSlam(
-      "run --configuration_basename=sim_robot.lua --input=" + data + "/" +
-      scenario + ".bag --output_dir=" + out);
-  EXPECT_EQ(result.exit_code, 0) << result.output;
-  return out + "/state.pbstream";
-}
+using testing::SimulateAndMap;
 
 TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
   const std::string first = SimulateAndMap("site_floor", 1, 24.);

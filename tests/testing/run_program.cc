@@ -1,5 +1,7 @@
 #include "tests/testing/run_program.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,6 +33,25 @@ ProgramResult RunCommand(const std::string& command_line) {
 
 ProgramResult RunThermalSlam(const std::string& arguments) {
   return RunCommand(std::string(THERMAL_SLAM_PROGRAM) + " " + arguments);
+}
+
+pid_t StartThermalSlam(const std::vector<std::string>& arguments,
+                       const std::string& output_path) {
+  std::vector<std::string> words = {THERMAL_SLAM_PROGRAM};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  const int error =
+      posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return error == 0 ? pid : -1;
 }
 
 namespace {

@@ -1,7 +1,10 @@
 #ifndef THERMAL_SLAM_TESTS_TESTING_RUN_PROGRAM_H_
 #define THERMAL_SLAM_TESTS_TESTING_RUN_PROGRAM_H_
 
+#include <sys/types.h>
+
 #include <string>
+#include <vector>
 
 namespace thermal_slam {
 namespace testing {
@@ -14,6 +17,12 @@ struct ProgramResult {
 // Runs the built `thermal_slam` program with 'arguments' (a shell-quoted
 // string) and returns its exit code and output.
 ProgramResult RunThermalSlam(const std::string& arguments);
+
+// Starts the program with 'arguments' (one per element, no shell) in the
+// background, stdout and stderr to 'output_path'; returns its pid (-1 when it
+// cannot be started). The caller waits for it (waitpid) or kills it.
+pid_t StartThermalSlam(const std::vector<std::string>& arguments,
+                       const std::string& output_path);
 
 // Runs any shell command line the same way.
 ProgramResult RunCommand(const std::string& command_line);
