@@ -138,6 +138,10 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
   const std::string html = testing::ReadFileOrEmpty(dir + "/report.html");
   EXPECT_THAT(html, HasSubstr("below minimum"));
   EXPECT_THAT(html, HasSubstr("core B"));
+  // The pour times (curing.lua here) and where maturity counts from.
+  EXPECT_THAT(html, HasSubstr("Walls poured at different times. north: "
+                              "2026-06-01T08:00:00Z (curing.lua); core B: "
+                              "2026-06-01T20:00:00Z (curing.lua)."));
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));
   EXPECT_EQ(html.find("https://"), std::string::npos);
 

@@ -15,6 +15,7 @@ namespace thermal_slam {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Simulates 'scenario' and maps it; returns the state file.
 std::string SimulateAndMap(const std::string& scenario, int seed,
@@ -29,7 +30,8 @@ std::string SimulateAndMap(const std::string& scenario, int seed,
   EXPECT_EQ(result.exit_code, 0) << result.output;
   result = testing::RunThermalSlam(
       "run --configuration_basename=sim_robot.lua --input=" + data + "/" +
-      scenario + ".bag --output_dir=" + out);
+      scenario + ".bag --output_dir=" + out +
+      " --hours_since_pour=" + std::to_string(hours_since_pour));
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return out + "/state.pbstream";
 }
@@ -58,6 +60,13 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
       testing::RunThermalSlam("monitor status --site=" + site);
   ASSERT_EQ(status_before.exit_code, 0) << status_before.output;
   EXPECT_THAT(status_before.output, HasSubstr("2 sessions"));
+  // Both state files say how long after the pour they were recorded (24 h
+  // after the scenario's start, 48 h before --time): one pour, no warning.
+  EXPECT_THAT(status_before.output,
+              HasSubstr("Poured at 2026-06-01T08:00:00Z (the sessions' hours "
+                        "since the pour: session 1: 24 h and session 2: "
+                        "48 h)"));
+  EXPECT_THAT(status_before.output, Not(HasSubstr("warning")));
   const std::string bytes_before = testing::ReadFileOrEmpty(site);
 
   result = testing::RunThermalSlam("monitor add --site=" + site +
@@ -80,6 +89,30 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
                                    " --state=" + second + " --time=yesterday");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_THAT(result.output, HasSubstr("--time 'yesterday'"));
+
+  // The report says where maturity counts from.
+  const std::string report = testing::MakeTemporaryDirectory("monitor_report");
+  result = testing::RunThermalSlam("monitor report --site=" + site +
+                                   " --output_dir=" + report);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(testing::ReadFileOrEmpty(report + "/report.html"),
+              HasSubstr("Poured at 2026-06-01T08:00:00Z"));
+
+  // A session 4 h later than its hours since the pour say: added, with a
+  // warning naming both sessions.
+  const std::string skewed =
+      testing::MakeTemporaryDirectory("monitor_skewed") + "/site.db";
+  result = testing::RunThermalSlam("monitor add --site=" + skewed +
+                                   " --state=" + first);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = testing::RunThermalSlam("monitor add --site=" + skewed +
+                                   " --state=" + second +
+                                   " --time=2026-06-03T12:00:00Z");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("warning: The sessions disagree on the pour time by "
+                        "4 h (session 1: 24 h → 2026-06-01T08:00:00Z and "
+                        "session 2: 48 h → 2026-06-01T12:00:00Z)"));
 }
 
 TEST(MonitorCommandTest, ExplainsBadUsage) {

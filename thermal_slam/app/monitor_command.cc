@@ -12,6 +12,7 @@
 #include "io/site_database_sha256.h"
 #include "thermal_slam/app/configuration_flags.h"
 #include "thermal_slam/curing/curing_report.h"
+#include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/monitor/site_monitor.h"
 #include "thermal_slam/monitor/surface_points.h"
 #include "thermal_slam/state/state_file.h"
@@ -96,6 +97,19 @@ int RunAdd() {
         r.coarse_score, r.fitness, r.rms, r.num_points, r.iterations,
         report->new_walls, report->new_points, report->samples,
         report->site_points);
+  }
+  // A session whose hours since the pour contradict the others is worth
+  // knowing now, not at the next report.
+  const absl::StatusOr<curing::SiteSeries> series =
+      monitor::LoadSiteSeries(**database);
+  if (series.ok()) {
+    const absl::StatusOr<curing::SitePourTimes> pours =
+        curing::ResolvePourTimes(*series, options->curing().pour());
+    if (pours.ok()) {
+      for (const std::string& warning : pours->warnings) {
+        std::cerr << "warning: " << warning << "\n";
+      }
+    }
   }
   return 0;
 }

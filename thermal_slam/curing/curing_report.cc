@@ -48,6 +48,8 @@ section { background: #fff; border-radius: 10px; padding: 12px;
 .fact b { display: block; font-size: 1.15em; }
 .fact.warn { background: #fde8e4; }
 .fact.ok { background: #e6f4ea; }
+.warning { background: #fde8e4; border-left: 4px solid #c0392b;
+           padding: 6px 10px; border-radius: 4px; }
 img.wall { width: 100%; height: auto; image-rendering: pixelated;
            border: 1px solid #bbb; display: block; }
 .legend { margin: 4px 0 2px 0; }
@@ -377,30 +379,59 @@ absl::StatusOr<std::string> WallSection(const SiteSeries& site,
   return html;
 }
 
+// The pour time every wall shares, if they share one.
+std::optional<common::Time> CommonPourTime(const SitePourTimes& pours) {
+  std::optional<common::Time> common;
+  for (const WallPourTime& wall : pours.walls) {
+    if (!wall.time.has_value()) return std::nullopt;
+    if (common.has_value() && *common != *wall.time) return std::nullopt;
+    common = wall.time;
+  }
+  return common;
+}
+
+std::string PourSection(const SitePourTimes& pours) {
+  std::string html =
+      absl::StrCat("<section id=\"pour\"><h2>Pour time</h2><p>",
+                   HtmlEscape(DescribePourTimes(pours)), "</p>\n");
+  for (const std::string& warning : pours.warnings) {
+    absl::StrAppend(
+        &html, "<p class=\"warning\">Warning: ", HtmlEscape(warning), "</p>\n");
+  }
+  absl::StrAppend(&html, "</section>\n");
+  return html;
+}
+
 std::string SessionsSection(const SiteSeries& site,
-                            const proto::CuringOptions& options) {
+                            const SiteAnalysis& analysis) {
   std::map<int64_t, int> seen;
   for (const MeasurementPoint& point : site.points) {
     for (const Sample& sample : point.samples) ++seen[sample.session_id];
   }
-  const absl::StatusOr<std::optional<common::Time>> pour =
-      ParseIsoTime(options.pour().default_pour_time(), "pour");
-  const bool has_pour = pour.ok() && pour->has_value();
+  const std::optional<common::Time> pour = CommonPourTime(analysis.pour_times);
+  const bool stated = std::any_of(
+      site.sessions.begin(), site.sessions.end(),
+      [](const Session& s) { return s.hours_since_pour.has_value(); });
   std::string html = absl::StrCat(
-      "<section id=\"sessions\"><h2>Sessions</h2><div class=\"scroll\"><table>"
-      "<tr><th>#</th><th>time (UTC)</th>",
-      has_pour ? "<th>h since pour</th>" : "",
+      "<section id=\"sessions\"><h2>Sessions</h2><div class=\"scroll\">"
+      "<table><tr><th>#</th><th>time (UTC)</th>",
+      pour.has_value() ? "<th>h since pour</th>" : "",
+      stated ? "<th>h since pour (state file)</th>" : "",
       "<th>points seen</th><th>registration RMS (m)</th><th>fitness</th>"
       "<th>state file</th></tr>\n");
   for (const Session& session : site.sessions) {
     absl::StrAppendFormat(
         &html,
-        "<tr><td>%d</td><td>%s</td>%s<td>%d</td><td>%.3f</td>"
+        "<tr><td>%d</td><td>%s</td>%s%s<td>%d</td><td>%.3f</td>"
         "<td>%.2f</td><td>%s</td></tr>\n",
         session.id, FormatIsoTime(session.time),
-        has_pour ? absl::StrFormat("<td>%.1f</td>",
-                                   HoursBetween(**pour, session.time))
-                 : "",
+        pour.has_value() ? absl::StrFormat("<td>%.1f</td>",
+                                           HoursBetween(*pour, session.time))
+                         : "",
+        !stated ? ""
+        : session.hours_since_pour.has_value()
+            ? absl::StrFormat("<td>%.1f</td>", *session.hours_since_pour)
+            : "<td>-</td>",
         seen[session.id], session.registration_rms_m,
         session.registration_fitness,
         HtmlEscape(std::filesystem::path(session.state_path).filename()));
@@ -489,7 +520,8 @@ absl::Status WriteCuringReport(const SiteSeries& site,
           ? ""
           : absl::StrCat("; latest ", FormatIsoTime(site.sessions.back().time),
                          " UTC"),
-      ". ", analysis->alerts.size(), " alerts.</p>\n");
+      ". ", analysis->alerts.size(), " alerts.</p>\n",
+      PourSection(analysis->pour_times));
   for (const WallSummary& summary : SummariseWalls(site, *analysis)) {
     const Wall& wall =
         *std::find_if(site.walls.begin(), site.walls.end(),
@@ -499,8 +531,9 @@ absl::Status WriteCuringReport(const SiteSeries& site,
     if (!section.ok()) return section.status();
     html += *section;
   }
-  absl::StrAppend(&html, SessionsSection(site, options), MethodSection(options),
-                  "</main>", kImageCheckScript, "</body></html>\n");
+  absl::StrAppend(&html, SessionsSection(site, *analysis),
+                  MethodSection(options), "</main>", kImageCheckScript,
+                  "</body></html>\n");
   const std::filesystem::path dir(output_dir);
   absl::Status status = WriteFile(dir / "report.html", html);
   if (!status.ok()) return status;

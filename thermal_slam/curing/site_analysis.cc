@@ -100,16 +100,12 @@ absl::StatusOr<SiteAnalysis> AnalyseSite(const SiteSeries& site,
   status = CheckPourTimeWallNames(options.pour(), site);
   if (!status.ok()) return status;
 
-  std::map<int64_t, std::optional<common::Time>> pour_by_wall;
+  std::set<int64_t> wall_ids;
   for (const Wall& wall : site.walls) {
-    if (pour_by_wall.count(wall.id) != 0) {
+    if (!wall_ids.insert(wall.id).second) {
       return absl::InvalidArgumentError(absl::StrCat(
           "site '", site.site_name, "': wall id ", wall.id, " appears twice"));
     }
-    absl::StatusOr<std::optional<common::Time>> pour =
-        PourTimeOfWall(options.pour(), wall.name);
-    if (!pour.ok()) return pour.status();
-    pour_by_wall[wall.id] = *pour;
   }
   for (size_t i = 1; i < site.sessions.size(); ++i) {
     if (site.sessions[i].time < site.sessions[i - 1].time) {
@@ -121,6 +117,14 @@ absl::StatusOr<SiteAnalysis> AnalyseSite(const SiteSeries& site,
   }
 
   SiteAnalysis analysis;
+  absl::StatusOr<SitePourTimes> pour_times =
+      ResolvePourTimes(site, options.pour());
+  if (!pour_times.ok()) return pour_times.status();
+  analysis.pour_times = std::move(*pour_times);
+  std::map<int64_t, const WallPourTime*> pour_of_wall;
+  for (const WallPourTime& wall : analysis.pour_times.walls) {
+    pour_of_wall[wall.wall_id] = &wall;
+  }
   analysis.evaluation_time = common::Time();
   if (!site.sessions.empty()) {
     analysis.evaluation_time = site.sessions.back().time;
@@ -137,8 +141,8 @@ absl::StatusOr<SiteAnalysis> AnalyseSite(const SiteSeries& site,
 
   analysis.points.reserve(site.points.size());
   for (const MeasurementPoint& point : site.points) {
-    const auto wall = pour_by_wall.find(point.wall_id);
-    if (wall == pour_by_wall.end()) {
+    const auto wall = pour_of_wall.find(point.wall_id);
+    if (wall == pour_of_wall.end()) {
       return absl::InvalidArgumentError(
           absl::StrCat("site '", site.site_name, "': point ", point.id,
                        " is on wall ", point.wall_id,
@@ -148,7 +152,7 @@ absl::StatusOr<SiteAnalysis> AnalyseSite(const SiteSeries& site,
     PointAnalysis result;
     result.point_id = point.id;
     result.wall_id = point.wall_id;
-    result.pour_time = wall->second;
+    result.pour_time = wall->second->time;
     absl::StatusOr<TemperatureHistory> history = BuildTemperatureHistory(
         point.samples, result.pour_time, options.interpolation(),
         absl::StrCat("point ", point.id));

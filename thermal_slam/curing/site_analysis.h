@@ -11,6 +11,7 @@
 #include "proto/curing_options.pb.h"
 #include "thermal_slam/curing/alerts.h"
 #include "thermal_slam/curing/maturity.h"
+#include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/curing/site_series.h"
 #include "thermal_slam/curing/temperature_history.h"
 
@@ -44,6 +45,8 @@ struct PointAnalysis {
 struct SiteAnalysis {
   // The latest session's time (the epoch when there is none).
   common::Time evaluation_time;
+  // Every wall's pour time and where it comes from (ResolvePourTimes).
+  SitePourTimes pour_times;
   // Same order as SiteSeries::points.
   std::vector<PointAnalysis> points;
   std::vector<Alert> alerts;
@@ -55,7 +58,8 @@ struct SiteAnalysis {
 absl::Status CheckCuringOptions(const proto::CuringOptions& options);
 
 // Checks the site (walls named once, points on known walls, sessions in time
-// order) and the options, then analyses every point.
+// order) and the options, resolves the pour times (curing.lua, else the
+// sessions' hours_since_pour), then analyses every point.
 absl::StatusOr<SiteAnalysis> AnalyseSite(const SiteSeries& site,
                                          const proto::CuringOptions& options);
 

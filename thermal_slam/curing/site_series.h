@@ -35,6 +35,9 @@ struct Session {
   common::Time time;  // when it was measured (the run's start, or --time)
   std::string state_path;
   std::string state_sha256;
+  // What the session's state file says (`run --hours_since_pour=H`): H hours
+  // after the pour at 'time'. The monitor derives pour times from it.
+  std::optional<double> hours_since_pour;
   // Registration to the site frame: residual RMS (m) and inlier fraction.
   double registration_rms_m = 0.;
   double registration_fitness = 0.;

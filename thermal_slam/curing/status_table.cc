@@ -28,7 +28,11 @@ std::string FormatStatusTable(const SiteSeries& site,
     absl::StrAppend(&out, ", latest ", FormatIsoTime(site.sessions.back().time),
                     " (session ", site.sessions.back().id, ")");
   }
-  absl::StrAppendFormat(&out, "\nrequired strength %.1f MPa\n",
+  absl::StrAppend(&out, "\n", DescribePourTimes(analysis->pour_times), "\n");
+  for (const std::string& warning : analysis->pour_times.warnings) {
+    absl::StrAppend(&out, "warning: ", warning, "\n");
+  }
+  absl::StrAppendFormat(&out, "required strength %.1f MPa\n",
                         options.strength().required_strength());
   absl::StrAppendFormat(&out, "%-16s %6s %7s %21s %17s %11s %5s %5s %5s %5s\n",
                         "wall", "points", "latest", "T min/mean/max degC",

@@ -243,6 +243,7 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     session.time = common::FromNanoseconds(row.time_ns);
     session.state_path = row.state_path;
     session.state_sha256 = row.state_sha256;
+    session.hours_since_pour = row.hours_since_pour;
     session.registration_rms_m = row.registration_rms;
     session.registration_fitness = row.registration_fitness;
     series.sessions.push_back(session);

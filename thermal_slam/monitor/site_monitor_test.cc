@@ -193,6 +193,9 @@ TEST(SiteMonitorTest, RegistersLaterSessionsAndFollowsEachPoint) {
   ASSERT_TRUE(series.ok()) << series.status();
   EXPECT_EQ(series->site_name, "test_site");
   ASSERT_EQ(series->sessions.size(), 2u);
+  // The state files' hours since the pour reach the curing analytics.
+  EXPECT_EQ(series->sessions[0].hours_since_pour, 24.);
+  EXPECT_EQ(series->sessions[1].hours_since_pour, 48.);
   ASSERT_EQ(series->walls.size(), 10u);
   double error_sum = 0.;
   int count = 0;
