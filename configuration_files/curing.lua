@@ -36,7 +36,8 @@ CURING = {
     hyperbolic_limiting_strength = 40.,
     hyperbolic_rate_constant = 0.0125,
     hyperbolic_offset_hours = 6.,
-    -- Vertical formwork removal (MPa).
+    -- Vertical formwork removal (MPa). Or a fraction of f'c, e.g.
+    -- required_fraction_of_specified_strength = 0.7, specified_strength = 30.
     required_strength = 5.,
   },
   pour = {
@@ -53,6 +54,22 @@ CURING = {
     min_cooling_interval_hours = 0.5,
     -- ACI 207.1R / CIRIA C660 differential limit (degC).
     max_differential = 20.,
+  },
+  forecast = {
+    -- Or "DAILY_PROFILE" (daily_profile, 24 values in degC from 00:00 local
+    -- time) or "FORECAST_CSV" (forecast_csv = "weather.csv": time,temperature).
+    temperature = "HOLD_LAST_TEMPERATURE",
+    daily_profile = {},
+    profile_utc_offset_hours = 0.,
+    forecast_csv = "",
+    -- Thermal camera accuracy plus the weather's surprises (degC).
+    temperature_uncertainty = 3.,
+    rate_samples = 2,
+    horizon_hours = 672.,
+    -- The slowest 5 % of a wall's points decide.
+    wall_fraction = 0.95,
+    -- e.g. 72 for formwork planned to come off 3 days after the pour.
+    planned_hours_after_pour = 0.,
   },
   report = {
     -- 10 cm measurement grid: 4 pixels per point.

@@ -142,6 +142,20 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
   EXPECT_THAT(html, HasSubstr("Walls poured at different times. north: "
                               "2026-06-01T08:00:00Z (curing.lua); core B: "
                               "2026-06-01T20:00:00Z (curing.lua)."));
+  // The readiness forecast: every point reached 5 MPa (within a day at
+  // 15 degC and more), so both walls are ready; north had a cold corner
+  // (below minimum) in its latest session: alert.
+  EXPECT_THAT(html, HasSubstr("<section id=\"readiness\"><h2>Readiness: 5.0 "
+                              "MPa</h2>"));
+  EXPECT_THAT(html, HasSubstr(">alert</span>"));
+  EXPECT_THAT(html, HasSubstr(">ready</span>"));
+  const std::string forecast = testing::ReadFileOrEmpty(dir + "/forecast.csv");
+  EXPECT_THAT(forecast, HasSubstr("1,\"north\",alert,240,240,240,1,"));
+  EXPECT_THAT(forecast, HasSubstr("2,\"core B\",ready,120,120,120,1,"));
+  const std::vector<std::string> point_rows =
+      absl::StrSplit(testing::ReadFileOrEmpty(dir + "/forecast_points.csv"),
+                     '\n', absl::SkipEmpty());
+  EXPECT_EQ(point_rows.size(), 1u + 360u);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));
   EXPECT_EQ(html.find("https://"), std::string::npos);
 

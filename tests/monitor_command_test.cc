@@ -97,6 +97,17 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(testing::ReadFileOrEmpty(report + "/report.html"),
               HasSubstr("Poured at 2026-06-01T08:00:00Z"));
+  EXPECT_THAT(testing::ReadFileOrEmpty(report + "/forecast.csv"),
+              HasSubstr("wall_id,wall,status,"));
+  // A weather forecast for the readiness forecast: a bad line is named.
+  const std::string weather = report + "/weather.csv";
+  std::ofstream(weather) << "time,temperature\n2026-06-04T00:00:00Z,12\n"
+                            "2026-06-04T06:00,9\n";
+  result = testing::RunThermalSlam("monitor report --site=" + site +
+                                   " --output_dir=" + report +
+                                   " --forecast_csv=" + weather);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr(weather + ":3: time: "));
 
   // A session 4 h later than its hours since the pour say: added, with a
   // warning naming both sessions.

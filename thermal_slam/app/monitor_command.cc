@@ -24,6 +24,11 @@ DEFINE_string(time, "",
               "monitor add: when the session was measured, ISO 8601 / RFC "
               "3339 (e.g. 2026-06-02T08:00:00Z); default: the state file's "
               "session start.");
+DEFINE_string(forecast_csv, "",
+              "monitor status|report: the temperature forecast (CSV, header "
+              "time,temperature; RFC 3339 times, degC) the readiness forecast "
+              "assumes after each point's latest sample; overrides "
+              "curing.forecast.");
 // Shared with other commands: --state (export_command.cc), --output_dir
 // (simulate_command.cc).
 DECLARE_string(state);
@@ -177,6 +182,12 @@ absl::StatusOr<proto::MonitorOptions> LoadMonitorOptionsFromFlags() {
   absl::Status status =
       common::LoadLuaConfiguration(resolver, basename, &options);
   if (!status.ok()) return status;
+  if (!FLAGS_forecast_csv.empty()) {
+    proto::CuringForecastOptions* forecast =
+        options.mutable_curing()->mutable_forecast();
+    forecast->set_temperature(proto::CuringForecastOptions::FORECAST_CSV);
+    forecast->set_forecast_csv(FLAGS_forecast_csv);
+  }
   status = monitor::ValidateMonitorOptions(options);
   if (!status.ok()) {
     return absl::InvalidArgumentError(

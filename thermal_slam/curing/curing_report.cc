@@ -11,9 +11,12 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "thermal_slam/curing/colour_scale.h"
+#include "thermal_slam/curing/forecast.h"
+#include "thermal_slam/curing/forecast_report.h"
 #include "thermal_slam/curing/points_csv.h"
 #include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/curing/site_analysis.h"
+#include "thermal_slam/curing/strength.h"
 #include "thermal_slam/curing/svg_plot.h"
 #include "thermal_slam/curing/wall_image.h"
 #include "thermal_slam/curing/wall_summary.h"
@@ -28,6 +31,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMinTemperatureSpan = 1.;
 constexpr double kMinMaturitySpan = 10.;
 constexpr double kMinStrengthSpan = 1.;
+constexpr double kMinForecastSpan = 1.;
 constexpr int kLegendTicks = 5;
 // Plot colours: hottest, coldest, then the alert points.
 const char* const kPlotColours[] = {"#c0392b", "#2166ac", "#7b3294", "#1b7837",
@@ -48,6 +52,8 @@ section { background: #fff; border-radius: 10px; padding: 12px;
 .fact b { display: block; font-size: 1.15em; }
 .fact.warn { background: #fde8e4; }
 .fact.ok { background: #e6f4ea; }
+.status { color: #fff; border-radius: 4px; padding: 1px 6px;
+          font-size: 0.8em; font-weight: 600; white-space: nowrap; }
 .warning { background: #fde8e4; border-left: 4px solid #c0392b;
            padding: 6px 10px; border-radius: 4px; }
 img.wall { width: 100%; height: auto; image-rendering: pixelated;
@@ -172,11 +178,10 @@ std::string AlertValue(const Alert& alert) {
   return "";
 }
 
-absl::StatusOr<std::string> WallSection(const SiteSeries& site,
-                                        const SiteAnalysis& analysis,
-                                        const WallSummary& summary,
-                                        const Wall& wall,
-                                        const proto::CuringOptions& options) {
+absl::StatusOr<std::string> WallSection(
+    const SiteSeries& site, const SiteAnalysis& analysis,
+    const SiteForecast& forecast, const WallSummary& summary, const Wall& wall,
+    const WallForecast& readiness, const proto::CuringOptions& options) {
   const proto::CuringReportOptions& report = options.report();
   std::vector<const MeasurementPoint*> points;
   std::vector<double> latest, maturity, strength;
@@ -210,8 +215,11 @@ absl::StatusOr<std::string> WallSection(const SiteSeries& site,
     markers.push_back({alerts[k]->u, alerts[k]->v, absl::StrCat(k + 1)});
   }
 
-  std::string html = absl::StrCat("<section id=\"wall-", wall.id, "\"><h2>",
-                                  HtmlEscape(wall.name), "</h2>\n");
+  std::string html = absl::StrCat(
+      "<section id=\"wall-", wall.id, "\"><h2>", HtmlEscape(wall.name),
+      " <span class=\"status\" style=\"background:",
+      StatusColour(readiness.status), "\">", WallStatusName(readiness.status),
+      "</span></h2>\n");
   const int num_alerts = static_cast<int>(alerts.size());
   absl::StrAppend(
       &html, "<div class=\"facts\">",
@@ -228,10 +236,13 @@ absl::StatusOr<std::string> WallSection(const SiteSeries& site,
                : absl::StrFormat("%.0f – %.0f °C·h", summary.maturity_min,
                                  summary.maturity_max),
            ""),
-      Fact(absl::StrFormat("at %.1f MPa",
-                           options.strength().required_strength()),
+      Fact(absl::StrFormat("at %.1f MPa", RequiredStrength(options.strength())),
            absl::StrCat(summary.num_at_strength, " / ", summary.num_points),
            summary.num_at_strength == summary.num_points ? "ok" : ""),
+      Fact(absl::StrFormat("ready (%.1f MPa)",
+                           RequiredStrength(options.strength())),
+           ReadinessValue(readiness, forecast),
+           readiness.status == WallStatus::kReady ? "ok" : ""),
       Fact("alerts", absl::StrCat(num_alerts), num_alerts > 0 ? "warn" : "ok"),
       Fact("long gaps", absl::StrCat(summary.num_long_gaps),
            summary.num_long_gaps > 0 ? "warn" : ""),
@@ -277,8 +288,8 @@ absl::StatusOr<std::string> WallSection(const SiteSeries& site,
     }
   }
   std::string strength_note = absl::StrFormat(
-      "%d of %d points reached the required %.1f MPa", summary.num_at_strength,
-      summary.num_points, options.strength().required_strength());
+      "%d of %d points reached the required %s", summary.num_at_strength,
+      summary.num_points, DescribeRequiredStrength(options.strength()));
   if (first_reached.has_value()) {
     absl::StrAppend(&strength_note, " (first ", FormatIsoTime(*first_reached),
                     ", last ", FormatIsoTime(*last_reached), ")");
@@ -288,6 +299,22 @@ absl::StatusOr<std::string> WallSection(const SiteSeries& site,
                   "Estimated strength", "MPa", HtmlEscape(strength_note));
   if (!figure.ok()) return figure.status();
   html += *figure;
+
+  // Where the wall is still short of the strength: hours to go per point.
+  if (readiness.num_reached < readiness.num_measured) {
+    const std::vector<double> hours =
+        HoursToStrength(summary.point_indices, forecast);
+    figure = Figure(
+        wall, points, hours, ScaleOf(hours, kMinForecastSpan), {}, report,
+        absl::StrFormat("Expected hours until %.1f MPa",
+                        RequiredStrength(options.strength())),
+        "h after the latest session (0: reached)",
+        HtmlEscape(absl::StrCat("Why the status: ", readiness.reason,
+                                ". Grey: not measured, or not within the "
+                                "forecast horizon.")));
+    if (!figure.ok()) return figure.status();
+    html += *figure;
+  }
 
   // Alerts.
   absl::StrAppend(&html, "<h3>Alerts</h3>\n");
@@ -461,7 +488,7 @@ std::string MethodSection(const proto::CuringOptions& options) {
       "Σ(T − T<sub>0</sub>)Δt with T<sub>0</sub> = %g °C; equivalent age "
       "t<sub>e</sub> = Σ exp(−E/R (1/T − 1/T<sub>r</sub>))Δt at "
       "T<sub>r</sub> = %g °C, E = %g kJ/mol%s. Strength: %s; required "
-      "%g MPa. Alerts: below %g °C; cooling faster than %g °C/h; more than "
+      "%s. Alerts: below %g °C; cooling faster than %g °C/h; more than "
       "%g °C between points of one wall (ACI 306R, ACI 308R, ACI 207.1R). "
       "Gaps longer than %g h are flagged.</p></section>\n",
       proto::CuringInterpolationOptions::Method_Name(
@@ -476,8 +503,8 @@ std::string MethodSection(const proto::CuringOptions& options) {
                             m.fhp_slope() / 1000.,
                             m.fhp_threshold_temperature())
           : "",
-      calibration, s.required_strength(), a.minimum_temperature(),
-      a.max_cooling_rate(), a.max_differential(),
+      calibration, HtmlEscape(DescribeRequiredStrength(s)),
+      a.minimum_temperature(), a.max_cooling_rate(), a.max_differential(),
       options.interpolation().max_gap_hours());
 }
 
@@ -500,6 +527,9 @@ absl::Status WriteCuringReport(const SiteSeries& site,
                                const std::string& output_dir) {
   const absl::StatusOr<SiteAnalysis> analysis = AnalyseSite(site, options);
   if (!analysis.ok()) return analysis.status();
+  const absl::StatusOr<SiteForecast> forecast =
+      ForecastSite(site, *analysis, options);
+  if (!forecast.ok()) return forecast.status();
   std::error_code error;
   std::filesystem::create_directories(output_dir, error);
   if (error) {
@@ -521,13 +551,13 @@ absl::Status WriteCuringReport(const SiteSeries& site,
           : absl::StrCat("; latest ", FormatIsoTime(site.sessions.back().time),
                          " UTC"),
       ". ", analysis->alerts.size(), " alerts.</p>\n",
-      PourSection(analysis->pour_times));
-  for (const WallSummary& summary : SummariseWalls(site, *analysis)) {
-    const Wall& wall =
-        *std::find_if(site.walls.begin(), site.walls.end(),
-                      [&](const Wall& w) { return w.id == summary.wall_id; });
+      PourSection(analysis->pour_times),
+      ReadinessSection(site, *forecast, options));
+  const std::vector<WallSummary> summaries = SummariseWalls(site, *analysis);
+  for (size_t w = 0; w < summaries.size(); ++w) {
     absl::StatusOr<std::string> section =
-        WallSection(site, *analysis, summary, wall, options);
+        WallSection(site, *analysis, *forecast, summaries[w], site.walls[w],
+                    forecast->walls[w], options);
     if (!section.ok()) return section.status();
     html += *section;
   }
@@ -537,7 +567,12 @@ absl::Status WriteCuringReport(const SiteSeries& site,
   const std::filesystem::path dir(output_dir);
   absl::Status status = WriteFile(dir / "report.html", html);
   if (!status.ok()) return status;
-  return WriteFile(dir / "points.csv", FormatPointsCsv(site, *analysis));
+  status = WriteFile(dir / "points.csv", FormatPointsCsv(site, *analysis));
+  if (!status.ok()) return status;
+  status = WriteFile(dir / "forecast.csv", FormatForecastCsv(site, *forecast));
+  if (!status.ok()) return status;
+  return WriteFile(dir / "forecast_points.csv",
+                   FormatPointForecastCsv(site, *forecast));
 }
 
 }  // namespace curing

@@ -11,7 +11,8 @@ namespace thermal_slam {
 namespace curing {
 
 // Writes DIR/report.html (self-contained: images embedded as data: URIs, no
-// network, readable on a phone) and DIR/points.csv. Creates DIR when missing.
+// network, readable on a phone), DIR/points.csv, DIR/forecast.csv (walls)
+// and DIR/forecast_points.csv. Creates DIR when missing.
 // Errors (bad options, a pour time that does not parse, a NaN temperature, a
 // directory that cannot be written) name what was wrong.
 absl::Status WriteCuringReport(const SiteSeries& site,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "thermal_slam/curing/forecast.h"
 #include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/curing/strength.h"
 
@@ -64,6 +65,7 @@ absl::Status CheckCuringOptions(const proto::CuringOptions& options) {
            RequirePositive(report.image_pixels_per_metre(),
                            "report.image_pixels_per_metre"),
            RequirePositive(report.max_image_size(), "report.max_image_size"),
+           CheckForecastOptions(options.forecast()),
        }) {
     if (!status.ok()) return status;
   }

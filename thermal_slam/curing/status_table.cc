@@ -8,8 +8,11 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "thermal_slam/curing/curing_report.h"
+#include "thermal_slam/curing/forecast.h"
+#include "thermal_slam/curing/forecast_report.h"
 #include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/curing/site_analysis.h"
+#include "thermal_slam/curing/strength.h"
 #include "thermal_slam/curing/wall_summary.h"
 
 namespace thermal_slam {
@@ -20,6 +23,11 @@ std::string FormatStatusTable(const SiteSeries& site,
   const absl::StatusOr<SiteAnalysis> analysis = AnalyseSite(site, options);
   if (!analysis.ok()) {
     return absl::StrCat("error: ", analysis.status().message(), "\n");
+  }
+  const absl::StatusOr<SiteForecast> forecast =
+      ForecastSite(site, *analysis, options);
+  if (!forecast.ok()) {
+    return absl::StrCat("error: ", forecast.status().message(), "\n");
   }
   std::string out = absl::StrFormat("site %s: %d walls, %d points, %d sessions",
                                     site.site_name, site.walls.size(),
@@ -32,13 +40,16 @@ std::string FormatStatusTable(const SiteSeries& site,
   for (const std::string& warning : analysis->pour_times.warnings) {
     absl::StrAppend(&out, "warning: ", warning, "\n");
   }
-  absl::StrAppendFormat(&out, "required strength %.1f MPa\n",
-                        options.strength().required_strength());
-  absl::StrAppendFormat(&out, "%-16s %6s %7s %21s %17s %11s %5s %5s %5s %5s\n",
-                        "wall", "points", "latest", "T min/mean/max degC",
-                        "maturity degC h", "at strength", "cold", "cool",
-                        "diff", "gaps");
-  for (const WallSummary& wall : SummariseWalls(site, *analysis)) {
+  absl::StrAppend(&out, "required strength ",
+                  DescribeRequiredStrength(options.strength()), "\n");
+  absl::StrAppendFormat(
+      &out, "%-16s %6s %7s %21s %17s %11s %5s %5s %5s %5s  %s\n", "wall",
+      "points", "latest", "T min/mean/max degC", "maturity degC h",
+      "at strength", "cold", "cool", "diff", "gaps", "readiness");
+  const std::vector<WallSummary> summaries = SummariseWalls(site, *analysis);
+  for (size_t w = 0; w < summaries.size(); ++w) {
+    const WallSummary& wall = summaries[w];
+    const WallForecast& readiness = forecast->walls[w];
     const std::string temperatures =
         wall.latest_count == 0
             ? "-"
@@ -53,11 +64,12 @@ std::string FormatStatusTable(const SiteSeries& site,
                                    ? "-"
                                    : absl::StrCat("#", wall.latest_session_id);
     absl::StrAppendFormat(
-        &out, "%-16s %6d %7s %21s %17s %11s %5d %5d %5d %5d\n",
+        &out, "%-16s %6d %7s %21s %17s %11s %5d %5d %5d %5d  %s: %s\n",
         wall.name.substr(0, 16), wall.num_points, latest, temperatures,
         maturity, absl::StrCat(wall.num_at_strength, "/", wall.num_points),
         wall.alerts_below_minimum, wall.alerts_cooling,
-        wall.alerts_differential, wall.num_long_gaps);
+        wall.alerts_differential, wall.num_long_gaps,
+        WallStatusName(readiness.status), ReadinessValue(readiness, *forecast));
   }
   return out;
 }

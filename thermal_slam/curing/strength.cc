@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 
 namespace thermal_slam {
 namespace curing {
@@ -25,6 +26,24 @@ absl::Status CheckStrengthCalibration(
   absl::Status status = RequireFinite(options.required_strength(),
                                       "required_strength", /*positive=*/true);
   if (!status.ok()) return status;
+  if (options.has_required_fraction_of_specified_strength()) {
+    const double fraction = options.required_fraction_of_specified_strength();
+    if (!std::isfinite(fraction) || !(fraction > 0.) || fraction > 1.) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "strength.required_fraction_of_specified_strength = ", fraction,
+          ": expected a fraction in (0, 1], e.g. 0.7"));
+    }
+    if (!options.has_specified_strength()) {
+      return absl::InvalidArgumentError(
+          "strength.required_fraction_of_specified_strength needs "
+          "strength.specified_strength (f'c, MPa)");
+    }
+  }
+  if (options.has_specified_strength()) {
+    status = RequireFinite(options.specified_strength(), "specified_strength",
+                           /*positive=*/true);
+    if (!status.ok()) return status;
+  }
   switch (options.form()) {
     case proto::StrengthCalibrationOptions::LOGARITHMIC:
       status = RequireFinite(options.log_a(), "log_a", /*positive=*/false);
@@ -50,6 +69,25 @@ absl::Status CheckStrengthCalibration(
   }
 }
 
+double RequiredStrength(const proto::StrengthCalibrationOptions& options) {
+  if (options.has_required_fraction_of_specified_strength()) {
+    return options.required_fraction_of_specified_strength() *
+           options.specified_strength();
+  }
+  return options.required_strength();
+}
+
+std::string DescribeRequiredStrength(
+    const proto::StrengthCalibrationOptions& options) {
+  if (options.has_required_fraction_of_specified_strength()) {
+    return absl::StrFormat(
+        "%.1f MPa (%g %% of f'c = %g MPa)", RequiredStrength(options),
+        100. * options.required_fraction_of_specified_strength(),
+        options.specified_strength());
+  }
+  return absl::StrFormat("%.1f MPa", options.required_strength());
+}
+
 double EstimateStrength(const MaturitySample& maturity,
                         const proto::StrengthCalibrationOptions& options) {
   if (options.form() == proto::StrengthCalibrationOptions::HYPERBOLIC) {
@@ -68,7 +106,7 @@ double EstimateStrength(const MaturitySample& maturity,
 std::optional<common::Time> TimeAtRequiredStrength(
     const std::vector<MaturitySample>& curve,
     const proto::StrengthCalibrationOptions& options) {
-  const double required = options.required_strength();
+  const double required = RequiredStrength(options);
   for (size_t i = 0; i < curve.size(); ++i) {
     const double s_b = EstimateStrength(curve[i], options);
     if (s_b < required) continue;

@@ -2,6 +2,7 @@
 #define THERMAL_SLAM_THERMAL_SLAM_CURING_STRENGTH_H_
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -24,11 +25,20 @@ namespace curing {
 absl::Status CheckStrengthCalibration(
     const proto::StrengthCalibrationOptions& options);
 
+// The strength (MPa) the next step needs: required_fraction_of_specified_
+// strength * specified_strength when the fraction is given, else
+// required_strength.
+double RequiredStrength(const proto::StrengthCalibrationOptions& options);
+
+// "5.0 MPa" or "21.0 MPa (70 % of f'c = 30 MPa)".
+std::string DescribeRequiredStrength(
+    const proto::StrengthCalibrationOptions& options);
+
 // Estimated strength (MPa) at the given maturity.
 double EstimateStrength(const MaturitySample& maturity,
                         const proto::StrengthCalibrationOptions& options);
 
-// The first time 'curve' reaches options.required_strength() (linear between
+// The first time 'curve' reaches RequiredStrength(options) (linear between
 // the curve's samples: strength grows with maturity); nullopt if it does not.
 std::optional<common::Time> TimeAtRequiredStrength(
     const std::vector<MaturitySample>& curve,
