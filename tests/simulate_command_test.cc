@@ -316,12 +316,18 @@ TEST_F(SimulateCommandTest, LaterSessionSeesTheSameSiteWithLessHydrationHeat) {
   const auto day1 = io::ReadPly(*directory_ + "/wall_truth.ply");
   const auto day3 = io::ReadPly(later + "/wall_truth.ply");
   ASSERT_TRUE(day1.ok() && day3.ok());
-  std::map<std::tuple<float, float, float>, float> first;
+  ASSERT_TRUE(day1->FloatProperty("age_hours") != nullptr);
+  // Truth point -> (temperature, age of its concrete).
+  std::map<std::tuple<float, float, float>, std::pair<float, float>> first;
   for (size_t i = 0; i < day1->num_vertices(); ++i) {
     first[{(*day1->FloatProperty("x"))[i], (*day1->FloatProperty("y"))[i],
-           (*day1->FloatProperty("z"))[i]}] =
-        (*day1->FloatProperty("temperature"))[i];
+           (*day1->FloatProperty("z"))[i]}] = {
+        (*day1->FloatProperty("temperature"))[i],
+        (*day1->FloatProperty("age_hours"))[i]};
   }
+  // The resolved scenario is beside the data.
+  EXPECT_THAT(testing::ReadFileOrEmpty(later + "/scenario.pbtxt"),
+              HasSubstr("hours_since_pour: 72"));
   // Every wall cools by the drop of its own hydration heat (one value per pour
   // time); the texture, patches and frames stay where they were.
   const sensor::simulation::TemperatureField field(*scenario_, scene_, 0.);
@@ -337,11 +343,18 @@ TEST_F(SimulateCommandTest, LaterSessionSeesTheSameSiteWithLessHydrationHeat) {
                                 (*day3->FloatProperty("z"))[i]});
     if (it == first.end()) continue;
     ++matched;
-    const double drop = (*day3->FloatProperty("temperature"))[i] - it->second;
+    const double drop =
+        (*day3->FloatProperty("temperature"))[i] - it->second.first;
     double nearest = 1e9;
     for (const double expected : drops)
       nearest = std::min(nearest, std::abs(drop - expected));
     EXPECT_LT(nearest, 1e-3) << drop;
+    // age_hours gives the truth at any age: only hydration changes.
+    const double age1 = it->second.second;
+    const double age3 = (*day3->FloatProperty("age_hours"))[i];
+    EXPECT_NEAR(age3 - age1, 48., 1e-3);
+    EXPECT_NEAR(drop, field.HydrationRise(age3) - field.HydrationRise(age1),
+                1e-3);
   }
   EXPECT_GT(matched, 10000);
 }

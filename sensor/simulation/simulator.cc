@@ -174,9 +174,11 @@ std::vector<WallTruthPoint> Simulator::SampleFaces(
         const Eigen::Vector3d outside =
             p + kContactProbe * Eigen::Vector3d(normal.x(), normal.y(), 0.);
         if (scene_->IsInsideSolid(outside, 0.)) continue;
-        points.push_back(WallTruthPoint{p.cast<float>(),
-                                        static_cast<float>(field_->Temperature(
-                                            p, Material::kConcrete, face))});
+        points.push_back(
+            WallTruthPoint{p.cast<float>(),
+                           static_cast<float>(field_->Temperature(
+                               p, Material::kConcrete, face)),
+                           static_cast<float>(field_->AgeHours(face))});
       }
     }
   }

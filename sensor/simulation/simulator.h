@@ -45,6 +45,7 @@ class SimulationSink {
 struct WallTruthPoint {
   Eigen::Vector3f position;
   float temperature;  // degrees Celsius
+  float age_hours;    // of its concrete (TemperatureField::AgeHours)
 };
 
 struct SimulationCounts {

@@ -91,22 +91,32 @@ bool TemperatureField::InWindowFrame(const Eigen::Vector3d& point,
   return false;
 }
 
+double TemperatureField::PourOffsetHours(const Box& box) const {
+  if (box.owner == Owner::kWall) {
+    return options_.site().walls(box.owner_index).pour_offset_hours();
+  }
+  if (box.owner == Owner::kColumn) {
+    return options_.site().columns(box.owner_index).pour_offset_hours();
+  }
+  return 0.;
+}
+
+double TemperatureField::AgeHours(const FaceId& face) const {
+  return hours_since_pour_ + PourOffsetHours(scene_->boxes()[face.box]);
+}
+
 double TemperatureField::ConcreteTemperature(const Eigen::Vector3d& point,
                                              const Box& box) const {
   const auto& t = options_.temperature();
-  double pour_offset_hours = 0.;
+  const double pour_offset_hours = PourOffsetHours(box);
   double sun = 0.;
   if (box.owner == Owner::kWall) {
     const proto::SimWallOptions& wall = options_.site().walls(box.owner_index);
-    pour_offset_hours = wall.pour_offset_hours();
     // The sun warms the whole (thin) wall by the cosine of its incidence on
     // whichever face is sunlit.
     const Eigen::Vector2d wall_normal(-box.sin_yaw, box.cos_yaw);
     sun = t.sun_gain() * wall.sun_exposure() *
           std::abs(wall_normal.dot(towards_sun_));
-  } else if (box.owner == Owner::kColumn) {
-    pour_offset_hours =
-        options_.site().columns(box.owner_index).pour_offset_hours();
   }
   double temperature = t.ambient() + sun +
                        HydrationRise(hours_since_pour_ + pour_offset_hours) +

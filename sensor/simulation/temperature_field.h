@@ -31,6 +31,11 @@ class TemperatureField {
   // in hours (zero before the pour).
   double HydrationRise(double age_hours) const;
 
+  // The age (h) of the concrete of 'face': hours_since_pour plus its wall's or
+  // column's pour_offset_hours. With HydrationRise it gives the truth at other
+  // ages: only the hydration term changes with time.
+  double AgeHours(const FaceId& face) const;
+
  private:
   double ConcreteTemperature(const Eigen::Vector3d& point,
                              const Box& box) const;
@@ -38,6 +43,7 @@ class TemperatureField {
   // interpolation, two octaves).
   double Texture(const Eigen::Vector3d& point) const;
   bool InWindowFrame(const Eigen::Vector3d& point, int wall_index) const;
+  double PourOffsetHours(const Box& box) const;
 
   const proto::SimulationOptions& options_;
   const Scene* scene_;

@@ -9,6 +9,8 @@
 #include "absl/strings/str_format.h"
 #include "common/lua_configuration.h"
 #include "gflags/gflags.h"
+#include "google/protobuf/text_format.h"
+#include "io/atomic_file.h"
 #include "io/ply_writer.h"
 #include "io/rosbag_writer.h"
 #include "io/tum_trajectory.h"
@@ -119,19 +121,21 @@ absl::StatusOr<SimulationSummary> Simulate(
       (*simulator)
           ->SampleFaces((*simulator)->SeenConcreteFaces(),
                         options.wall_truth_spacing());
-  std::vector<float> x, y, z, temperature;
+  std::vector<float> x, y, z, temperature, age_hours;
   for (const auto& point : truth) {
     x.push_back(point.position.x());
     y.push_back(point.position.y());
     z.push_back(point.position.z());
     temperature.push_back(point.temperature);
+    age_hours.push_back(point.age_hours);
   }
   io::PlyVertices vertices;
   for (const absl::Status& added :
        {vertices.AddFloatProperty("x", std::move(x)),
         vertices.AddFloatProperty("y", std::move(y)),
         vertices.AddFloatProperty("z", std::move(z)),
-        vertices.AddFloatProperty("temperature", std::move(temperature))}) {
+        vertices.AddFloatProperty("temperature", std::move(temperature)),
+        vertices.AddFloatProperty("age_hours", std::move(age_hours))}) {
     if (!added.ok()) return added;
   }
   status = io::WritePly(
@@ -141,6 +145,14 @@ absl::StatusOr<SimulationSummary> Simulate(
           "%s at %g h since pour, every %g m",
           options.name(), options.hours_since_pour(),
           options.wall_truth_spacing()));
+  if (!status.ok()) return status;
+  // The resolved scenario: what made this data, and (with age_hours) the
+  // hydration model that gives the truth at other ages.
+  std::string scenario_text;
+  google::protobuf::TextFormat::PrintToString(options, &scenario_text);
+  status = io::WriteFileAtomically(
+      (std::filesystem::path(output_dir) / "scenario.pbtxt").string(),
+      scenario_text);
   if (!status.ok()) return status;
 
   const auto& counts = (*simulator)->counts();

@@ -25,8 +25,9 @@ struct SimulationSummary {
   double wall_time_s = 0.;
 };
 
-// Runs a scenario and writes DIR/NAME.bag, DIR/ground_truth.tum and
-// DIR/wall_truth.ply (see `thermal_slam help simulate`), casting rays on
+// Runs a scenario and writes DIR/NAME.bag, DIR/ground_truth.tum,
+// DIR/wall_truth.ply (x, y, z, temperature, age_hours of the concrete) and
+// DIR/scenario.pbtxt (the resolved options, text proto), casting rays on
 // 'num_threads' worker threads.
 absl::StatusOr<SimulationSummary> Simulate(
     const proto::SimulationOptions& options, uint64_t seed,
