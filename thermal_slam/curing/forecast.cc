@@ -144,6 +144,35 @@ std::optional<double> MeasuredIndexRate(const MeasurementPoint& point,
          hours;
 }
 
+// The index gained between the pour and the point's first sample, where the
+// temperature was not measured, under the two assumptions the options offer
+// (a ramp from the placement temperature, the first sample held) minus what
+// the analysis assumed: {least, most} (both 0 without a pour or an assumed
+// span). The band takes both: the unmeasured start is often the largest
+// uncertainty of the maturity so far.
+std::pair<double, double> UnmeasuredStartRange(
+    const PointAnalysis& analysis, const proto::CuringOptions& options) {
+  const std::vector<TemperatureKnot>& knots = analysis.history.knots();
+  if (!analysis.pour_time.has_value() || knots.empty()) return {0., 0.};
+  const TemperatureKnot& first = knots.front().measured ? knots[0] : knots[1];
+  if (!(*analysis.pour_time < first.time)) return {0., 0.};
+  const auto gained = [&](double temperature_at_pour) {
+    const TemperatureHistory span(
+        {{*analysis.pour_time, temperature_at_pour, /*measured=*/false}, first},
+        proto::CuringInterpolationOptions::LINEAR);
+    const std::vector<MaturitySample> curve = IntegrateMaturity(
+        span, first.time, options.interpolation(), options.maturity());
+    return Index(curve.back(), options);
+  };
+  // What the analysis counted there (nothing when it assumed nothing).
+  const double assumed =
+      knots.front().measured ? 0. : gained(knots.front().temperature);
+  const double ramp =
+      gained(options.interpolation().placement_temperature()) - assumed;
+  const double hold = gained(first.temperature) - assumed;
+  return {std::min({0., ramp, hold}), std::max({0., ramp, hold})};
+}
+
 // The three assumption curves (colder, as assumed, warmer) for assumptions
 // that change with time; empty for HOLD_LAST_TEMPERATURE.
 struct AssumptionCurves {
@@ -178,29 +207,32 @@ PointForecast ForecastPoint(const MeasurementPoint& point,
     if (!hours.has_value() || *hours > hours_left) return std::nullopt;
     return AddHours(last, *hours);
   };
+  const auto [least, most] = UnmeasuredStartRange(analysis, options);
   const double uncertainty = options.forecast().temperature_uncertainty();
-  std::optional<common::Time> at[3];  // colder, as assumed, warmer
+  // Colder, as assumed, warmer; the colder with the least maturity so far,
+  // the warmer with the most.
+  const double to_go[3] = {remaining - least, remaining, remaining - most};
+  std::optional<common::Time> at[3];
   for (int k = 0; k < 3; ++k) {
     if (assumption.holds_latest()) {
       at[k] =
-          within(HoursAtRate(remaining, IndexRate(*analysis.latest_temperature +
-                                                      (k - 1) * uncertainty,
-                                                  options)));
+          within(HoursAtRate(to_go[k], IndexRate(*analysis.latest_temperature +
+                                                     (k - 1) * uncertainty,
+                                                 options)));
     } else {
-      at[k] = curves.curves[k].Reach(last, remaining);
+      at[k] = curves.curves[k].Reach(last, to_go[k]);
     }
   }
-  const std::optional<double> measured =
-      MeasuredIndexRate(point, analysis, options);
-  const std::optional<common::Time> at_measured_rate =
-      measured.has_value() ? within(HoursAtRate(remaining, *measured))
-                           : std::nullopt;
   forecast.expected = at[1];
   forecast.earliest = at[2];
   forecast.latest = at[0];
+  const std::optional<double> measured =
+      MeasuredIndexRate(point, analysis, options);
   if (measured.has_value()) {
-    forecast.earliest = Earlier(forecast.earliest, at_measured_rate);
-    forecast.latest = Later(forecast.latest, at_measured_rate);
+    forecast.earliest =
+        Earlier(forecast.earliest, within(HoursAtRate(to_go[2], *measured)));
+    forecast.latest =
+        Later(forecast.latest, within(HoursAtRate(to_go[0], *measured)));
   }
   return forecast;
 }

@@ -27,7 +27,10 @@ namespace curing {
 // the assumption; the band is the earliest and the latest of the assumption
 // temperature_uncertainty warmer, colder, and of the index rate the point
 // showed over its latest rate_samples samples held on (it catches a trend the
-// assumption misses, e.g. concrete still cooling after the hydration peak).
+// assumption misses, e.g. concrete still cooling after the hydration peak),
+// each with the most (early bound) and the least (late bound) maturity the
+// unmeasured time between the pour and the point's first sample allows (a
+// ramp from the placement temperature, or the first sample held).
 
 // Rows of a forecast CSV: "time,temperature" header, then RFC 3339 time and
 // degC per line; '#' comments and blank lines are skipped; times strictly

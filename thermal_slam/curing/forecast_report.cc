@@ -127,8 +127,11 @@ std::string ReadinessSection(const SiteSeries& site,
       "measured points reached %s (its slowest %g %% decide). Points not yet "
       "there: from their latest sample, %s; the band is the earliest and "
       "latest of that %g °C warmer and colder and of the maturity rate each "
-      "point showed over its latest %d samples. Forecasts reach %s after the "
-      "latest session.%s</p>\n</section>\n",
+      "point showed over its latest %d samples, each with the most and the "
+      "least maturity the unmeasured time between the pour and the point's "
+      "first sample allows (a ramp from the placement temperature, or the "
+      "first sample held). Forecasts reach %s after the latest session.%s"
+      "</p>\n</section>\n",
       100. * f.wall_fraction(), HtmlEscape(forecast.required_strength),
       100. * (1. - f.wall_fraction()), HtmlEscape(forecast.assumption),
       f.temperature_uncertainty(), f.rate_samples(),

@@ -88,11 +88,14 @@ TEST(ForecastTest, TheMeasuredRateWidensTheBand) {
   // 40 degC at 24 h, 10 degC at 48 h: M(24) = 24 * (30 + 10) = 960,
   // M(48) = 960 + 24 * (25 + 10) = 1800; 3323.877 to go. Holding 10 degC
   // (20 per hour): 214.194 h; 13 / 7 degC: 192.516 / 243.522 h. The measured
-  // rate (1800 - 960) / 24 = 35 per hour: 142.968 h, the early bound.
+  // rate (1800 - 960) / 24 = 35 per hour: 142.968 h, the early bound. Before
+  // the first sample, holding 40 degC instead of the ramp from 20 would have
+  // given 24 * (50 - 40) = 240 more: the early bound is 48 + (3323.877 -
+  // 240) / 35 = 136.111 h (the late bound keeps the ramp, the least).
   const SiteForecast forecast = Forecast(MakeSite({{40., 10.}}), Options(25.));
   const PointForecast& p = forecast.points[0];
   EXPECT_NEAR(HoursOf(p.expected), 214.1939, 1e-3);
-  EXPECT_NEAR(HoursOf(p.earliest), 142.9679, 1e-3);
+  EXPECT_NEAR(HoursOf(p.earliest), 48. + (3323.877044 - 240.) / 35., 1e-3);
   EXPECT_NEAR(HoursOf(p.latest), 243.5222, 1e-3);
 }
 
