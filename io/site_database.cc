@@ -13,7 +13,7 @@ namespace {
 // Version 1. Samples are clustered by point (WITHOUT ROWID, primary key
 // (point_id, session_id)): a point's series is one range scan; the session
 // index serves per-session reads and deletes.
-constexpr char kSchema[] = R"sql(
+constexpr char kSchemaVersion1[] = R"sql(
 CREATE TABLE site (
   id INTEGER PRIMARY KEY CHECK (id = 1),
   name TEXT NOT NULL
@@ -66,9 +66,19 @@ CREATE TABLE reference_points (
 );
 )sql";
 
-constexpr const char* kTables[] = {"site",    "sessions",
-                                   "walls",   "measurement_points",
-                                   "samples", "reference_points"};
+// Version 2: what version 1 lacks.
+constexpr char kSchemaVersion1To2[] = R"sql(
+CREATE TABLE session_maps (
+  session_id INTEGER PRIMARY KEY REFERENCES sessions (id),
+  resolution REAL NOT NULL,
+  origin_x REAL NOT NULL, origin_y REAL NOT NULL,
+  png BLOB NOT NULL
+);
+)sql";
+
+constexpr const char* kTables[] = {
+    "site",    "sessions",         "walls",       "measurement_points",
+    "samples", "reference_points", "session_maps"};
 
 // Milliseconds a writer waits for another process's lock before failing.
 constexpr int kBusyTimeoutMs = 10000;
@@ -92,6 +102,16 @@ class Statement {
                       static_cast<int>(value.size()), SQLITE_TRANSIENT);
   }
   void BindNull(int i) { sqlite3_bind_null(statement_, i); }
+  void BindBlob(int i, const std::string& value) {
+    sqlite3_bind_blob(statement_, i, value.data(),
+                      static_cast<int>(value.size()), SQLITE_TRANSIENT);
+  }
+  std::string Blob(int column) {
+    const void* data = sqlite3_column_blob(statement_, column);
+    const int size = sqlite3_column_bytes(statement_, column);
+    return data == nullptr ? std::string()
+                           : std::string(static_cast<const char*>(data), size);
+  }
   // SQLITE_ROW, SQLITE_DONE or an error code.
   int Step() { return sqlite3_step(statement_); }
   void Reset() {
@@ -221,8 +241,16 @@ absl::StatusOr<std::unique_ptr<SiteDatabase>> SiteDatabase::Open(
           "version; not a site database"));
     }
     status = database->Execute(absl::StrCat(
-        "BEGIN IMMEDIATE; ", kSchema,
+        "BEGIN IMMEDIATE; ", kSchemaVersion1, kSchemaVersion1To2,
         " PRAGMA user_version = ", kSiteDatabaseSchemaVersion, "; COMMIT;"));
+    if (!status.ok()) {
+      database->Execute("ROLLBACK").IgnoreError();
+      return status;
+    }
+  } else if (version == 1) {
+    status =
+        database->Execute(absl::StrCat("BEGIN IMMEDIATE; ", kSchemaVersion1To2,
+                                       " PRAGMA user_version = 2; COMMIT;"));
     if (!status.ok()) {
       database->Execute("ROLLBACK").IgnoreError();
       return status;
@@ -415,7 +443,36 @@ absl::StatusOr<int64_t> SiteDatabase::AddSessionInTransaction(
       }
     }
   }
+  if (record.map.has_value()) {
+    Statement insert(db_,
+                     "INSERT INTO session_maps (session_id, resolution, "
+                     "origin_x, origin_y, png) VALUES (?, ?, ?, ?, ?)");
+    if (!insert.ok()) return Error("cannot prepare the map insert");
+    insert.Bind(1, session_id);
+    insert.Bind(2, record.map->resolution);
+    insert.Bind(3, record.map->origin_x);
+    insert.Bind(4, record.map->origin_y);
+    insert.BindBlob(5, record.map->png);
+    if (insert.Step() != SQLITE_DONE) return Error("cannot write the map");
+  }
   return session_id;
+}
+
+absl::StatusOr<std::vector<SiteSessionMapRow>> SiteDatabase::SessionMaps()
+    const {
+  Statement s(db_,
+              "SELECT m.session_id, m.resolution, m.origin_x, m.origin_y, "
+              "m.png FROM session_maps m JOIN sessions ON sessions.id = "
+              "m.session_id ORDER BY sessions.time_ns, sessions.id");
+  if (!s.ok()) return Error("cannot prepare the map query");
+  std::vector<SiteSessionMapRow> rows;
+  int result;
+  while ((result = s.Step()) == SQLITE_ROW) {
+    rows.push_back(SiteSessionMapRow{s.Int(0), s.Double(1), s.Double(2),
+                                     s.Double(3), s.Blob(4)});
+  }
+  if (result != SQLITE_DONE) return Error("cannot read the maps");
+  return rows;
 }
 
 absl::StatusOr<std::optional<SiteSessionRow>> SiteDatabase::FindSessionBySha256(

@@ -24,7 +24,8 @@ namespace io {
 // file is refused. Every write runs in one transaction, so a failure or a
 // killed process leaves the database as it was before the write.
 
-inline constexpr int kSiteDatabaseSchemaVersion = 1;
+// Version 2 added session_maps; a version 1 file is upgraded when opened.
+inline constexpr int kSiteDatabaseSchemaVersion = 2;
 
 struct SiteWallRow {
   int64_t id = 0;
@@ -73,6 +74,17 @@ struct SiteReferencePointRow {
   double normal_x = 0., normal_y = 0.;
 };
 
+// A session's occupancy map (ROS map_server convention: 254 free, 0 occupied,
+// 205 unknown) as a greyscale PNG, in the session's map frame: the site plan
+// places it with the session's site_from_session.
+struct SiteSessionMapRow {
+  int64_t session_id = 0;
+  double resolution = 0.;  // m per pixel
+  // The lower-left corner of the lower-left pixel, session map frame (m).
+  double origin_x = 0., origin_y = 0.;
+  std::string png;
+};
+
 // Everything one session adds, written in one transaction. Ids of the new
 // session, walls and points are assigned by AddSession.
 struct NewSessionRecord {
@@ -91,6 +103,7 @@ struct NewSessionRecord {
   };
   std::vector<Sample> samples;
   std::vector<SiteReferencePointRow> reference_points;  // added to the site's
+  std::optional<SiteSessionMapRow> map;                 // session_id ignored
 };
 
 class SiteDatabase {
@@ -126,6 +139,8 @@ class SiteDatabase {
   absl::StatusOr<std::vector<SiteSampleRow>> SamplesOfSession(
       int64_t session_id) const;
   absl::StatusOr<std::vector<SiteReferencePointRow>> ReferencePoints() const;
+  // Session order (by time, then id); sessions without a map have no row.
+  absl::StatusOr<std::vector<SiteSessionMapRow>> SessionMaps() const;
   absl::StatusOr<int64_t> CountSamples() const;
 
   // PRAGMA integrity_check and foreign_key_check: OK or the first problem.

@@ -163,6 +163,52 @@ TEST(SiteDatabaseTest, RefusesFilesThatAreNotSiteDatabases) {
   EXPECT_FALSE(SiteDatabase::Open(TemporaryPath("missing.db"), false).ok());
 }
 
+TEST(SiteDatabaseTest, KeepsEachSessionsMap) {
+  const std::string path = TemporaryPath("maps.db");
+  auto db = SiteDatabase::Open(path, true);
+  ASSERT_TRUE(db.ok()) << db.status();
+  NewSessionRecord record = FirstSession("m1", 1, 2);
+  // Bytes with a zero inside: stored as a blob, not text.
+  record.map =
+      SiteSessionMapRow{0, 0.05, -3.5, 2.25, std::string("\x89PNG\0x", 6)};
+  ASSERT_TRUE((*db)->AddSession(record).ok());
+  ASSERT_TRUE((*db)->AddSession(FirstSession("m2", 0, 0)).ok());  // no map
+  const auto maps = (*db)->SessionMaps();
+  ASSERT_TRUE(maps.ok()) << maps.status();
+  ASSERT_EQ(maps->size(), 1u);
+  EXPECT_EQ((*maps)[0].session_id, (*(*db)->Sessions())[0].id);
+  EXPECT_DOUBLE_EQ((*maps)[0].resolution, 0.05);
+  EXPECT_DOUBLE_EQ((*maps)[0].origin_x, -3.5);
+  EXPECT_DOUBLE_EQ((*maps)[0].origin_y, 2.25);
+  EXPECT_EQ((*maps)[0].png, std::string("\x89PNG\0x", 6));
+}
+
+// A file written before session_maps existed (version 1) opens, gains the
+// table and keeps its sessions.
+TEST(SiteDatabaseTest, UpgradesVersion1) {
+  const std::string path = TemporaryPath("version1.db");
+  {
+    auto db = SiteDatabase::Open(path, true);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE((*db)->AddSession(FirstSession("v1", 1, 3)).ok());
+  }
+  ASSERT_EQ(
+      std::system(("python3 -c \"import sqlite3; c = sqlite3.connect('" + path +
+                   "'); c.execute('DROP TABLE session_maps'); "
+                   "c.execute('PRAGMA user_version = 1'); c.commit()\"")
+                      .c_str()),
+      0);
+  auto db = SiteDatabase::Open(path, false);
+  ASSERT_TRUE(db.ok()) << db.status();
+  EXPECT_EQ((*db)->Sessions()->size(), 1u);
+  EXPECT_TRUE((*db)->SessionMaps()->empty());
+  NewSessionRecord record = FirstSession("v1b", 0, 0);
+  record.map = SiteSessionMapRow{0, 0.1, 0., 0., "png"};
+  ASSERT_TRUE((*db)->AddSession(record).ok());
+  EXPECT_EQ((*db)->SessionMaps()->size(), 1u);
+  EXPECT_TRUE((*db)->CheckIntegrity().ok());
+}
+
 TEST(SiteDatabaseTest, RefusesANewerSchemaVersion) {
   const std::string path = TemporaryPath("newer.db");
   ASSERT_TRUE(SiteDatabase::Open(path, true).ok());

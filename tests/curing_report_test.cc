@@ -12,6 +12,8 @@
 #include "glog/logging.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "opencv2/imgcodecs.hpp"
+#include "opencv2/imgproc.hpp"
 #include "tests/testing/run_program.h"
 #include "thermal_slam/curing/points_csv.h"
 
@@ -59,6 +61,21 @@ curing::SiteSeries MakeSite() {
     session.registration_fitness = s == 0 ? 1. : 0.93;
     site.sessions.push_back(session);
   }
+  // Session 1's occupancy map (0.05 m pixels from (-1, -1)): free inside the
+  // two walls' room, their faces occupied.
+  cv::Mat grey(120, 200, CV_8UC1, cv::Scalar(205));
+  const auto pixel = [](double x, double y) {
+    return cv::Point(static_cast<int>((x + 1.) / 0.05),
+                     static_cast<int>(119 - (y + 1.) / 0.05));
+  };
+  cv::rectangle(grey, pixel(0., 4.), pixel(7., 0.), cv::Scalar(254),
+                cv::FILLED);
+  cv::line(grey, pixel(0., -0.05), pixel(6., -0.05), cv::Scalar(0), 2);
+  cv::line(grey, pixel(7.05, 1.), pixel(7.05, 4.), cv::Scalar(0), 2);
+  std::vector<unsigned char> png;
+  CHECK(cv::imencode(".png", grey, png));
+  site.maps.push_back({1, 0.05, Eigen::Vector2d(-1., -1.),
+                       std::string(png.begin(), png.end())});
   int64_t id = 1;
   for (const curing::Wall& wall : site.walls) {
     const double length = (wall.end - wall.start).norm();
@@ -138,7 +155,10 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
   const std::string html = testing::ReadFileOrEmpty(dir + "/report.html");
   EXPECT_THAT(html, HasSubstr("below minimum"));
   EXPECT_THAT(html, HasSubstr("core B"));
-  // The pour times (curing.lua here) and where maturity counts from.
+  // The plan comes first, then the pour times (curing.lua here) and where
+  // maturity counts from.
+  EXPECT_LT(html.find("<section id=\"plan\">"),
+            html.find("<section id=\"pour\">"));
   EXPECT_THAT(html, HasSubstr("Walls poured at different times. north: "
                               "2026-06-01T08:00:00Z (curing.lua); core B: "
                               "2026-06-01T20:00:00Z (curing.lua)."));
@@ -168,18 +188,30 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
       "--headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
       "--disable-background-networking --disable-component-update "
       "--disable-sync --user-data-dir=" +
-      dir + "/chromium-profile --window-size=412,2000 ";
-  const testing::ProgramResult dom = testing::RunCommand(
-      "chromium " + flags + "--dump-dom file://" + dir + "/report.html");
+      dir + "/chromium-profile ";
+  const std::string phone = "--window-size=412,2000 ";
+  const testing::ProgramResult dom =
+      testing::RunCommand("chromium " + flags + phone + "--dump-dom file://" +
+                          dir + "/report.html");
   ASSERT_EQ(dom.exit_code, 0) << dom.output;
   // 2 walls x 3 images.
   EXPECT_THAT(dom.output, HasSubstr("data-images-total=\"6\""));
   EXPECT_THAT(dom.output, HasSubstr("data-images-decoded=\"6\""));
-  const testing::ProgramResult shot =
-      testing::RunCommand("chromium " + flags + "--screenshot=" + dir +
-                          "/report.png file://" + dir + "/report.html");
-  ASSERT_EQ(shot.exit_code, 0) << shot.output;
-  EXPECT_TRUE(std::filesystem::exists(dir + "/report.png"));
+  // The site plan: each wall's line and number link to its section; nothing
+  // is wider than the phone.
+  EXPECT_THAT(dom.output, HasSubstr("data-plan-links=\"4\""));
+  EXPECT_THAT(dom.output, HasSubstr("data-plan-targets=\"4\""));
+  EXPECT_THAT(dom.output, HasSubstr("data-page-overflow=\"0\""));
+  // Screenshots on a phone and a desktop.
+  for (const std::string size : {"412,2000", "1280,1600"}) {
+    const std::string png =
+        dir + "/report_" + size.substr(0, size.find(',')) + ".png";
+    const testing::ProgramResult shot = testing::RunCommand(
+        "chromium " + flags + "--window-size=" + size + " --screenshot=" + png +
+        " file://" + dir + "/report.html");
+    ASSERT_EQ(shot.exit_code, 0) << shot.output;
+    EXPECT_GT(std::filesystem::file_size(png), 10000u) << png;
+  }
 }
 
 TEST(CuringReportTest, StatusTable) {

@@ -95,8 +95,12 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
   result = testing::RunThermalSlam("monitor report --site=" + site +
                                    " --output_dir=" + report);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(testing::ReadFileOrEmpty(report + "/report.html"),
-              HasSubstr("Poured at 2026-06-01T08:00:00Z"));
+  const std::string html = testing::ReadFileOrEmpty(report + "/report.html");
+  EXPECT_THAT(html, HasSubstr("Poured at 2026-06-01T08:00:00Z"));
+  // The site plan over the sessions' laser maps, stored by 'monitor add'.
+  EXPECT_THAT(html, HasSubstr("<section id=\"plan\"><h2>Site plan</h2>\n"
+                              "<svg class=\"plan\""));
+  EXPECT_THAT(html, HasSubstr("<a class=\"plan-wall\" href=\"#wall-1\">"));
   EXPECT_THAT(testing::ReadFileOrEmpty(report + "/forecast.csv"),
               HasSubstr("wall_id,wall,status,"));
   // A weather forecast for the readiness forecast: a bad line is named.

@@ -10,12 +10,14 @@
 #include "gflags/gflags.h"
 #include "io/site_database.h"
 #include "io/site_database_sha256.h"
+#include "opencv2/imgcodecs.hpp"
 #include "thermal_slam/app/configuration_flags.h"
 #include "thermal_slam/curing/curing_report.h"
 #include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/monitor/site_monitor.h"
 #include "thermal_slam/monitor/surface_points.h"
 #include "thermal_slam/state/state_file.h"
+#include "thermal_slam/state/state_outputs.h"
 
 DEFINE_string(site, "",
               "monitor: the site database (SQLite, created by the first "
@@ -73,6 +75,17 @@ int RunAdd() {
       monitor::SurfacePointsFromThermalMap(saved->thermal_map, FLAGS_state);
   if (!points.ok()) return Fail(std::string(points.status().message()));
   input.map_points = std::move(*points);
+  // The occupancy map as map.png has it, for the report's site plan.
+  const absl::StatusOr<OccupancyImage> occupancy =
+      state::RenderNodesOccupancy(saved->nodes, saved->options);
+  if (!occupancy.ok()) return Fail(std::string(occupancy.status().message()));
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", occupancy->pixels, png)) {
+    return Fail("monitor add: could not encode the occupancy map as PNG");
+  }
+  input.map = io::SiteSessionMapRow{
+      0, occupancy->resolution, occupancy->origin.x(), occupancy->origin.y(),
+      std::string(png.begin(), png.end())};
 
   absl::StatusOr<std::unique_ptr<io::SiteDatabase>> database =
       io::SiteDatabase::Open(FLAGS_site, /*create_if_missing=*/true);

@@ -16,6 +16,7 @@
 #include "thermal_slam/curing/points_csv.h"
 #include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/curing/site_analysis.h"
+#include "thermal_slam/curing/site_plan.h"
 #include "thermal_slam/curing/strength.h"
 #include "thermal_slam/curing/svg_plot.h"
 #include "thermal_slam/curing/wall_image.h"
@@ -52,6 +53,15 @@ section { background: #fff; border-radius: 10px; padding: 12px;
 .fact b { display: block; font-size: 1.15em; }
 .fact.warn { background: #fde8e4; }
 .fact.ok { background: #e6f4ea; }
+svg.plan { width: 100%; height: auto; display: block; border-radius: 6px;
+           max-height: 80vh; }
+svg.plan a:hover line, svg.plan a:focus line { stroke-opacity: 0.7; }
+.plan-legend { display: flex; flex-wrap: wrap; gap: 4px 12px; margin: 6px 0;
+               font-size: 0.85em; }
+.plan-legend i { display: inline-block; width: 1.6em; height: 0.5em;
+                 border-radius: 2px; margin-right: 4px; vertical-align: middle; }
+.num { display: inline-block; min-width: 1.5em; text-align: center;
+       color: #fff; border-radius: 1em; padding: 0 4px; font-size: 0.9em; }
 .status { color: #fff; border-radius: 4px; padding: 1px 6px;
           font-size: 0.8em; font-weight: 600; white-space: nowrap; }
 .warning { background: #fde8e4; border-left: 4px solid #c0392b;
@@ -84,6 +94,17 @@ window.addEventListener('load', function () {
   }
   document.body.setAttribute('data-images-total', images.length);
   document.body.setAttribute('data-images-decoded', decoded);
+  // Every wall of the site plan links to a section that exists.
+  var links = document.querySelectorAll('svg.plan a'), targets = 0;
+  for (var k = 0; k < links.length; k++) {
+    var id = links[k].getAttribute('href').slice(1);
+    if (document.getElementById(id)) targets++;
+  }
+  document.body.setAttribute('data-plan-links', links.length);
+  document.body.setAttribute('data-plan-targets', targets);
+  // Nothing wider than the screen (a phone scrolls tables, not the page).
+  document.body.setAttribute('data-page-overflow',
+      document.documentElement.scrollWidth > window.innerWidth ? 1 : 0);
 });
 </script>
 )js";
@@ -181,7 +202,8 @@ std::string AlertValue(const Alert& alert) {
 absl::StatusOr<std::string> WallSection(
     const SiteSeries& site, const SiteAnalysis& analysis,
     const SiteForecast& forecast, const WallSummary& summary, const Wall& wall,
-    const WallForecast& readiness, const proto::CuringOptions& options) {
+    const WallForecast& readiness, size_t number,
+    const proto::CuringOptions& options) {
   const proto::CuringReportOptions& report = options.report();
   std::vector<const MeasurementPoint*> points;
   std::vector<double> latest, maturity, strength;
@@ -216,8 +238,11 @@ absl::StatusOr<std::string> WallSection(
   }
 
   std::string html = absl::StrCat(
-      "<section id=\"wall-", wall.id, "\"><h2>", HtmlEscape(wall.name),
-      " <span class=\"status\" style=\"background:",
+      "<section id=\"wall-", wall.id,
+      "\"><h2><span class=\"num\" "
+      "style=\"background:",
+      StatusColour(readiness.status), "\">", number + 1, "</span> ",
+      HtmlEscape(wall.name), " <span class=\"status\" style=\"background:",
       StatusColour(readiness.status), "\">", WallStatusName(readiness.status),
       "</span></h2>\n");
   const int num_alerts = static_cast<int>(alerts.size());
@@ -530,6 +555,9 @@ absl::Status WriteCuringReport(const SiteSeries& site,
   const absl::StatusOr<SiteForecast> forecast =
       ForecastSite(site, *analysis, options);
   if (!forecast.ok()) return forecast.status();
+  const absl::StatusOr<std::string> plan =
+      SitePlanHtml(site, *forecast, options.report().max_image_size());
+  if (!plan.ok()) return plan.status();
   std::error_code error;
   std::filesystem::create_directories(output_dir, error);
   if (error) {
@@ -550,14 +578,14 @@ absl::Status WriteCuringReport(const SiteSeries& site,
           ? ""
           : absl::StrCat("; latest ", FormatIsoTime(site.sessions.back().time),
                          " UTC"),
-      ". ", analysis->alerts.size(), " alerts.</p>\n",
+      ". ", analysis->alerts.size(), " alerts.</p>\n", *plan,
       PourSection(analysis->pour_times),
       ReadinessSection(site, *forecast, options));
   const std::vector<WallSummary> summaries = SummariseWalls(site, *analysis);
   for (size_t w = 0; w < summaries.size(); ++w) {
     absl::StatusOr<std::string> section =
         WallSection(site, *analysis, *forecast, summaries[w], site.walls[w],
-                    forecast->walls[w], options);
+                    forecast->walls[w], w, options);
     if (!section.ok()) return section.status();
     html += *section;
   }

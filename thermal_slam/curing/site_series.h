@@ -38,9 +38,23 @@ struct Session {
   // What the session's state file says (`run --hours_since_pour=H`): H hours
   // after the pour at 'time'. The monitor derives pour times from it.
   std::optional<double> hours_since_pour;
-  // Registration to the site frame: residual RMS (m) and inlier fraction.
+  // Registration to the site frame: the session's map frame in the site
+  // frame, the residual RMS (m) and the inlier fraction.
+  Eigen::Vector2d site_from_session_translation = Eigen::Vector2d::Zero();
+  double site_from_session_yaw = 0.;  // rad
   double registration_rms_m = 0.;
   double registration_fitness = 0.;
+};
+
+// A session's occupancy map as the monitor stored it: a greyscale PNG in ROS
+// map_server's convention (254 free, 0 occupied, 205 unknown, row 0 at the
+// top) in the session's map frame.
+struct SessionMap {
+  int64_t session_id = 0;
+  double resolution = 0.;  // m per pixel
+  // The lower-left corner of the lower-left pixel (session map frame, m).
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  std::string png;
 };
 
 // One session's reading of one measurement point.
@@ -69,6 +83,7 @@ struct SiteSeries {
   std::vector<Wall> walls;
   std::vector<Session> sessions;  // time order
   std::vector<MeasurementPoint> points;
+  std::vector<SessionMap> maps;  // session order; not every session has one
 };
 
 }  // namespace curing

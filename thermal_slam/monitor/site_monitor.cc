@@ -142,6 +142,7 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
   record.session.registration_rms = report.registration.rms;
   record.session.registration_fitness = report.registration.fitness;
   record.session.registration_coarse_score = report.registration.coarse_score;
+  record.map = input.map;
 
   // New walls on surface that no wall covers yet.
   std::vector<WallFace> walls;
@@ -235,6 +236,8 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
   if (!points.ok()) return points.status();
   const auto samples = database.Samples();
   if (!samples.ok()) return samples.status();
+  const auto maps = database.SessionMaps();
+  if (!maps.ok()) return maps.status();
   if (!sessions->empty()) series.site_name = (*sessions)[0].site_name;
   std::map<int64_t, common::Time> time_of_session;
   for (const io::SiteSessionRow& row : *sessions) {
@@ -244,6 +247,9 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     session.state_path = row.state_path;
     session.state_sha256 = row.state_sha256;
     session.hours_since_pour = row.hours_since_pour;
+    session.site_from_session_translation =
+        Eigen::Vector2d(row.site_from_session_x, row.site_from_session_y);
+    session.site_from_session_yaw = row.site_from_session_yaw;
     session.registration_rms_m = row.registration_rms;
     session.registration_fitness = row.registration_fitness;
     series.sessions.push_back(session);
@@ -270,6 +276,11 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     point.v = row.v;
     index_of_point[row.id] = series.points.size();
     series.points.push_back(point);
+  }
+  for (const io::SiteSessionMapRow& row : *maps) {
+    series.maps.push_back(curing::SessionMap{
+        row.session_id, row.resolution,
+        Eigen::Vector2d(row.origin_x, row.origin_y), row.png});
   }
   // Samples() is ordered by point, then session time.
   for (const io::SiteSampleRow& row : *samples) {

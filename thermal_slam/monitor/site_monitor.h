@@ -27,6 +27,9 @@ struct SessionInput {
   std::vector<SurfacePoint> map_points;  // the session's map frame
   // When the session was measured, if not the metadata's start time.
   std::optional<common::Time> time;
+  // The session's occupancy map for the report's site plan (session_id
+  // ignored), if there is one.
+  std::optional<io::SiteSessionMapRow> map;
 };
 
 struct AddSessionReport {

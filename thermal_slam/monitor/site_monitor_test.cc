@@ -164,8 +164,9 @@ TEST(SiteMonitorTest, RegistersLaterSessionsAndFollowsEachPoint) {
   auto db = io::SiteDatabase::Open(path, true);
   ASSERT_TRUE(db.ok()) << db.status();
   const proto::MonitorOptions options = TestOptions();
-  const auto first =
-      AddSessionToSite(MakeInput(SiteMap(0, 1), "s1", 24.), options, db->get());
+  SessionInput first_input = MakeInput(SiteMap(0, 1), "s1", 24.);
+  first_input.map = io::SiteSessionMapRow{0, 0.05, -1., -2., "png bytes"};
+  const auto first = AddSessionToSite(first_input, options, db->get());
   ASSERT_TRUE(first.ok()) << first.status();
   EXPECT_TRUE(first->defines_site);
   EXPECT_EQ(first->new_walls, 10);
@@ -196,6 +197,16 @@ TEST(SiteMonitorTest, RegistersLaterSessionsAndFollowsEachPoint) {
   // The state files' hours since the pour reach the curing analytics.
   EXPECT_EQ(series->sessions[0].hours_since_pour, 24.);
   EXPECT_EQ(series->sessions[1].hours_since_pour, 48.);
+  // Session 1's map is kept for the site plan; session 2 had none. The
+  // registration places session 2's frame.
+  ASSERT_EQ(series->maps.size(), 1u);
+  EXPECT_EQ(series->maps[0].session_id, first->session_id);
+  EXPECT_EQ(series->maps[0].origin, Eigen::Vector2d(-1., -2.));
+  EXPECT_EQ(series->maps[0].png, "png bytes");
+  EXPECT_LT((series->sessions[1].site_from_session_translation -
+             site_from_session.translation())
+                .norm(),
+            0.01);
   ASSERT_EQ(series->walls.size(), 10u);
   double error_sum = 0.;
   int count = 0;
