@@ -54,8 +54,11 @@ TEST_F(StateRoundTripTest, ExportWritesTheBytesRunWrote) {
       "export --state=" + *out_ + "/state.pbstream --output_dir=" + exported);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   int compared = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(*out_)) {
-    const std::string name = entry.path().filename().string();
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(*out_)) {
+    if (entry.is_directory()) continue;
+    const std::string name =
+        std::filesystem::relative(entry.path(), *out_).string();
     if (name == "state.pbstream") continue;
     const std::string original = testing::ReadFileOrEmpty(entry.path());
     ASSERT_FALSE(original.empty()) << name;
@@ -67,7 +70,8 @@ TEST_F(StateRoundTripTest, ExportWritesTheBytesRunWrote) {
   EXPECT_GE(compared, 8);
   for (const char* name :
        {"trajectory.tum", "map.png", "map.pgm", "map.yaml", "thermal_map.ply",
-        "thermal_map.pcd", "thermal_wall_00.png"}) {
+        "thermal_map.pcd", "thermal_top_view.png",
+        "thermal_walls/wall_01.png"}) {
     EXPECT_TRUE(std::filesystem::exists(exported + "/" + name)) << name;
   }
 }

@@ -42,7 +42,7 @@ TEST(ThermalRunTest, ShortSiteFloorRunGivesAnAccurateThermalMap) {
   EXPECT_THAT(result.output, HasSubstr("thermal plugin:"));
   for (const char* name :
        {"thermal_map.ply", "thermal_map.pcd", "thermal_top_view.png",
-        "thermal_wall_00.png", "thermal_map_ground_truth_poses.ply"}) {
+        "thermal_walls/wall_01.png", "thermal_map_ground_truth_poses.ply"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
   }
   const auto vertices = io::ReadPly(out + "/thermal_map.ply");

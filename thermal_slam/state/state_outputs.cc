@@ -170,8 +170,8 @@ absl::Status WriteStateOutputs(const SavedState& state,
   absl::StatusOr<std::vector<thermal::ThermalMapPoint>> points =
       thermal::ThermalMapFromProto(state.thermal_map);
   if (!points.ok()) return points.status();
-  status =
-      thermal::WriteThermalMapOutputs(output_dir, *points, thermal.output());
+  status = thermal::WriteThermalMapOutputs(output_dir, *points,
+                                           thermal.output(), &map);
   if (!status.ok()) return status;
   if (thermal.output().has_ground_truth_trajectory()) {
     std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>

@@ -35,7 +35,8 @@ absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
 //   map.png, map.pgm, map.yaml  every node's scan placed with its global pose
 //                             (ROS map_server format), the newest trajectory
 //                             drawn on map.png
-//   thermal_map.ply/.pcd, thermal_top_view.png, thermal_wall_NN.png
+//   thermal_map.ply/.pcd, thermal_top_view.png (over map.png's map),
+//   thermal_walls/wall_NN.png
 //                             from the state's thermal map, when the options
 //                             have the thermal plugin enabled; with
 //                             thermal.output.ground_truth_trajectory also

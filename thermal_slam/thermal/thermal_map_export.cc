@@ -6,66 +6,24 @@
 #include <filesystem>
 #include <map>
 
+#include "Eigen/Eigenvalues"
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "io/atomic_file.h"
 #include "io/image_writer.h"
 #include "io/ply_writer.h"
-#include "opencv2/imgproc.hpp"
+#include "thermal_slam/thermal/thermal_map_pictures.h"
 
 namespace thermal_slam {
 namespace thermal {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Layout of the pictures (pixels).
-constexpr int kColourBarWidth = 20;
-constexpr int kColourBarMargin = 70;
-constexpr int kTitleHeight = 24;
-constexpr int kMinImageHeight = 160;
 // Normals within this angle vote for the same wall line.
 constexpr double kNormalToleranceRadians = 10. * kPi / 180.;
 // Gap along a wall line (m) that splits it into separate faces.
 constexpr double kMaxGapAlongWall = 1.0;
-
-cv::Vec3b Bgr(double celsius, const proto::ThermalOutputOptions& options) {
-  const std::array<uint8_t, 3> rgb = RainbowColour(
-      celsius, options.colour_scale_min(), options.colour_scale_max());
-  return cv::Vec3b(rgb[2], rgb[1], rgb[0]);
-}
-
-// Adds a colour bar with labels on the right of 'image' (BGR).
-cv::Mat WithColourBar(const cv::Mat& image, const std::string& title,
-                      const proto::ThermalOutputOptions& options) {
-  const int height = std::max(image.rows, kMinImageHeight);
-  cv::Mat canvas(height + kTitleHeight, image.cols + kColourBarMargin + 40,
-                 CV_8UC3, cv::Scalar(255, 255, 255));
-  image.copyTo(canvas(cv::Rect(0, kTitleHeight, image.cols, image.rows)));
-  cv::putText(canvas, title, cv::Point(4, kTitleHeight - 7),
-              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  const int bar_x = image.cols + 10;
-  const int bar_top = kTitleHeight + 8;
-  const int bar_height = height - 16;
-  const double min = options.colour_scale_min();
-  const double max = options.colour_scale_max();
-  for (int y = 0; y < bar_height; ++y) {
-    const double t = max - (max - min) * y / std::max(1, bar_height - 1);
-    const cv::Vec3b colour = Bgr(t, options);
-    for (int x = 0; x < kColourBarWidth; ++x) {
-      canvas.at<cv::Vec3b>(bar_top + y, bar_x + x) = colour;
-    }
-  }
-  for (int k = 0; k <= 3; ++k) {
-    const double t = max - (max - min) * k / 3.;
-    const int y = bar_top + (bar_height - 1) * k / 3;
-    cv::putText(canvas, absl::StrFormat("%.0f C", t),
-                cv::Point(bar_x + kColourBarWidth + 4, y + 4),
-                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1,
-                cv::LINE_AA);
-  }
-  return canvas;
-}
 
 }  // namespace
 
@@ -210,10 +168,13 @@ std::vector<WallFace> ExtractWallFaces(
     const double angle = (bin.first + 0.5) * angle_bin;
     const double offset = (bin.second + 0.5) * tolerance;
     const Eigen::Vector2d normal(std::cos(angle), std::sin(angle));
-    // Refine the line from its members.
+    // Refine the line from its members: through their centroid, along their
+    // principal direction (the mean of their normals can be off by a few
+    // degrees, which tilts a long wall visibly off the map's), facing the
+    // side their normals face.
     std::vector<int> members;
-    double offset_sum = 0.;
     Eigen::Vector2d normal_sum = Eigen::Vector2d::Zero();
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
     for (size_t i = 0; i < points.size(); ++i) {
       if (assigned[i]) continue;
       const Eigen::Vector2d n = points[i].normal.cast<double>();
@@ -221,13 +182,25 @@ std::vector<WallFace> ExtractWallFaces(
       if (n.dot(normal) < std::cos(angle_bin)) continue;
       if (std::abs(normal.dot(p) - offset) > tolerance) continue;
       members.push_back(static_cast<int>(i));
-      offset_sum += normal.dot(p);
       normal_sum += n;
+      centroid += p;
     }
     if (static_cast<int>(members.size()) < min_points) continue;
-    const Eigen::Vector2d line_normal = normal_sum.normalized();
+    centroid /= static_cast<double>(members.size());
+    Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+    for (const int i : members) {
+      const Eigen::Vector2d d =
+          points[i].position.head<2>().cast<double>() - centroid;
+      covariance += d * d.transpose();
+    }
+    const Eigen::Vector2d direction =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(covariance)
+            .eigenvectors()
+            .col(1);
+    Eigen::Vector2d line_normal(-direction.y(), direction.x());
+    if (line_normal.dot(normal_sum) < 0.) line_normal = -line_normal;
     const Eigen::Vector2d tangent(-line_normal.y(), line_normal.x());
-    const double line_offset = offset_sum / members.size();
+    const double line_offset = line_normal.dot(centroid);
     std::sort(members.begin(), members.end(), [&](int a, int b) {
       return tangent.dot(points[a].position.head<2>().cast<double>()) <
              tangent.dot(points[b].position.head<2>().cast<double>());
@@ -264,104 +237,10 @@ std::vector<WallFace> ExtractWallFaces(
   return faces;
 }
 
-cv::Mat RenderWallElevation(const WallFace& wall,
-                            const std::vector<ThermalMapPoint>& points,
-                            const proto::ThermalOutputOptions& options) {
-  const double resolution = options.elevation_resolution();
-  const Eigen::Vector2d tangent = (wall.end - wall.start).normalized();
-  double z_min = std::numeric_limits<double>::max();
-  double z_max = std::numeric_limits<double>::lowest();
-  for (const int i : wall.points) {
-    z_min = std::min(z_min, static_cast<double>(points[i].position.z()));
-    z_max = std::max(z_max, static_cast<double>(points[i].position.z()));
-  }
-  const int width =
-      static_cast<int>(std::ceil((wall.end - wall.start).norm() / resolution)) +
-      1;
-  const int height =
-      static_cast<int>(std::ceil((z_max - z_min) / resolution)) + 1;
-  cv::Mat sum(height, width, CV_64FC1, cv::Scalar(0.));
-  cv::Mat count(height, width, CV_32SC1, cv::Scalar(0));
-  for (const int i : wall.points) {
-    const ThermalMapPoint& p = points[i];
-    const double u =
-        tangent.dot(p.position.head<2>().cast<double>() - wall.start);
-    const int x =
-        std::clamp(static_cast<int>(std::lround(u / resolution)), 0, width - 1);
-    const int y = std::clamp(
-        static_cast<int>(std::lround((z_max - p.position.z()) / resolution)), 0,
-        height - 1);
-    sum.at<double>(y, x) += p.temperature;
-    ++count.at<int>(y, x);
-  }
-  cv::Mat image(height, width, CV_8UC3, cv::Scalar(200, 200, 200));
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const int n = count.at<int>(y, x);
-      if (n > 0)
-        image.at<cv::Vec3b>(y, x) = Bgr(sum.at<double>(y, x) / n, options);
-    }
-  }
-  // Small walls are hard to read: scale up to a readable height.
-  const int scale = std::max(1, kMinImageHeight / std::max(1, height));
-  if (scale > 1) {
-    cv::resize(image, image, cv::Size(width * scale, height * scale), 0, 0,
-               cv::INTER_NEAREST);
-  }
-  const std::string title = absl::StrFormat(
-      "wall (%.1f, %.1f) -> (%.1f, %.1f), height %.1f..%.1f m, %d points",
-      wall.start.x(), wall.start.y(), wall.end.x(), wall.end.y(), z_min, z_max,
-      static_cast<int>(wall.points.size()));
-  return WithColourBar(image, title, options);
-}
-
-cv::Mat RenderTopView(const std::vector<ThermalMapPoint>& points,
-                      const proto::ThermalOutputOptions& options) {
-  const double resolution = options.top_view_resolution();
-  Eigen::Vector2d min = Eigen::Vector2d::Constant(0.);
-  Eigen::Vector2d max = Eigen::Vector2d::Constant(1.);
-  if (!points.empty()) {
-    min = max = points.front().position.head<2>().cast<double>();
-    for (const ThermalMapPoint& p : points) {
-      min = min.cwiseMin(p.position.head<2>().cast<double>());
-      max = max.cwiseMax(p.position.head<2>().cast<double>());
-    }
-  }
-  const int width =
-      static_cast<int>(std::ceil((max.x() - min.x()) / resolution)) + 1;
-  const int height =
-      static_cast<int>(std::ceil((max.y() - min.y()) / resolution)) + 1;
-  cv::Mat sum(height, width, CV_64FC1, cv::Scalar(0.));
-  cv::Mat count(height, width, CV_32SC1, cv::Scalar(0));
-  for (const ThermalMapPoint& p : points) {
-    const int x = std::clamp(
-        static_cast<int>(std::lround((p.position.x() - min.x()) / resolution)),
-        0, width - 1);
-    // Image rows grow downwards, y grows upwards.
-    const int y = std::clamp(
-        static_cast<int>(std::lround((max.y() - p.position.y()) / resolution)),
-        0, height - 1);
-    sum.at<double>(y, x) += p.temperature;
-    ++count.at<int>(y, x);
-  }
-  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const int n = count.at<int>(y, x);
-      if (n > 0)
-        image.at<cv::Vec3b>(y, x) = Bgr(sum.at<double>(y, x) / n, options);
-    }
-  }
-  const std::string title = absl::StrFormat(
-      "thermal map from above: x %.1f..%.1f m, y %.1f..%.1f m (mean over "
-      "height)",
-      min.x(), max.x(), min.y(), max.y());
-  return WithColourBar(image, title, options);
-}
-
-absl::Status WriteThermalMapOutputs(
-    const std::string& output_dir, const std::vector<ThermalMapPoint>& points,
-    const proto::ThermalOutputOptions& options) {
+absl::Status WriteThermalMapOutputs(const std::string& output_dir,
+                                    const std::vector<ThermalMapPoint>& points,
+                                    const proto::ThermalOutputOptions& options,
+                                    const OccupancyImage* occupancy) {
   const std::filesystem::path out(output_dir);
   absl::Status status =
       WriteThermalMapPly((out / "thermal_map.ply").string(), points, options);
@@ -369,14 +248,30 @@ absl::Status WriteThermalMapOutputs(
   status =
       WriteThermalMapPcd((out / "thermal_map.pcd").string(), points, options);
   if (!status.ok()) return status;
-  status = io::WritePng((out / "thermal_top_view.png").string(),
-                        RenderTopView(points, options));
-  if (!status.ok()) return status;
   const std::vector<WallFace> walls = ExtractWallFaces(points, options);
+  status = io::WritePng((out / "thermal_top_view.png").string(),
+                        RenderTopView(points, walls, options, occupancy));
+  if (!status.ok()) return status;
+  // Numbered like the top view. A folder of our own, emptied of older wall
+  // pictures first: a file must never show another run's wall of that number.
+  const std::filesystem::path folder = out / kWallPictureFolder;
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot create ", folder.string(), ": ", error.message()));
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (absl::StartsWith(name, "wall_") && absl::EndsWith(name, ".png")) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
   for (size_t i = 0; i < walls.size(); ++i) {
+    const int number = static_cast<int>(i) + 1;
     status = io::WritePng(
-        (out / absl::StrFormat("thermal_wall_%02d.png", i)).string(),
-        RenderWallElevation(walls[i], points, options));
+        (folder / absl::StrFormat("wall_%02d.png", number)).string(),
+        RenderWallElevation(walls[i], number, points, options));
     if (!status.ok()) return status;
   }
   return absl::OkStatus();

@@ -9,8 +9,8 @@
 #include "Eigen/Core"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "opencv2/core/mat.hpp"
 #include "proto/thermal_options.pb.h"
+#include "thermal_slam/map_rendering.h"
 #include "thermal_slam/thermal/thermal_map.h"
 
 namespace thermal_slam {
@@ -49,23 +49,16 @@ std::vector<WallFace> ExtractWallFaces(
     const std::vector<ThermalMapPoint>& points,
     const proto::ThermalOutputOptions& options);
 
-// A wall unrolled: horizontal = along the wall from 'start' to 'end', vertical
-// = height, temperature as colour, a colour bar with its scale on the right
-// and the wall's ends in the title. BGR.
-cv::Mat RenderWallElevation(const WallFace& wall,
-                            const std::vector<ThermalMapPoint>& points,
-                            const proto::ThermalOutputOptions& options);
+// The folder (in the output directory) of the wall pictures.
+inline constexpr char kWallPictureFolder[] = "thermal_walls";
 
-// The map from above: each cell coloured by the mean temperature of its
-// points, with a colour bar. BGR.
-cv::Mat RenderTopView(const std::vector<ThermalMapPoint>& points,
-                      const proto::ThermalOutputOptions& options);
-
-// Writes thermal_map.ply, thermal_map.pcd, thermal_top_view.png and
-// thermal_wall_NN.png (one per wall face) into 'output_dir'.
+// Writes thermal_map.ply, thermal_map.pcd, thermal_top_view.png (over
+// 'occupancy', the map.png image, when given) and thermal_walls/wall_NN.png
+// (one per wall face, numbered from 1 as in the top view) into 'output_dir'.
 absl::Status WriteThermalMapOutputs(const std::string& output_dir,
                                     const std::vector<ThermalMapPoint>& points,
-                                    const proto::ThermalOutputOptions& options);
+                                    const proto::ThermalOutputOptions& options,
+                                    const OccupancyImage* occupancy);
 
 }  // namespace thermal
 }  // namespace thermal_slam
