@@ -206,8 +206,8 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
       if (bag_index_ >= bag_paths_.size()) {
         finished_ = true;
         // Damage ends the input with an error, after everything else.
-        if (!report_.damaged_parts.empty()) {
-          error_ = DamagedInputError(report_.damaged_parts);
+        if (!converter_.report().damaged_parts.empty()) {
+          error_ = DamagedInputError(converter_.report().damaged_parts);
           return error_;
         }
         break;
@@ -227,10 +227,10 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
       reader_ = std::move(*reader);
       read_in_bag_ = 0;
       for (const BagDamage& damage : reader_->damage()) {
-        report_.damaged_parts.push_back({bag_paths_[bag_index_],
-                                         static_cast<int64_t>(damage.position),
-                                         static_cast<int64_t>(damage.size),
-                                         damage.messages_lost, damage.reason});
+        converter_.mutable_report()->damaged_parts.push_back(
+            {bag_paths_[bag_index_], static_cast<int64_t>(damage.position),
+             static_cast<int64_t>(damage.size), damage.messages_lost,
+             damage.reason});
       }
     }
     absl::StatusOr<std::optional<RawBagMessage>> raw = reader_->Next();
@@ -249,7 +249,7 @@ absl::StatusOr<std::optional<sensor::SensorMessage>> RosbagSource::Next() {
     if (!message.ok()) {
       // A message that does not decode is lost alone.
       const std::string& path = bag_paths_[bag_index_];
-      report_.damaged_parts.push_back(
+      converter_.mutable_report()->damaged_parts.push_back(
           {path, -1, static_cast<int64_t>((*raw)->bytes.size()), 1,
            std::string(
                absl::StripPrefix(message.status().message(), path + ": "))});

@@ -30,7 +30,8 @@ namespace io {
 // is being added: a read transaction (ReadConsistently) sees the state
 // before or after the add, never a part of it, and never waits for it.
 
-inline constexpr int kSiteDatabaseSchemaVersion = 1;
+// Version 2 added session_maps; a version 1 file is upgraded when opened.
+inline constexpr int kSiteDatabaseSchemaVersion = 2;
 
 struct SiteWallRow {
   int64_t id = 0;
@@ -79,6 +80,17 @@ struct SiteReferencePointRow {
   double normal_x = 0., normal_y = 0.;
 };
 
+// A session's occupancy map (ROS map_server convention: 254 free, 0 occupied,
+// 205 unknown) as a greyscale PNG, in the session's map frame: the site plan
+// places it with the session's site_from_session.
+struct SiteSessionMapRow {
+  int64_t session_id = 0;
+  double resolution = 0.;  // m per pixel
+  // The lower-left corner of the lower-left pixel, session map frame (m).
+  double origin_x = 0., origin_y = 0.;
+  std::string png;
+};
+
 // Everything one session adds, written in one transaction. Ids of the new
 // session, walls and points are assigned by AddSession.
 struct NewSessionRecord {
@@ -103,6 +115,7 @@ struct NewSessionRecord {
   // Sessions are never deleted, so the count identifies the state. -1: not
   // checked.
   int64_t based_on_sessions = -1;
+  std::optional<SiteSessionMapRow> map;                 // session_id ignored
 };
 
 class SiteDatabase {
@@ -138,6 +151,8 @@ class SiteDatabase {
   absl::StatusOr<std::vector<SiteSampleRow>> SamplesOfSession(
       int64_t session_id) const;
   absl::StatusOr<std::vector<SiteReferencePointRow>> ReferencePoints() const;
+  // Session order (by time, then id); sessions without a map have no row.
+  absl::StatusOr<std::vector<SiteSessionMapRow>> SessionMaps() const;
   absl::StatusOr<int64_t> CountSamples() const;
 
   // PRAGMA integrity_check and foreign_key_check: OK or the first problem.

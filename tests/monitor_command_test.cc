@@ -5,6 +5,7 @@
 // are refused with the database unchanged.
 
 #include <filesystem>
+#include <fstream>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -15,6 +16,7 @@ namespace thermal_slam {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::SimulateAndMap;
 
 TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
@@ -41,6 +43,13 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
       testing::RunThermalSlam("monitor status --site=" + site);
   ASSERT_EQ(status_before.exit_code, 0) << status_before.output;
   EXPECT_THAT(status_before.output, HasSubstr("2 sessions"));
+  // Both state files say how long after the pour they were recorded (24 h
+  // after the scenario's start, 48 h before --time): one pour, no warning.
+  EXPECT_THAT(status_before.output,
+              HasSubstr("Poured at 2026-06-01T08:00:00Z (the sessions' hours "
+                        "since the pour: session 1: 24 h and session 2: "
+                        "48 h)"));
+  EXPECT_THAT(status_before.output, Not(HasSubstr("warning")));
   const std::string bytes_before = testing::ReadFileOrEmpty(site);
 
   result = testing::RunThermalSlam("monitor add --site=" + site +
@@ -63,6 +72,45 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
                                    " --state=" + second + " --time=yesterday");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_THAT(result.output, HasSubstr("--time 'yesterday'"));
+
+  // The report says where maturity counts from.
+  const std::string report = testing::MakeTemporaryDirectory("monitor_report");
+  result = testing::RunThermalSlam("monitor report --site=" + site +
+                                   " --output_dir=" + report);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string html = testing::ReadFileOrEmpty(report + "/report.html");
+  EXPECT_THAT(html, HasSubstr("Poured at 2026-06-01T08:00:00Z"));
+  // The site plan over the sessions' laser maps, stored by 'monitor add'.
+  EXPECT_THAT(html, HasSubstr("<section id=\"plan\"><h2>Site plan</h2>\n"
+                              "<svg class=\"plan\""));
+  EXPECT_THAT(html, HasSubstr("<a class=\"plan-wall\" href=\"#wall-1\">"));
+  EXPECT_THAT(testing::ReadFileOrEmpty(report + "/forecast.csv"),
+              HasSubstr("wall_id,wall,status,"));
+  // A weather forecast for the readiness forecast: a bad line is named.
+  const std::string weather = report + "/weather.csv";
+  std::ofstream(weather) << "time,temperature\n2026-06-04T00:00:00Z,12\n"
+                            "2026-06-04T06:00,9\n";
+  result = testing::RunThermalSlam("monitor report --site=" + site +
+                                   " --output_dir=" + report +
+                                   " --forecast_csv=" + weather);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_THAT(result.output, HasSubstr(weather + ":3: time: "));
+
+  // A session 4 h later than its hours since the pour say: added, with a
+  // warning naming both sessions.
+  const std::string skewed =
+      testing::MakeTemporaryDirectory("monitor_skewed") + "/site.db";
+  result = testing::RunThermalSlam("monitor add --site=" + skewed +
+                                   " --state=" + first);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  result = testing::RunThermalSlam("monitor add --site=" + skewed +
+                                   " --state=" + second +
+                                   " --time=2026-06-03T12:00:00Z");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("warning: The sessions disagree on the pour time by "
+                        "4 h (session 1: 24 h → 2026-06-01T08:00:00Z and "
+                        "session 2: 48 h → 2026-06-01T12:00:00Z)"));
 }
 
 TEST(MonitorCommandTest, ExplainsBadUsage) {

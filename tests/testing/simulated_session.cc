@@ -18,7 +18,8 @@ std::string SimulateAndMap(const std::string& scenario, int seed,
   EXPECT_EQ(result.exit_code, 0) << result.output;
   result = RunThermalSlam(
       "run --configuration_basename=sim_robot.lua --input=" + data + "/" +
-      scenario + ".bag --output_dir=" + out);
+      scenario + ".bag --output_dir=" + out +
+      " --hours_since_pour=" + std::to_string(hours_since_pour));
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return out + "/state.pbstream";
 }

@@ -10,11 +10,14 @@
 #include "gflags/gflags.h"
 #include "io/site_database.h"
 #include "io/site_database_sha256.h"
+#include "opencv2/imgcodecs.hpp"
 #include "thermal_slam/app/configuration_flags.h"
 #include "thermal_slam/curing/curing_report.h"
+#include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/monitor/site_monitor.h"
 #include "thermal_slam/monitor/surface_points.h"
 #include "thermal_slam/state/state_file.h"
+#include "thermal_slam/state/state_outputs.h"
 
 DEFINE_string(site, "",
               "monitor: the site database (SQLite, created by the first "
@@ -23,6 +26,11 @@ DEFINE_string(time, "",
               "monitor add: when the session was measured, ISO 8601 / RFC "
               "3339 (e.g. 2026-06-02T08:00:00Z); default: the state file's "
               "session start.");
+DEFINE_string(forecast_csv, "",
+              "monitor status|report: the temperature forecast (CSV, header "
+              "time,temperature; RFC 3339 times, degC) the readiness forecast "
+              "assumes after each point's latest sample; overrides "
+              "curing.forecast.");
 // Shared with other commands: --state (export_command.cc), --output_dir
 // (simulate_command.cc).
 DECLARE_string(state);
@@ -67,6 +75,17 @@ int RunAdd() {
       monitor::SurfacePointsFromThermalMap(saved->thermal_map, FLAGS_state);
   if (!points.ok()) return Fail(std::string(points.status().message()));
   input.map_points = std::move(*points);
+  // The occupancy map as map.png has it, for the report's site plan.
+  const absl::StatusOr<OccupancyImage> occupancy =
+      state::RenderNodesOccupancy(saved->nodes, saved->options);
+  if (!occupancy.ok()) return Fail(std::string(occupancy.status().message()));
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", occupancy->pixels, png)) {
+    return Fail("monitor add: could not encode the occupancy map as PNG");
+  }
+  input.map = io::SiteSessionMapRow{
+      0, occupancy->resolution, occupancy->origin.x(), occupancy->origin.y(),
+      std::string(png.begin(), png.end())};
 
   absl::StatusOr<std::unique_ptr<io::SiteDatabase>> database =
       io::SiteDatabase::Open(FLAGS_site, /*create_if_missing=*/true);
@@ -96,6 +115,19 @@ int RunAdd() {
         r.coarse_score, r.fitness, r.rms, r.num_points, r.iterations,
         report->new_walls, report->new_points, report->samples,
         report->site_points);
+  }
+  // A session whose hours since the pour contradict the others is worth
+  // knowing now, not at the next report.
+  const absl::StatusOr<curing::SiteSeries> series =
+      monitor::LoadSiteSeries(**database);
+  if (series.ok()) {
+    const absl::StatusOr<curing::SitePourTimes> pours =
+        curing::ResolvePourTimes(*series, options->curing().pour());
+    if (pours.ok()) {
+      for (const std::string& warning : pours->warnings) {
+        std::cerr << "warning: " << warning << "\n";
+      }
+    }
   }
   return 0;
 }
@@ -163,6 +195,12 @@ absl::StatusOr<proto::MonitorOptions> LoadMonitorOptionsFromFlags() {
   absl::Status status =
       common::LoadLuaConfiguration(resolver, basename, &options);
   if (!status.ok()) return status;
+  if (!FLAGS_forecast_csv.empty()) {
+    proto::CuringForecastOptions* forecast =
+        options.mutable_curing()->mutable_forecast();
+    forecast->set_temperature(proto::CuringForecastOptions::FORECAST_CSV);
+    forecast->set_forecast_csv(FLAGS_forecast_csv);
+  }
   status = monitor::ValidateMonitorOptions(options);
   if (!status.ok()) {
     return absl::InvalidArgumentError(

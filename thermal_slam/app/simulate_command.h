@@ -35,8 +35,9 @@ struct SimulationSummary {
 };
 
 // Runs a scenario and writes the recording (DIR/NAME.bag by default),
-// DIR/ground_truth.tum and DIR/wall_truth.ply (see `thermal_slam help
-// simulate`), casting rays on 'num_threads' worker threads.
+// DIR/ground_truth.tum, DIR/wall_truth.ply (x, y, z, temperature, age_hours
+// of the concrete) and DIR/scenario.pbtxt (the resolved options, text proto),
+// casting rays on 'num_threads' worker threads.
 absl::StatusOr<SimulationSummary> Simulate(
     const proto::SimulationOptions& options, uint64_t seed,
     const std::string& output_dir, int num_threads,

@@ -152,6 +152,7 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
   record.session.registration_rms = report.registration.rms;
   record.session.registration_fitness = report.registration.fitness;
   record.session.registration_coarse_score = report.registration.coarse_score;
+  record.map = input.map;
 
   // New walls on surface that no wall covers yet.
   std::vector<WallFace> walls;
@@ -243,6 +244,7 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
   absl::StatusOr<std::vector<io::SiteWallRow>> walls;
   absl::StatusOr<std::vector<io::SitePointRow>> points;
   absl::StatusOr<std::vector<io::SiteSampleRow>> samples;
+  absl::StatusOr<std::vector<io::SiteSessionMapRow>> maps;
   const absl::Status status = database.ReadConsistently([&]() -> absl::Status {
     sessions = database.Sessions();
     if (!sessions.ok()) return sessions.status();
@@ -251,7 +253,9 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     points = database.Points();
     if (!points.ok()) return points.status();
     samples = database.Samples();
-    return samples.status();
+    if (!samples.ok()) return samples.status();
+    maps = database.SessionMaps();
+    return maps.status();
   });
   if (!status.ok()) return status;
   if (!sessions->empty()) series.site_name = (*sessions)[0].site_name;
@@ -262,6 +266,10 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     session.time = common::FromNanoseconds(row.time_ns);
     session.state_path = row.state_path;
     session.state_sha256 = row.state_sha256;
+    session.hours_since_pour = row.hours_since_pour;
+    session.site_from_session_translation =
+        Eigen::Vector2d(row.site_from_session_x, row.site_from_session_y);
+    session.site_from_session_yaw = row.site_from_session_yaw;
     session.registration_rms_m = row.registration_rms;
     session.registration_fitness = row.registration_fitness;
     series.sessions.push_back(session);
@@ -288,6 +296,11 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     point.v = row.v;
     index_of_point[row.id] = series.points.size();
     series.points.push_back(point);
+  }
+  for (const io::SiteSessionMapRow& row : *maps) {
+    series.maps.push_back(curing::SessionMap{
+        row.session_id, row.resolution,
+        Eigen::Vector2d(row.origin_x, row.origin_y), row.png});
   }
   // Samples() is ordered by point, then session time.
   for (const io::SiteSampleRow& row : *samples) {

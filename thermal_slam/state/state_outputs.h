@@ -39,7 +39,8 @@ absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
 //                             (ROS map_server format; map.yaml's comment
 //                             names the frame and the laser plane's height),
 //                             the newest trajectory drawn on map.png
-//   thermal_map.ply/.pcd, thermal_top_view.png, thermal_wall_NN.png
+//   thermal_map.ply/.pcd, thermal_top_view.png (over map.png's map),
+//   thermal_walls/wall_NN.png
 //                             from the state's thermal map, when the options
 //                             have the thermal plugin enabled; with
 //                             thermal.output.ground_truth_trajectory also
