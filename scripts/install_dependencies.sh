@@ -15,8 +15,9 @@ PACKAGES=(
   bazel-bootstrap
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  # Headless browser: tests/curing_report_test.cc renders the curing report.
-  chromium
+  # Headless browser: tests/curing_report_test.cc renders the curing report
+  # and prints it to PDF (monitor report --pdf); pdftoppm renders it back.
+  chromium poppler-utils
   # ROS 1 bags (C++ storage API and message headers) and Python's rosbag for tests.
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev
   python3-rosbag python3-sensor-msgs python3-nav-msgs python3-numpy python3-protobuf

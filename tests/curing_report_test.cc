@@ -16,6 +16,7 @@
 #include "opencv2/imgproc.hpp"
 #include "tests/testing/run_program.h"
 #include "thermal_slam/curing/points_csv.h"
+#include "thermal_slam/curing/report_pdf.h"
 
 namespace thermal_slam {
 namespace {
@@ -155,6 +156,12 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
   const std::string html = testing::ReadFileOrEmpty(dir + "/report.html");
   EXPECT_THAT(html, HasSubstr("below minimum"));
   EXPECT_THAT(html, HasSubstr("core B"));
+  // In plain words: the alerts of the latest session and what to do, and
+  // what the long gap of point 5 (missing from session 2) means.
+  EXPECT_THAT(html, HasSubstr("<section id=\"actions\"><h2>What to do</h2>"));
+  EXPECT_THAT(html, HasSubstr("<li><b>below minimum</b>: Below 5 °C"));
+  EXPECT_THAT(html, HasSubstr("1 point had a gap between readings in the "
+                              "past only (the longest 48 h)"));
   // The plan comes first, then the pour times (curing.lua here) and where
   // maturity counts from.
   EXPECT_LT(html.find("<section id=\"plan\">"),
@@ -212,6 +219,23 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
     ASSERT_EQ(shot.exit_code, 0) << shot.output;
     EXPECT_GT(std::filesystem::file_size(png), 10000u) << png;
   }
+
+  // Printed to PDF; its first page rendered back (poppler's pdftoppm) shows
+  // the report, not a blank page.
+  const absl::Status printed =
+      curing::PrintReportToPdf(dir + "/report.html", dir + "/report.pdf");
+  ASSERT_TRUE(printed.ok()) << printed;
+  const testing::ProgramResult page =
+      testing::RunCommand("pdftoppm -png -r 60 -f 1 -l 1 -singlefile " + dir +
+                          "/report.pdf " + dir + "/page1");
+  ASSERT_EQ(page.exit_code, 0)
+      << page.output << " (pdftoppm: scripts/install_dependencies.sh)";
+  const cv::Mat first_page = cv::imread(dir + "/page1.png");
+  ASSERT_FALSE(first_page.empty());
+  EXPECT_GT(first_page.cols, 400);  // A4 at 60 dpi: 496 x 702
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(first_page, mean, deviation);
+  EXPECT_GT(deviation[0], 20.) << "a blank first page";
 }
 
 TEST(CuringReportTest, StatusTable) {

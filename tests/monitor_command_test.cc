@@ -93,8 +93,10 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
   // The report says where maturity counts from.
   const std::string report = testing::MakeTemporaryDirectory("monitor_report");
   result = testing::RunThermalSlam("monitor report --site=" + site +
-                                   " --output_dir=" + report);
+                                   " --output_dir=" + report + " --pdf");
   ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(testing::ReadFileOrEmpty(report + "/report.pdf").substr(0, 4),
+            "%PDF");
   const std::string html = testing::ReadFileOrEmpty(report + "/report.html");
   EXPECT_THAT(html, HasSubstr("Poured at 2026-06-01T08:00:00Z"));
   // The site plan over the sessions' laser maps, stored by 'monitor add'.

@@ -87,10 +87,10 @@ const std::vector<Command>& AllCommands() {
        "curing report.",
        "thermal_slam monitor add --site=SITE_DB --state=FILE "
        "[--time=ISO8601] | monitor status --site=SITE_DB | monitor report "
-       "--site=SITE_DB --output_dir=DIR [--forecast_csv=FILE] "
+       "--site=SITE_DB --output_dir=DIR [--pdf] [--forecast_csv=FILE] "
        "[--configuration_directory=DIR] "
        "[--configuration_basename=monitor.lua]",
-       {"site", "state", "time", "output_dir", "forecast_csv",
+       {"site", "state", "time", "output_dir", "pdf", "forecast_csv",
         "configuration_directory", "configuration_basename"},
        &RunMonitorCommand},
   };

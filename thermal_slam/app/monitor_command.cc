@@ -14,6 +14,7 @@
 #include "thermal_slam/app/configuration_flags.h"
 #include "thermal_slam/curing/curing_report.h"
 #include "thermal_slam/curing/pour_time.h"
+#include "thermal_slam/curing/report_pdf.h"
 #include "thermal_slam/monitor/site_monitor.h"
 #include "thermal_slam/monitor/surface_points.h"
 #include "thermal_slam/state/state_file.h"
@@ -31,6 +32,9 @@ DEFINE_string(forecast_csv, "",
               "time,temperature; RFC 3339 times, degC) the readiness forecast "
               "assumes after each point's latest sample; overrides "
               "curing.forecast.");
+DEFINE_bool(pdf, false,
+            "monitor report: also print report.html to report.pdf (headless "
+            "Chromium).");
 // Shared with other commands: --state (export_command.cc), --output_dir
 // (simulate_command.cc).
 DECLARE_string(state);
@@ -177,9 +181,17 @@ int RunReport() {
   if (!status.ok()) {
     return Fail(absl::StrCat("monitor report: ", status.message()));
   }
-  std::cout << "wrote " << FLAGS_output_dir << "/report.html and "
-            << FLAGS_output_dir << "/points.csv (" << series->points.size()
-            << " points, " << series->sessions.size() << " sessions)\n";
+  if (FLAGS_pdf) {
+    const absl::Status printed = curing::PrintReportToPdf(
+        FLAGS_output_dir + "/report.html", FLAGS_output_dir + "/report.pdf");
+    if (!printed.ok()) {
+      return Fail(absl::StrCat("monitor report --pdf: ", printed.message()));
+    }
+  }
+  std::cout << "wrote " << FLAGS_output_dir << "/report.html"
+            << (FLAGS_pdf ? ", report.pdf" : "") << " and points.csv ("
+            << series->points.size() << " points, " << series->sessions.size()
+            << " sessions)\n";
   return 0;
 }
 

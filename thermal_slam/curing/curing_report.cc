@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "thermal_slam/curing/advice.h"
 #include "thermal_slam/curing/colour_scale.h"
 #include "thermal_slam/curing/forecast.h"
 #include "thermal_slam/curing/forecast_report.h"
@@ -64,6 +65,18 @@ svg.plan a:hover line, svg.plan a:focus line { stroke-opacity: 0.7; }
        color: #fff; border-radius: 1em; padding: 0 4px; font-size: 0.9em; }
 .status { color: #fff; border-radius: 4px; padding: 1px 6px;
           font-size: 0.8em; font-weight: 600; white-space: nowrap; }
+ul.advice { padding-left: 1.2em; margin: 0.4em 0; font-size: 0.9em; }
+ul.advice li { margin: 0.25em 0; }
+@page { size: A4; margin: 12mm; }
+@media print {
+  body { background: #fff; }
+  main { max-width: none; padding: 0; }
+  section { box-shadow: none; border: 1px solid #ccc; break-inside: avoid-page; }
+  section[id^="wall-"] { break-inside: auto; }
+  img.wall, svg.plot, svg.plan { break-inside: avoid; }
+  .scroll { overflow: visible; }
+  th, td { white-space: normal; }
+}
 .warning { background: #fde8e4; border-left: 4px solid #c0392b;
            padding: 6px 10px; border-radius: 4px; }
 img.wall { width: 100%; height: auto; image-rendering: pixelated;
@@ -269,7 +282,7 @@ absl::StatusOr<std::string> WallSection(
            ReadinessValue(readiness, forecast),
            readiness.status == WallStatus::kReady ? "ok" : ""),
       Fact("alerts", absl::StrCat(num_alerts), num_alerts > 0 ? "warn" : "ok"),
-      Fact("long gaps", absl::StrCat(summary.num_long_gaps),
+      Fact("points with long gaps", absl::StrCat(summary.num_long_gaps),
            summary.num_long_gaps > 0 ? "warn" : ""),
       "</div>\n");
 
@@ -366,7 +379,18 @@ absl::StatusOr<std::string> WallSection(
                             "points.csv's series.</p>\n",
                             alerts.size() - listed);
     }
+    std::set<AlertKind> kinds;
+    for (const Alert* alert : alerts) kinds.insert(alert->kind);
+    absl::StrAppend(&html, "<ul class=\"advice\">");
+    for (const AlertKind kind : kinds) {
+      absl::StrAppend(&html, "<li><b>", AlertKindName(kind),
+                      "</b>: ", AlertAdvice(kind, options.alerts()), "</li>");
+    }
+    absl::StrAppend(&html, "</ul>\n");
   }
+  absl::StrAppend(
+      &html,
+      GapAdvice(site, FindWallGaps(site, analysis, summary, options), options));
 
   // Plots: the hottest and the coldest point at the latest session, then the
   // points of the first alerts.
@@ -582,6 +606,8 @@ absl::Status WriteCuringReport(const SiteSeries& site,
       PourSection(analysis->pour_times),
       ReadinessSection(site, *forecast, options));
   const std::vector<WallSummary> summaries = SummariseWalls(site, *analysis);
+  absl::StrAppend(
+      &html, ActionsSection(site, *analysis, *forecast, summaries, options));
   for (size_t w = 0; w < summaries.size(); ++w) {
     absl::StatusOr<std::string> section =
         WallSection(site, *analysis, *forecast, summaries[w], site.walls[w],
