@@ -77,5 +77,7 @@ CURING = {
     max_image_size = 1200,
     max_alert_plots_per_wall = 4,
     max_alerts_listed_per_wall = 20,
+    -- About 1 MB of the report per 40000 points.
+    view3d_max_points = 60000,
   },
 }

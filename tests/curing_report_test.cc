@@ -220,6 +220,37 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
     EXPECT_GT(std::filesystem::file_size(png), 10000u) << png;
   }
 
+  // The 3D view (three.js inlined, no network): WebGL in headless Chromium
+  // through SwiftShader; the page reads its first frame back and writes how
+  // many pixels are not the background.
+  EXPECT_THAT(html, HasSubstr("<section id=\"view3d\"><h2>3D view</h2>"));
+  EXPECT_THAT(html, HasSubstr("360 of the 360 measurement points"));
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  const std::string webgl =
+      "--headless --no-sandbox --use-gl=swiftshader "
+      "--enable-unsafe-swiftshader --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update "
+      "--disable-sync --virtual-time-budget=20000 --window-size=800,700 "
+      "--user-data-dir=" +
+      dir + "/chromium-webgl ";
+  const std::string view_only = "'file://" + dir + "/report.html#view3d-only'";
+  const testing::ProgramResult view =
+      testing::RunCommand("chromium " + webgl + "--dump-dom " + view_only);
+  ASSERT_EQ(view.exit_code, 0) << view.output;
+  EXPECT_THAT(view.output, HasSubstr("data-webgl=\"ok\""));
+  const size_t at = view.output.find("data-webgl-pixels=\"");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stoi(view.output.substr(at + 19)), 2000);
+  // Pointing at a point shows its values.
+  EXPECT_THAT(view.output, HasSubstr("data-webgl-hover=\"point "));
+  EXPECT_THAT(view.output, ::testing::ContainsRegex(
+                               "data-webgl-hover=\"point [0-9]+, [a-zA-Z ]+: "
+                               "[0-9.]+ °C, [0-9]+ °C·h, [0-9.]+ MPa\""));
+  const testing::ProgramResult view_shot = testing::RunCommand(
+      "chromium " + webgl + "--screenshot=" + dir + "/view3d.png " + view_only);
+  ASSERT_EQ(view_shot.exit_code, 0) << view_shot.output;
+  EXPECT_GT(std::filesystem::file_size(dir + "/view3d.png"), 10000u);
+
   // Printed to PDF; its first page rendered back (poppler's pdftoppm) shows
   // the report, not a blank page.
   const absl::Status printed =

@@ -20,6 +20,7 @@
 #include "thermal_slam/curing/site_plan.h"
 #include "thermal_slam/curing/strength.h"
 #include "thermal_slam/curing/svg_plot.h"
+#include "thermal_slam/curing/view3d.h"
 #include "thermal_slam/curing/wall_image.h"
 #include "thermal_slam/curing/wall_summary.h"
 
@@ -65,6 +66,16 @@ svg.plan a:hover line, svg.plan a:focus line { stroke-opacity: 0.7; }
        color: #fff; border-radius: 1em; padding: 0 4px; font-size: 0.9em; }
 .status { color: #fff; border-radius: 4px; padding: 1px 6px;
           font-size: 0.8em; font-weight: 600; white-space: nowrap; }
+.view3d-box { position: relative; }
+#view3d-canvas { display: block; width: 100%; border-radius: 6px;
+                 touch-action: none; background: #1f2328; }
+#view3d-tip { position: absolute; background: rgba(0,0,0,0.78); color: #fff;
+              font-size: 0.8em; padding: 2px 6px; border-radius: 4px;
+              pointer-events: none; white-space: nowrap; }
+.view3d-range { display: flex; justify-content: space-between;
+                font-size: 0.8em; }
+.view3d-controls { margin: 0 0 6px 0; font-size: 0.9em; }
+body.only-3d main > *:not(#view3d) { display: none; }
 ul.advice { padding-left: 1.2em; margin: 0.4em 0; font-size: 0.9em; }
 ul.advice li { margin: 0.25em 0; }
 @page { size: A4; margin: 12mm; }
@@ -607,7 +618,8 @@ absl::Status WriteCuringReport(const SiteSeries& site,
       ReadinessSection(site, *forecast, options));
   const std::vector<WallSummary> summaries = SummariseWalls(site, *analysis);
   absl::StrAppend(
-      &html, ActionsSection(site, *analysis, *forecast, summaries, options));
+      &html, ActionsSection(site, *analysis, *forecast, summaries, options),
+      View3dSection(site, *analysis, options, ReadThreeModule()));
   for (size_t w = 0; w < summaries.size(); ++w) {
     absl::StatusOr<std::string> section =
         WallSection(site, *analysis, *forecast, summaries[w], site.walls[w],

@@ -73,6 +73,10 @@ absl::Status CheckCuringOptions(const proto::CuringOptions& options) {
     return absl::InvalidArgumentError(
         "maturity.reference_temperature: must be above -273.15 degC");
   }
+  if (report.view3d_max_points() < 1) {
+    return absl::InvalidArgumentError(
+        "report.view3d_max_points: expected >= 1");
+  }
   if (report.max_alert_plots_per_wall() < 0 ||
       report.max_alerts_listed_per_wall() < 0) {
     return absl::InvalidArgumentError(
