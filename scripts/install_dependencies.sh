@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package ThermalSLAM needs to build, test and run.
 # Idempotent: when every package is already installed it returns in well under a second.
-# Also installs the npm packages of tests/interop (npm ci, from its package-lock.json).
+# Also installs the npm packages of tests/interop and of the curing report's 3D view
+# (three.js in thermal_slam/curing/web), each with npm ci from its package-lock.json.
 set -euo pipefail
 
 PACKAGES=(
@@ -18,13 +19,14 @@ PACKAGES=(
   bazel-bootstrap
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  # Headless browser: tests/curing_report_test.cc renders the curing report.
-  chromium
+  # Headless browser: tests/curing_report_test.cc renders the curing report
+  # and prints it to PDF (monitor report --pdf); pdftoppm renders it back.
+  chromium poppler-utils
   # ROS 1 bags (C++ storage API and message headers) and Python's rosbag for tests.
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev
   python3-rosbag python3-sensor-msgs python3-nav-msgs python3-numpy python3-protobuf
-  # Interoperability tests against independent MCAP/CDR implementations in Node
-  # (tests/interop; its npm packages are installed below).
+  # Node: interoperability tests against independent MCAP/CDR implementations
+  # (tests/interop) and three.js for the report's 3D view (npm packages below).
   nodejs npm
 )
 
@@ -53,12 +55,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-# The npm packages of the interoperability tests, exactly as package-lock.json
-# pins them, into tests/interop/node_modules; skipped when that lock file was
-# installed already.
-interop="$root/tests/interop"
-if ! cmp -s "$interop/package-lock.json" "$interop/node_modules/.installed-lock.json"; then
-  echo "Installing the npm packages of tests/interop"
-  npm ci --prefix "$interop" --no-audit --no-fund --loglevel=error
-  cp "$interop/package-lock.json" "$interop/node_modules/.installed-lock.json"
-fi
+# npm packages exactly as each folder's package-lock.json pins them, into its
+# node_modules: the interoperability tests (tests/interop) and three.js for the
+# report's 3D view (the report inlines its module file). Skipped when that lock
+# file was installed already.
+for folder in tests/interop thermal_slam/curing/web; do
+  dir="$root/$folder"
+  if ! cmp -s "$dir/package-lock.json" "$dir/node_modules/.installed-lock.json"; then
+    echo "Installing the npm packages of $folder"
+    npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error
+    cp "$dir/package-lock.json" "$dir/node_modules/.installed-lock.json"
+  fi
+done

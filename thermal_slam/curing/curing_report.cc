@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "thermal_slam/curing/advice.h"
 #include "thermal_slam/curing/colour_scale.h"
 #include "thermal_slam/curing/forecast.h"
 #include "thermal_slam/curing/forecast_report.h"
@@ -19,6 +20,7 @@
 #include "thermal_slam/curing/site_plan.h"
 #include "thermal_slam/curing/strength.h"
 #include "thermal_slam/curing/svg_plot.h"
+#include "thermal_slam/curing/view3d.h"
 #include "thermal_slam/curing/wall_image.h"
 #include "thermal_slam/curing/wall_summary.h"
 
@@ -64,6 +66,28 @@ svg.plan a:hover line, svg.plan a:focus line { stroke-opacity: 0.7; }
        color: #fff; border-radius: 1em; padding: 0 4px; font-size: 0.9em; }
 .status { color: #fff; border-radius: 4px; padding: 1px 6px;
           font-size: 0.8em; font-weight: 600; white-space: nowrap; }
+.view3d-box { position: relative; }
+#view3d-canvas { display: block; width: 100%; border-radius: 6px;
+                 touch-action: none; background: #1f2328; }
+#view3d-tip { position: absolute; background: rgba(0,0,0,0.78); color: #fff;
+              font-size: 0.8em; padding: 2px 6px; border-radius: 4px;
+              pointer-events: none; white-space: nowrap; }
+.view3d-range { display: flex; justify-content: space-between;
+                font-size: 0.8em; }
+.view3d-controls { margin: 0 0 6px 0; font-size: 0.9em; }
+body.only-3d main > *:not(#view3d) { display: none; }
+ul.advice { padding-left: 1.2em; margin: 0.4em 0; font-size: 0.9em; }
+ul.advice li { margin: 0.25em 0; }
+@page { size: A4; margin: 12mm; }
+@media print {
+  body { background: #fff; }
+  main { max-width: none; padding: 0; }
+  section { box-shadow: none; border: 1px solid #ccc; break-inside: avoid-page; }
+  section[id^="wall-"] { break-inside: auto; }
+  img.wall, svg.plot, svg.plan { break-inside: avoid; }
+  .scroll { overflow: visible; }
+  th, td { white-space: normal; }
+}
 .warning { background: #fde8e4; border-left: 4px solid #c0392b;
            padding: 6px 10px; border-radius: 4px; }
 img.wall { width: 100%; height: auto; image-rendering: pixelated;
@@ -269,7 +293,7 @@ absl::StatusOr<std::string> WallSection(
            ReadinessValue(readiness, forecast),
            readiness.status == WallStatus::kReady ? "ok" : ""),
       Fact("alerts", absl::StrCat(num_alerts), num_alerts > 0 ? "warn" : "ok"),
-      Fact("long gaps", absl::StrCat(summary.num_long_gaps),
+      Fact("points with long gaps", absl::StrCat(summary.num_long_gaps),
            summary.num_long_gaps > 0 ? "warn" : ""),
       "</div>\n");
 
@@ -366,7 +390,18 @@ absl::StatusOr<std::string> WallSection(
                             "points.csv's series.</p>\n",
                             alerts.size() - listed);
     }
+    std::set<AlertKind> kinds;
+    for (const Alert* alert : alerts) kinds.insert(alert->kind);
+    absl::StrAppend(&html, "<ul class=\"advice\">");
+    for (const AlertKind kind : kinds) {
+      absl::StrAppend(&html, "<li><b>", AlertKindName(kind),
+                      "</b>: ", AlertAdvice(kind, options.alerts()), "</li>");
+    }
+    absl::StrAppend(&html, "</ul>\n");
   }
+  absl::StrAppend(
+      &html,
+      GapAdvice(site, FindWallGaps(site, analysis, summary, options), options));
 
   // Plots: the hottest and the coldest point at the latest session, then the
   // points of the first alerts.
@@ -582,6 +617,9 @@ absl::Status WriteCuringReport(const SiteSeries& site,
       PourSection(analysis->pour_times),
       ReadinessSection(site, *forecast, options));
   const std::vector<WallSummary> summaries = SummariseWalls(site, *analysis);
+  absl::StrAppend(
+      &html, ActionsSection(site, *analysis, *forecast, summaries, options),
+      View3dSection(site, *analysis, options, ReadThreeModule()));
   for (size_t w = 0; w < summaries.size(); ++w) {
     absl::StatusOr<std::string> section =
         WallSection(site, *analysis, *forecast, summaries[w], site.walls[w],
