@@ -93,6 +93,23 @@ THERMAL = {
     unconstrained_search_points = 1000,
     unconstrained_search_radius = 0.15,
   },
+  -- Along the direction a corridor's laser match leaves open, each new frame
+  -- is registered against the walls' texture seen so far (issue #26).
+  odometry = {
+    enabled = true,
+    -- A Lepton-class pixel (~150 px focal length) spans 2 cm at 3 m and 4 cm
+    -- at 6 m; a forward camera sees a corridor's side walls from 2-5 m.
+    voxel_size = 0.02,
+    max_range = 6.,
+    -- About 4 million voxels: ~160 MB at most.
+    max_voxels = 4000000,
+    -- One frame period of motion-prediction error is a few millimetres.
+    search_half_width = 0.15,
+    search_step = 0.01,
+    max_points = 3000,
+    min_points = 200,
+    max_shift_stddev = 0.005,
+  },
   output = {
     colour_scale_min = 10.,
     colour_scale_max = 40.,

@@ -272,6 +272,12 @@ Eigen::Vector2d LocalTrajectoryBuilder2D::TrackUnconstrainedRun(
   return run_.direction;
 }
 
+void LocalTrajectoryBuilder2D::SetPoseRefiner(LocalPoseRefiner* const refiner,
+                                              const int trajectory_id) {
+  pose_refiner_ = refiner;
+  refiner_trajectory_id_ = trajectory_id;
+}
+
 std::unique_ptr<LocalTrajectoryBuilder2D::MatchingResult>
 LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   ++statistics_.num_scans;
@@ -320,17 +326,54 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
       *points_to_match, options_.adaptive_voxel_filter());
 
   Eigen::Vector2d unconstrained_direction = Eigen::Vector2d::Zero();
-  const common::Rigid2d local_pose = SearchRecentScans(
+  common::Rigid2d local_pose = SearchRecentScans(
       matching_cloud,
       ScanMatch(predicted, matching_cloud, &unconstrained_direction),
       &unconstrained_direction);
+  const Eigen::Quaterniond gravity_alignment = sensor::GravityAlignment(*up);
+  LocalPoseRefiner::Scan refiner_scan;
+  if (pose_refiner_ != nullptr) {
+    refiner_scan.trajectory_id = refiner_trajectory_id_;
+    refiner_scan.time = scan.time;
+    refiner_scan.gravity_alignment = gravity_alignment;
+    refiner_scan.returns = &returns;
+  }
+  bool refined = false;
+  if (pose_refiner_ != nullptr && !unconstrained_direction.isZero() &&
+      extrapolator_.HasPose()) {
+    refiner_scan.local_pose = local_pose;
+    refiner_scan.local_pose_at = [this, &local_pose, &scan](common::Time t) {
+      return local_pose * extrapolator_.ExtrapolatePose(scan.time).inverse() *
+             extrapolator_.ExtrapolatePose(t);
+    };
+    const std::optional<double> shift =
+        pose_refiner_->RefineAlong(refiner_scan, unconstrained_direction);
+    if (shift.has_value()) {
+      local_pose = common::Rigid2d(
+          local_pose.translation() + *shift * unconstrained_direction,
+          local_pose.rotation());
+      refined = true;
+      ++statistics_.num_scans_refined;
+    }
+  }
   if (options_.prediction_fusion().enabled() &&
       !active_submaps_.submaps().empty()) {
+    if (refined) unconstrained_direction.setZero();
     CountFusedScan(scan.time, !unconstrained_direction.isZero());
     unconstrained_direction =
         TrackUnconstrainedRun(scan.time, unconstrained_direction);
   }
   extrapolator_.AddPose(scan.time, local_pose);
+  if (pose_refiner_ != nullptr) {
+    refiner_scan.local_pose = local_pose;
+    refiner_scan.local_pose_at = [this, &local_pose](common::Time t) {
+      return local_pose *
+             extrapolator_.ExtrapolatePose(extrapolator_.last_pose_time())
+                 .inverse() *
+             extrapolator_.ExtrapolatePose(t);
+    };
+    pose_refiner_->AddScan(refiner_scan);
+  }
 
   const common::Rigid3d local_pose_3d = common::Rigid3d::FromRigid2(local_pose);
   auto result = std::make_unique<MatchingResult>();
@@ -371,7 +414,7 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   }
   auto data = std::make_shared<TrajectoryNode::Data>();
   data->time = scan.time;
-  data->gravity_alignment = sensor::GravityAlignment(*up);
+  data->gravity_alignment = gravity_alignment;
   data->filtered_gravity_aligned_point_cloud = matching_cloud;
   data->gravity_aligned_returns = returns;
   data->local_pose = local_pose_3d;

@@ -8,6 +8,7 @@
 
 #include "common/rigid_transform.h"
 #include "common/time.h"
+#include "mapping/local_pose_refiner.h"
 #include "mapping/motion_filter.h"
 #include "mapping/pose_extrapolator_2d.h"
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
@@ -90,6 +91,9 @@ class LocalTrajectoryBuilder2D {
     int num_scan_to_scans_fallback_searches = 0;
     int num_scan_to_scans_corrections = 0;
     int num_scan_to_scans_rematches_rejected = 0;
+    // Scans the laser left unconstrained along a direction whose position
+    // along it a LocalPoseRefiner set (not counted as prediction-only).
+    int num_scans_refined = 0;
   };
 
   LocalTrajectoryBuilder2D(const proto::TrajectoryBuilderOptions& options,
@@ -102,6 +106,11 @@ class LocalTrajectoryBuilder2D {
   std::unique_ptr<MatchingResult> AddLaserScan(const sensor::LaserScan& scan);
   void AddImuData(const sensor::ImuData& imu_data);
   void AddOdometryData(const sensor::OdometryData& odometry_data);
+
+  // 'refiner' (not owned, may be null) fixes prediction-only scans along the
+  // direction the laser left unconstrained, and sees every matched scan, as
+  // trajectory 'trajectory_id'.
+  void SetPoseRefiner(LocalPoseRefiner* refiner, int trajectory_id);
 
   const Statistics& statistics() const { return statistics_; }
   // The local pose predicted at 'time', if any scan was matched yet.
@@ -165,6 +174,8 @@ class LocalTrajectoryBuilder2D {
     std::optional<common::Time> constrained_since;
   };
   UnconstrainedRun run_;
+  LocalPoseRefiner* pose_refiner_ = nullptr;
+  int refiner_trajectory_id_ = 0;
 };
 
 }  // namespace mapping

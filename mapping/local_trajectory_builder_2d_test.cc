@@ -86,15 +86,21 @@ TEST(FuseWithPredictionTest, SaysWhenThePredictionAloneSetADirection) {
 // robot driving along +x at 0.5 m/s.
 LocalTrajectoryBuilder2D::Statistics DriveThrough(
     const std::vector<testing::Segment>& world, const Eigen::Vector2d& start,
-    const double duration_s) {
+    const double duration_s, LocalPoseRefiner* const refiner = nullptr,
+    const double degenerate_curvature = 0.) {
   proto::TrajectoryBuilderOptions options;
   testing::LoadShippedTable("sim_robot.lua", "options.trajectory_builder",
                             &options);
   options.mutable_imu_gravity()->set_use_imu(false);
   options.mutable_pose_extrapolator()->set_use_imu_yaw_rate(false);
+  if (degenerate_curvature > 0.) {
+    options.mutable_prediction_fusion()->set_degenerate_curvature(
+        degenerate_curvature);
+  }
   proto::SensorSetupOptions sensors;
   testing::LoadShippedTable("sim_robot.lua", "options.sensors", &sensors);
   LocalTrajectoryBuilder2D builder(options, sensors);
+  builder.SetPoseRefiner(refiner, /*trajectory_id=*/3);
   constexpr double kRate = 20.;
   constexpr int kNumBeams = 1081;
   constexpr double kMaxRange = 30.;
@@ -136,6 +142,58 @@ TEST(LocalTrajectoryBuilder2DTest, CountsNoScanInARoom) {
   EXPECT_EQ(statistics.num_scans_fused, 79);
   EXPECT_EQ(statistics.num_scans_prediction_only, 0);
   EXPECT_EQ(statistics.longest_prediction_only_seconds, 0.);
+}
+
+// Knows the truth (DriveThrough's robot at 0.5 m/s along +x from t = 1000 s,
+// the local frame starting at its first pose) and answers every request with
+// it; records what it was given.
+class TruthRefiner : public LocalPoseRefiner {
+ public:
+  std::optional<double> RefineAlong(const Scan& scan,
+                                    const Eigen::Vector2d& direction) override {
+    directions.push_back(direction);
+    EXPECT_EQ(scan.trajectory_id, 3);
+    EXPECT_NE(scan.returns, nullptr);
+    if (directions.size() > 10) {
+      // The prediction has learnt the motion: 5 cm along +x in 0.1 s.
+      const common::Rigid2d later =
+          scan.local_pose_at(scan.time + common::FromSeconds(0.1));
+      EXPECT_NEAR((later.translation() - scan.local_pose.translation()).x(),
+                  0.05, 0.01);
+    }
+    const double truth = 0.5 * (common::ToSeconds(scan.time) - 1000.);
+    return (truth - scan.local_pose.translation().x()) * direction.x();
+  }
+  void AddScan(const Scan& scan) override { added.push_back(scan.local_pose); }
+  std::vector<Eigen::Vector2d> directions;
+  std::vector<common::Rigid2d> added;
+};
+
+// Two parallel walls 2.4 m apart, far longer than the laser's reach.
+std::vector<testing::Segment> Corridor() {
+  return {{{-100., -1.2}, {100., -1.2}}, {{-100., 1.2}, {100., 1.2}}};
+}
+
+// In a corridor the laser fixes little along the walls: the refiner is
+// asked along them and the scan is counted as refined, not as
+// prediction-only; the refiner sees every matched scan. (The synthetic
+// scans' hits repeat from scan to scan, which the grid cost sees as some
+// curvature along the walls: a high degenerate_curvature makes every scan's
+// weakest direction count as unconstrained.)
+TEST(LocalTrajectoryBuilder2DTest, ARefinerFixesWhatTheLaserLeftOpen) {
+  TruthRefiner refiner;
+  const LocalTrajectoryBuilder2D::Statistics statistics = DriveThrough(
+      Corridor(), {0., 0.3}, 4., &refiner, /*degenerate_curvature=*/1e9);
+  EXPECT_EQ(refiner.added.size(), 80u);
+  ASSERT_GT(refiner.directions.size(), 40u);
+  for (const Eigen::Vector2d& direction : refiner.directions) {
+    EXPECT_GT(std::abs(direction.x()), 0.99) << direction.transpose();
+  }
+  EXPECT_EQ(statistics.num_scans_refined,
+            static_cast<int>(refiner.directions.size()));
+  EXPECT_EQ(statistics.num_scans_prediction_only, 0);
+  // The refined poses follow the truth along the corridor.
+  EXPECT_NEAR(refiner.added.back().translation().x(), 0.5 * 79. / 20., 0.01);
 }
 
 // A CARMEN-style scan (181 beams over the front 180 degrees) of 'world' from

@@ -41,12 +41,20 @@ int MapBuilder::AddTrajectoryBuilder(const proto::SensorSetupOptions& sensors,
   trajectory.sensors = sensors;
   trajectory.builder = std::make_unique<LocalTrajectoryBuilder2D>(
       options_.trajectory_builder(), sensors);
+  trajectory.builder->SetPoseRefiner(pose_refiner_, trajectory_id);
   trajectory.callback = std::move(callback);
   return trajectory_id;
 }
 
 void MapBuilder::AddObserver(MapBuilderObserver* observer) {
   observers_.push_back(observer);
+}
+
+void MapBuilder::SetLocalPoseRefiner(LocalPoseRefiner* const refiner) {
+  pose_refiner_ = refiner;
+  for (auto& [id, trajectory] : trajectories_) {
+    trajectory.builder->SetPoseRefiner(refiner, id);
+  }
 }
 
 const LocalTrajectoryBuilder2D* MapBuilder::local_trajectory_builder(

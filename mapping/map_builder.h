@@ -13,6 +13,7 @@
 #include "common/thread_pool.h"
 #include "common/time.h"
 #include "mapping/id.h"
+#include "mapping/local_pose_refiner.h"
 #include "mapping/local_trajectory_builder_2d.h"
 #include "mapping/pose_graph_2d.h"
 #include "mapping/pose_graph_state.h"
@@ -116,6 +117,9 @@ class MapBuilder {
 
   // Plugins; not owned, must outlive the map builder.
   void AddObserver(MapBuilderObserver* observer);
+  // Fixes every trajectory's prediction-only scans where it can (null: none);
+  // not owned, must outlive the map builder.
+  void SetLocalPoseRefiner(LocalPoseRefiner* refiner);
 
   // Global SLAM; its global poses are planar, in the laser plane (z = 0 at
   // the laser): LaserPlaneToMapFrame (mapping/map_frame.h) gives the map
@@ -147,6 +151,7 @@ class MapBuilder {
   std::unique_ptr<PoseGraph2D> pose_graph_;
   std::map<int, Trajectory> trajectories_;
   std::vector<MapBuilderObserver*> observers_;
+  LocalPoseRefiner* pose_refiner_ = nullptr;
   // Poses of loaded nodes and submaps as they were in the file.
   std::map<NodeId, proto::Rigid3d> loaded_node_poses_;
   std::map<SubmapId, proto::Rigid3d> loaded_submap_poses_;

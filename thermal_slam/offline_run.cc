@@ -166,6 +166,9 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   if (thermal_plugin != nullptr) {
     map_builder->AddObserver(thermal_plugin.get());
     map_builder->pose_graph()->AddResidualProvider(thermal_plugin.get());
+    if (options.thermal().odometry().enabled()) {
+      map_builder->SetLocalPoseRefiner(thermal_plugin.get());
+    }
   }
   const int trajectory_id = map_builder->AddTrajectoryBuilder(
       options.sensors(), nullptr, run_options.localize_only);

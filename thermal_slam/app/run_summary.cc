@@ -194,6 +194,16 @@ std::string LocalSlamSummary(
         absl::StrFormat("%.1f", statistics.longest_prediction_only_seconds),
         " s\n");
   }
+  if (statistics.num_scans_refined > 0) {
+    // Thermal odometry (thermal.odometry) fixed these along the corridor.
+    absl::StrAppend(
+        &out,
+        "  scans whose match fixed one direction only, the walls' thermal "
+        "texture the other (thermal.odometry): ",
+        CountAndPercent(statistics.num_scans_refined,
+                        statistics.num_scans_fused),
+        " of ", statistics.num_scans_fused, " fused\n");
+  }
   if (statistics.num_scan_to_scans_searches > 0) {
     absl::StrAppend(
         &out,

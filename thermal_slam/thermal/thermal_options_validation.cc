@@ -186,6 +186,27 @@ absl::Status ValidateOutput(const proto::ThermalOutputOptions& o) {
   return absl::OkStatus();
 }
 
+absl::Status ValidateOdometry(const proto::ThermalOdometryOptions& o) {
+  if (!o.enabled()) return absl::OkStatus();
+  return FirstError(
+      {CheckFinite("odometry.",
+                   {{"voxel_size", o.voxel_size()},
+                    {"max_range", o.max_range()},
+                    {"search_half_width", o.search_half_width()},
+                    {"search_step", o.search_step()},
+                    {"max_shift_stddev", o.max_shift_stddev()}},
+                   /*positive=*/true),
+       o.search_step() <= o.search_half_width()
+           ? absl::OkStatus()
+           : absl::InvalidArgumentError(absl::StrCat(
+                 "thermal.odometry.search_step: expected metres <= "
+                 "thermal.odometry.search_half_width (",
+                 o.search_half_width(), "), got ", o.search_step())),
+       CheckAtLeast("odometry.max_voxels", o.max_voxels(), 1),
+       CheckAtLeast("odometry.min_points", o.min_points(), 1),
+       CheckAtLeast("odometry.max_points", o.max_points(), o.min_points())});
+}
+
 }  // namespace
 
 absl::Status ValidateThermalOptions(const proto::ThermalOptions& options) {
@@ -199,7 +220,8 @@ absl::Status ValidateThermalOptions(const proto::ThermalOptions& options) {
                    /*positive=*/true),
        CheckAtLeast("map.min_views", options.map().min_views(), 1),
        ValidateResiduals(options.residuals()), ValidateOutput(options.output()),
-       CheckAtLeast("num_cloud_threads", options.num_cloud_threads(), 0)});
+       CheckAtLeast("num_cloud_threads", options.num_cloud_threads(), 0),
+       ValidateOdometry(options.odometry())});
 }
 
 }  // namespace thermal

@@ -13,6 +13,7 @@
 #include "glog/logging.h"
 #include "sensor/camera_model.h"
 #include "sensor/thermal_decoding.h"
+#include "thermal_slam/thermal/thermal_odometry.h"
 #include "thermal_slam/thermal/thermal_options_validation.h"
 
 namespace thermal_slam {
@@ -216,25 +217,60 @@ void ThermalPlugin::ProcessPending(TrajectoryState* trajectory,
   }
 }
 
+ThermalPlugin::Image* ThermalPlugin::NearestImage(TrajectoryState* trajectory,
+                                                  const common::Time time) {
+  const common::Duration window =
+      common::FromSeconds(options_.projection().max_image_time_offset_s());
+  const auto distance = [time](const Image& image) {
+    return image.raw.time > time ? image.raw.time - time
+                                 : time - image.raw.time;
+  };
+  Image* nearest = nullptr;
+  for (Image& image : trajectory->images) {
+    if (distance(image) > window || image.decode_failed) continue;
+    if (nearest == nullptr || distance(image) < distance(*nearest)) {
+      nearest = &image;
+    }
+  }
+  return nearest;
+}
+
+bool ThermalPlugin::Decode(const CameraProjector& projector, Image* image) {
+  if (!image->celsius.empty()) return true;
+  absl::StatusOr<cv::Mat> celsius = sensor::DecodeThermalImage(
+      image->raw, sensors_.thermal_camera().encoding(),
+      sensors_.thermal_camera().image_topic());
+  if (celsius.ok() && (celsius->cols != projector.width() ||
+                       celsius->rows != projector.height())) {
+    celsius = absl::InvalidArgumentError(absl::StrCat(
+        "image on ", sensors_.thermal_camera().image_topic(), " is ",
+        celsius->cols, "x", celsius->rows, " but the calibration is ",
+        projector.width(), "x", projector.height()));
+  }
+  if (!celsius.ok()) {
+    image->decode_failed = true;
+    ++statistics_.num_decode_errors;
+    if (statistics_.first_error.ok()) {
+      statistics_.first_error = absl::InvalidArgumentError(
+          absl::StrCat("thermal image at ", common::ToString(image->raw.time),
+                       ": ", celsius.status().message()));
+      LOG(WARNING) << statistics_.first_error;
+    }
+    return false;
+  }
+  image->celsius = *celsius;
+  ++statistics_.num_images_decoded;
+  return true;
+}
+
 void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
                                 const PendingNode& node) {
   const auto start = std::chrono::steady_clock::now();
   const common::Duration window =
       common::FromSeconds(options_.projection().max_image_time_offset_s());
-  Image* nearest = nullptr;
-  for (Image& image : trajectory->images) {
-    const common::Duration offset = image.raw.time > node.time
-                                        ? image.raw.time - node.time
-                                        : node.time - image.raw.time;
-    if (offset > window || image.decode_failed) continue;
-    if (nearest == nullptr || offset < (nearest->raw.time > node.time
-                                            ? nearest->raw.time - node.time
-                                            : node.time - nearest->raw.time)) {
-      nearest = &image;
-    }
-  }
   absl::MutexLock lock(&mutex_);
   ++statistics_.num_nodes;
+  Image* const nearest = NearestImage(trajectory, node.time);
   if (nearest == nullptr) {
     ++statistics_.num_nodes_without_image;
     return;
@@ -244,31 +280,9 @@ void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
     return;
   }
   const CameraProjector& projector = *trajectory->projector;
-  if (nearest->celsius.empty()) {
-    absl::StatusOr<cv::Mat> celsius = sensor::DecodeThermalImage(
-        nearest->raw, sensors_.thermal_camera().encoding(),
-        sensors_.thermal_camera().image_topic());
-    if (celsius.ok() && (celsius->cols != projector.width() ||
-                         celsius->rows != projector.height())) {
-      celsius = absl::InvalidArgumentError(absl::StrCat(
-          "image on ", sensors_.thermal_camera().image_topic(), " is ",
-          celsius->cols, "x", celsius->rows, " but the calibration is ",
-          projector.width(), "x", projector.height()));
-    }
-    if (!celsius.ok()) {
-      nearest->decode_failed = true;
-      ++statistics_.num_decode_errors;
-      if (statistics_.first_error.ok()) {
-        statistics_.first_error = absl::InvalidArgumentError(absl::StrCat(
-            "thermal image at ", common::ToString(nearest->raw.time), ": ",
-            celsius.status().message()));
-        LOG(WARNING) << statistics_.first_error;
-      }
-      ++statistics_.num_nodes_without_image;
-      return;
-    }
-    nearest->celsius = *celsius;
-    ++statistics_.num_images_decoded;
+  if (!Decode(projector, nearest)) {
+    ++statistics_.num_nodes_without_image;
+    return;
   }
   const std::optional<NodePoseHistory::Pose> at_image =
       trajectory->history.Interpolate(nearest->raw.time, window);
@@ -707,6 +721,144 @@ void ThermalPlugin::AddResiduals(
   statistics_.num_pair_searches +=
       static_cast<int64_t>(pairs.size()) - num_reused_pairs;
   statistics_.residual_seconds += SecondsSince(start);
+}
+
+std::optional<ThermalPlugin::OdometryFrame> ThermalPlugin::MakeOdometryFrame(
+    TrajectoryState* trajectory, const Scan& scan) {
+  if (!trajectory->projector.has_value() || scan.returns == nullptr) {
+    return std::nullopt;
+  }
+  const CameraProjector& projector = *trajectory->projector;
+  cv::Mat celsius;
+  common::Time image_time;
+  {
+    absl::MutexLock lock(&mutex_);
+    Image* const nearest = NearestImage(trajectory, scan.time);
+    if (nearest == nullptr ||
+        (trajectory->newest_texture_image.has_value() &&
+         nearest->raw.time <= *trajectory->newest_texture_image) ||
+        !Decode(projector, nearest)) {
+      return std::nullopt;
+    }
+    celsius = nearest->celsius;
+    image_time = nearest->raw.time;
+  }
+  // The camera where the motion prediction puts it at the frame's stamp.
+  const common::Rigid3d scan_pose = common::Rigid3d::FromRigid2(scan.local_pose);
+  const NodePoseHistory::Pose at_image{
+      common::Rigid3d::FromRigid2(scan.local_pose_at(image_time)),
+      scan.gravity_alignment};
+  const common::Rigid3d camera_from_scan =
+      (NodePoseHistory::LocalFromLaser(at_image) * laser_from_camera_)
+          .inverse() *
+      scan_pose;
+  proto::ThermalProjectionOptions projection = options_.projection();
+  projection.set_max_viewing_range(
+      std::min(projection.max_viewing_range(), options_.odometry().max_range()));
+  const ThermalCloud cloud = ComputeThermalCloud(
+      ComputeWallColumns(*scan.returns, options_.extrusion(), projection),
+      *heights_, camera_from_scan, projector, celsius, projection);
+  OdometryFrame frame;
+  frame.time = scan.time;
+  frame.image_time = image_time;
+  frame.points.reserve(cloud.points.size());
+  frame.normals.reserve(cloud.points.size());
+  for (const ThermalPoint& point : cloud.points) {
+    frame.points.push_back(TexturePoint{point.position, point.temperature});
+    frame.normals.push_back(point.normal);
+  }
+  return frame;
+}
+
+namespace {
+
+// 'frame' (scan frame) placed with 'local_pose' (laser plane).
+std::vector<TexturePoint> InLocalFrame(const std::vector<TexturePoint>& frame,
+                                       const common::Rigid2d& local_pose) {
+  const common::Rigid3f pose =
+      common::Rigid3d::FromRigid2(local_pose).cast<float>();
+  std::vector<TexturePoint> points = frame;
+  for (TexturePoint& point : points) point.position = pose * point.position;
+  return points;
+}
+
+std::vector<Eigen::Vector2f> RotatedNormals(
+    const std::vector<Eigen::Vector2f>& normals,
+    const common::Rigid2d& local_pose) {
+  const Eigen::Matrix2f rotation =
+      local_pose.rotation().toRotationMatrix().cast<float>();
+  std::vector<Eigen::Vector2f> rotated;
+  rotated.reserve(normals.size());
+  for (const Eigen::Vector2f& normal : normals) {
+    rotated.push_back(rotation * normal);
+  }
+  return rotated;
+}
+
+}  // namespace
+
+std::optional<double> ThermalPlugin::RefineAlong(
+    const Scan& scan, const Eigen::Vector2d& direction) {
+  const proto::ThermalOdometryOptions& odometry = options_.odometry();
+  if (!odometry.enabled()) return std::nullopt;
+  const auto start = std::chrono::steady_clock::now();
+  TrajectoryState& trajectory = GetTrajectory(scan.trajectory_id);
+  trajectory.refined_frame.reset();
+  std::optional<OdometryFrame> frame = MakeOdometryFrame(&trajectory, scan);
+  std::optional<AlongRegistration> registration;
+  if (frame.has_value() && trajectory.texture.has_value()) {
+    registration = RegisterAlong(InLocalFrame(frame->points, scan.local_pose),
+                                 RotatedNormals(frame->normals, scan.local_pose),
+                                 *trajectory.texture, direction, odometry);
+  }
+  const bool fixed = registration.has_value() &&
+                     registration->shift_stddev <= odometry.max_shift_stddev();
+  VLOG(2) << "thermal odometry at " << common::ToString(scan.time) << ": "
+          << (!frame.has_value()       ? "no new frame"
+              : !registration.has_value() ? "no registration"
+                                          : "shift ")
+          << (registration.has_value() ? registration->shift : 0.) << " +- "
+          << (registration.has_value() ? registration->shift_stddev : 0.);
+  if (frame.has_value()) trajectory.refined_frame = std::move(frame);
+  absl::MutexLock lock(&mutex_);
+  ++statistics_.num_odometry_requests;
+  if (!trajectory.refined_frame.has_value()) {
+    ++statistics_.num_odometry_without_frame;
+  } else if (!fixed) {
+    ++statistics_.num_odometry_flat;
+  } else {
+    ++statistics_.num_odometry_fixed;
+  }
+  statistics_.odometry_seconds += SecondsSince(start);
+  if (!fixed) return std::nullopt;
+  return registration->shift;
+}
+
+void ThermalPlugin::AddScan(const Scan& scan) {
+  const proto::ThermalOdometryOptions& odometry = options_.odometry();
+  if (!odometry.enabled()) return;
+  const auto start = std::chrono::steady_clock::now();
+  TrajectoryState& trajectory = GetTrajectory(scan.trajectory_id);
+  std::optional<OdometryFrame> frame;
+  if (trajectory.refined_frame.has_value() &&
+      trajectory.refined_frame->time == scan.time) {
+    frame = std::move(trajectory.refined_frame);
+  } else {
+    frame = MakeOdometryFrame(&trajectory, scan);
+  }
+  trajectory.refined_frame.reset();
+  if (!frame.has_value()) return;
+  if (!trajectory.texture.has_value()) {
+    trajectory.texture.emplace(odometry.voxel_size(), odometry.max_voxels());
+  }
+  const int64_t before = trajectory.texture->num_voxels();
+  trajectory.texture->Insert(InLocalFrame(frame->points, scan.local_pose),
+                             common::ToSeconds(scan.time));
+  trajectory.newest_texture_image = frame->image_time;
+  absl::MutexLock lock(&mutex_);
+  statistics_.num_texture_voxels +=
+      trajectory.texture->num_voxels() - before;
+  statistics_.odometry_seconds += SecondsSince(start);
 }
 
 }  // namespace thermal

@@ -13,6 +13,7 @@
 #include "absl/status/statusor.h"
 #include "absl/synchronization/mutex.h"
 #include "common/thread_pool.h"
+#include "mapping/local_pose_refiner.h"
 #include "mapping/map_builder.h"
 #include "mapping/pose_graph/residual_provider.h"
 #include "proto/thermal_slam_options.pb.h"
@@ -22,6 +23,7 @@
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_pair_cache.h"
 #include "thermal_slam/thermal/thermal_residual.h"
+#include "thermal_slam/thermal/wall_texture_map.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -38,8 +40,12 @@ namespace thermal {
 // the feeding thread goes on. A periodic optimisation uses the clouds made
 // before OnNode of the node that scheduled it (ResidualProviderContext::
 // scheduled_by), whenever it runs, so its result does not depend on timing.
+// As a local pose refiner (thermal.odometry) it registers each new frame along
+// the direction a scan left unconstrained against the walls' texture seen so
+// far (thermal_odometry.h); RefineAlong/AddScan come from the feeding thread.
 class ThermalPlugin : public mapping::MapBuilderObserver,
-                      public mapping::PoseGraphResidualProvider {
+                      public mapping::PoseGraphResidualProvider,
+                      public mapping::LocalPoseRefiner {
  public:
   struct Statistics {
     int num_images = 0;
@@ -61,6 +67,15 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
     int64_t num_pair_searches = 0;
     int64_t num_pair_reuses = 0;
     absl::Status first_error;  // first bad image / calibration
+    // Thermal odometry: scans it was asked to fix, and of these the ones it
+    // fixed, those with no new frame, and those whose frame had too little
+    // texture along the direction (or too little overlap with the map).
+    int num_odometry_requests = 0;
+    int num_odometry_fixed = 0;
+    int num_odometry_without_frame = 0;
+    int num_odometry_flat = 0;
+    int64_t num_texture_voxels = 0;  // in the wall texture maps now
+    double odometry_seconds = 0.;
   };
 
   // InvalidArgument if the options cannot work (no image topic, bad
@@ -74,6 +89,9 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
               const mapping::TrajectoryNode::Data& data) override;
   void AddResiduals(const mapping::ResidualProviderContext& context,
                     ceres::Problem* problem) override;
+  std::optional<double> RefineAlong(const Scan& scan,
+                                    const Eigen::Vector2d& direction) override;
+  void AddScan(const Scan& scan) override;
 
   // Colours the nodes still waiting for a later node (the end of the data);
   // call before the final optimisation.
@@ -106,12 +124,24 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
     NodePoseHistory::Pose pose;
     sensor::PointCloud returns;
   };
+  // A frame's wall points for odometry, in the frame of the scan at 'time'.
+  struct OdometryFrame {
+    common::Time time;
+    common::Time image_time;
+    std::vector<TexturePoint> points;
+    std::vector<Eigen::Vector2f> normals;
+  };
   struct TrajectoryState {
     explicit TrajectoryState(common::Duration keep) : history(keep) {}
     NodePoseHistory history;
     std::deque<Image> images;
     std::deque<PendingNode> pending;
     std::optional<CameraProjector> projector;
+    // Thermal odometry: the walls' texture, the newest frame in it, and the
+    // frame RefineAlong made for AddScan of the same scan.
+    std::optional<WallTextureMap> texture;
+    std::optional<common::Time> newest_texture_image;
+    std::optional<OdometryFrame> refined_frame;
   };
 
   ThermalPlugin(const proto::ThermalSlamOptions& options,
@@ -146,6 +176,17 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // The clouds made before OnNode(node_id) (all of them for no node).
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
   CloudsBefore(const std::optional<mapping::NodeId>& node_id) const;
+  // The frame nearest to 'time' within max_image_time_offset_s and its
+  // decoded image (null if there is none or it does not decode).
+  Image* NearestImage(TrajectoryState* trajectory, common::Time time)
+      ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_);
+  // Decodes 'image' once; false (and counted) if it does not decode.
+  bool Decode(const CameraProjector& projector, Image* image)
+      ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_);
+  // The newest frame near the scan that is not in the texture map yet, as
+  // wall points (scan frame) within odometry.max_range.
+  std::optional<OdometryFrame> MakeOdometryFrame(TrajectoryState* trajectory,
+                                                 const Scan& scan);
   void ProcessPending(TrajectoryState* trajectory, bool flush);
   void ProcessNode(TrajectoryState* trajectory, const PendingNode& node);
 

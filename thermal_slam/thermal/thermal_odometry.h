@@ -1,0 +1,45 @@
+#ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_ODOMETRY_H_
+#define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_ODOMETRY_H_
+
+#include <optional>
+#include <vector>
+
+#include "Eigen/Core"
+#include "proto/thermal_options.pb.h"
+#include "thermal_slam/thermal/wall_texture_map.h"
+
+namespace thermal_slam {
+namespace thermal {
+
+// A frame's shift along a direction, registered against the wall texture.
+struct AlongRegistration {
+  double shift = 0.;         // m along the direction
+  double shift_stddev = 0.;  // m, from the cost's curvature and residuals
+  int num_points = 0;        // points the texture map had a value for
+};
+
+// Thermal odometry (issue #26): where the laser fixes nothing along
+// 'direction' (unit, horizontal), the frame's wall points ('points', placed
+// with the laser's pose) are slid along it by s in
+// [-search_half_width, search_half_width], in steps of search_step, and the s
+// is kept that minimises the variance of T_i - map(p_i + s * direction) over
+// the points the map holds a value for (the variance, not the mean square:
+// a camera offset between frames does not move it). A parabola through the
+// best step and its neighbours refines s. Only points on walls along the
+// direction are used ('normals', horizontal, one per point: |n . d| <= 0.5).
+// shift_stddev = sqrt(2 sigma^2 / (n c)) with sigma^2 the best variance, n
+// the points and c the cost's curvature (Gauss-Newton: a sum of squares' second
+// derivative is twice its gradients' sum of squares). nullopt when fewer than
+// min_points points overlap the map at some step, when the best step is at
+// the window's edge, or when the cost does not curve up around it (a
+// thermally flat wall).
+std::optional<AlongRegistration> RegisterAlong(
+    const std::vector<TexturePoint>& points,
+    const std::vector<Eigen::Vector2f>& normals, const WallTextureMap& map,
+    const Eigen::Vector2d& direction,
+    const proto::ThermalOdometryOptions& options);
+
+}  // namespace thermal
+}  // namespace thermal_slam
+
+#endif  // THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_ODOMETRY_H_

@@ -1,0 +1,91 @@
+#include "thermal_slam/thermal/wall_texture_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "glog/logging.h"
+
+namespace thermal_slam {
+namespace thermal {
+namespace {
+
+// 21 bits per axis: +-1 048 576 voxels (+-21 km at 2 cm).
+constexpr int64_t kAxisBits = 21;
+constexpr int64_t kAxisOffset = int64_t{1} << (kAxisBits - 1);
+constexpr uint64_t kAxisMask = (uint64_t{1} << kAxisBits) - 1;
+
+}  // namespace
+
+WallTextureMap::WallTextureMap(const double voxel_size,
+                               const int64_t max_voxels)
+    : voxel_size_(voxel_size), max_voxels_(max_voxels) {
+  CHECK_GT(voxel_size, 0.);
+  CHECK_GT(max_voxels, 0);
+}
+
+uint64_t WallTextureMap::Key(const int64_t x, const int64_t y,
+                             const int64_t z) {
+  return (static_cast<uint64_t>(x + kAxisOffset) & kAxisMask) |
+         ((static_cast<uint64_t>(y + kAxisOffset) & kAxisMask) << kAxisBits) |
+         ((static_cast<uint64_t>(z + kAxisOffset) & kAxisMask)
+          << (2 * kAxisBits));
+}
+
+void WallTextureMap::Insert(const std::vector<TexturePoint>& points,
+                            const double time_s) {
+  const double inverse = 1. / voxel_size_;
+  for (const TexturePoint& point : points) {
+    if (!std::isfinite(point.temperature) ||
+        !point.position.allFinite()) {
+      continue;
+    }
+    Voxel& voxel = voxels_[Key(std::lround(std::floor(point.position.x() * inverse)),
+                               std::lround(std::floor(point.position.y() * inverse)),
+                               std::lround(std::floor(point.position.z() * inverse)))];
+    voxel.temperature_sum += point.temperature;
+    voxel.count += 1.f;
+    voxel.last_seen_s = time_s;
+  }
+  if (num_voxels() > max_voxels_) ForgetOldest();
+}
+
+void WallTextureMap::ForgetOldest() {
+  std::vector<double> times;
+  times.reserve(voxels_.size());
+  for (const auto& [key, voxel] : voxels_) times.push_back(voxel.last_seen_s);
+  std::nth_element(times.begin(), times.begin() + times.size() / 2,
+                   times.end());
+  const double cutoff = times[times.size() / 2];
+  absl::erase_if(voxels_, [cutoff](const auto& entry) {
+    return entry.second.last_seen_s < cutoff;
+  });
+}
+
+std::optional<float> WallTextureMap::Lookup(
+    const Eigen::Vector3f& position) const {
+  // Voxel centres at (i + 1/2) * voxel_size: interpolate between the two
+  // centres around the position along x and y.
+  const double fx = position.x() / voxel_size_ - 0.5;
+  const double fy = position.y() / voxel_size_ - 0.5;
+  const int64_t x0 = std::lround(std::floor(fx));
+  const int64_t y0 = std::lround(std::floor(fy));
+  const int64_t z = std::lround(std::floor(position.z() / voxel_size_));
+  const double ax = fx - x0;
+  const double ay = fy - y0;
+  double weight_sum = 0.;
+  double value_sum = 0.;
+  for (int dy = 0; dy < 2; ++dy) {
+    for (int dx = 0; dx < 2; ++dx) {
+      const auto it = voxels_.find(Key(x0 + dx, y0 + dy, z));
+      if (it == voxels_.end()) continue;
+      const double weight = (dx ? ax : 1. - ax) * (dy ? ay : 1. - ay);
+      weight_sum += weight;
+      value_sum += weight * it->second.temperature_sum / it->second.count;
+    }
+  }
+  if (weight_sum < 0.25) return std::nullopt;
+  return static_cast<float>(value_sum / weight_sum);
+}
+
+}  // namespace thermal
+}  // namespace thermal_slam

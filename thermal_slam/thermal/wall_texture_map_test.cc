@@ -1,0 +1,64 @@
+#include "thermal_slam/thermal/wall_texture_map.h"
+
+#include <vector>
+
+#include "gtest/gtest.h"
+
+namespace thermal_slam {
+namespace thermal {
+namespace {
+
+TEST(WallTextureMapTest, AveragesEachVoxel) {
+  WallTextureMap map(0.1, 1000);
+  map.Insert({{Eigen::Vector3f(0.05f, 0.05f, 0.05f), 20.f},
+              {Eigen::Vector3f(0.06f, 0.04f, 0.02f), 22.f}},
+             1.);
+  EXPECT_EQ(map.num_voxels(), 1);
+  // At the voxel's centre its own mean; far from any voxel nothing.
+  ASSERT_TRUE(map.Lookup(Eigen::Vector3f(0.05f, 0.05f, 0.05f)).has_value());
+  EXPECT_FLOAT_EQ(*map.Lookup(Eigen::Vector3f(0.05f, 0.05f, 0.05f)), 21.f);
+  EXPECT_FALSE(map.Lookup(Eigen::Vector3f(1.f, 1.f, 0.05f)).has_value());
+  // Another layer is another voxel.
+  EXPECT_FALSE(map.Lookup(Eigen::Vector3f(0.05f, 0.05f, 0.15f)).has_value());
+}
+
+TEST(WallTextureMapTest, InterpolatesAlongAWallOneVoxelThick) {
+  // A wall along x in the voxel row 0 <= y < 0.1, 10 degC per metre.
+  WallTextureMap map(0.1, 1000);
+  std::vector<TexturePoint> wall;
+  for (int i = 0; i < 20; ++i) {
+    const float x = 0.05f + 0.1f * i;
+    wall.push_back({Eigen::Vector3f(x, 0.05f, 0.5f), 10.f * x});
+  }
+  map.Insert(wall, 1.);
+  // Between two voxel centres, and off the row's centre line: the row's
+  // values, linear along x.
+  ASSERT_TRUE(map.Lookup(Eigen::Vector3f(0.52f, 0.02f, 0.5f)).has_value());
+  EXPECT_NEAR(*map.Lookup(Eigen::Vector3f(0.52f, 0.02f, 0.5f)), 5.2f, 1e-4);
+  EXPECT_NEAR(*map.Lookup(Eigen::Vector3f(0.52f, 0.08f, 0.5f)), 5.2f, 1e-4);
+  // Mostly beyond the wall's end: too little weight.
+  EXPECT_FALSE(map.Lookup(Eigen::Vector3f(2.08f, 0.05f, 0.5f)).has_value());
+}
+
+TEST(WallTextureMapTest, ForgetsTheOldestHalfBeyondItsSize) {
+  WallTextureMap map(0.1, 10);
+  for (int i = 0; i < 11; ++i) {
+    map.Insert({{Eigen::Vector3f(0.05f + i, 0.05f, 0.05f), 20.f}},
+               static_cast<double>(i));
+  }
+  EXPECT_LE(map.num_voxels(), 6);
+  EXPECT_FALSE(map.Lookup(Eigen::Vector3f(0.05f, 0.05f, 0.05f)).has_value());
+  EXPECT_TRUE(map.Lookup(Eigen::Vector3f(10.05f, 0.05f, 0.05f)).has_value());
+}
+
+TEST(WallTextureMapTest, SkipsPointsThatAreNotFinite) {
+  WallTextureMap map(0.1, 10);
+  map.Insert({{Eigen::Vector3f(0.05f, 0.05f, 0.05f), NAN},
+              {Eigen::Vector3f(NAN, 0.05f, 0.05f), 20.f}},
+             1.);
+  EXPECT_EQ(map.num_voxels(), 0);
+}
+
+}  // namespace
+}  // namespace thermal
+}  // namespace thermal_slam
