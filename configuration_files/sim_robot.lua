@@ -72,14 +72,4 @@ options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_sear
 options.pose_graph.constraint_builder.min_translation_curvature = 10.
 options.pose_graph.constraint_builder.min_score = 0.7
 
--- Corridors: after 10 s of scans placed along the walls by the prediction
--- alone (interrupted for less than 2 s) the nodes are marked unconstrained
--- along them, local SLAM's constraints along the walls weigh 1e-4 of their
--- weight, and the thermal plugin places each marked node against the next by
--- a 1-D search of its wall temperatures within 4 m (README "Corridors").
-options.trajectory_builder.prediction_fusion.unconstrained_run_s = 10.
-options.trajectory_builder.prediction_fusion.unconstrained_run_gap_s = 2.
-options.pose_graph.optimization.unconstrained_direction_weight_scale = 1e-4
-options.thermal.residuals.unconstrained_search_window = 4.
-
 return options

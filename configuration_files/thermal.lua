@@ -108,7 +108,7 @@ THERMAL = {
     search_step = 0.01,
     max_points = 3000,
     min_points = 200,
-    max_shift_stddev = 0.005,
+    max_shift_stddev = 0.01,
   },
   output = {
     colour_scale_min = 10.,

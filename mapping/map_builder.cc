@@ -53,7 +53,10 @@ void MapBuilder::AddObserver(MapBuilderObserver* observer) {
 void MapBuilder::SetLocalPoseRefiner(LocalPoseRefiner* const refiner) {
   pose_refiner_ = refiner;
   for (auto& [id, trajectory] : trajectories_) {
-    trajectory.builder->SetPoseRefiner(refiner, id);
+    // Loaded trajectories have no local SLAM.
+    if (trajectory.builder != nullptr) {
+      trajectory.builder->SetPoseRefiner(refiner, id);
+    }
   }
 }
 

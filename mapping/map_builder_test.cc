@@ -1,6 +1,7 @@
 #include "mapping/map_builder.h"
 
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,41 @@ TEST(MapBuilderTest, SavedGlobalPosesAreInTheMapFrameOfEachTrajectory) {
 
 // Loading a saved state and saving it again gives the same records; a new
 // trajectory continuing it gets its own laser's height.
+// Sees every matched scan, fixes nothing.
+class CountingRefiner : public LocalPoseRefiner {
+ public:
+  std::optional<double> RefineAlong(const Scan&,
+                                    const Eigen::Vector2d&) override {
+    return std::nullopt;
+  }
+  void AddScan(const Scan& scan) override { ++scans[scan.trajectory_id]; }
+  std::map<int, int> scans;
+};
+
+// A refiner set after loading a state (whose trajectories have no local
+// SLAM) reaches the trajectories added before and after it.
+TEST(MapBuilderTest, ARefinerSetAfterLoadingReachesEveryNewTrajectory) {
+  const proto::ThermalSlamOptions options = LaserOnlyRobot();
+  MapBuilder first(options);
+  DriveThroughTheRoom(
+      first.AddTrajectoryBuilder(SensorsWithLaserAt(options, 0.45), nullptr),
+      0., &first);
+  first.RunFinalOptimization();
+  MapBuilder second(options);
+  ASSERT_TRUE(second.LoadState(first.SaveState(), /*freeze=*/true).ok());
+  const int before =
+      second.AddTrajectoryBuilder(SensorsWithLaserAt(options, 0.45), nullptr);
+  CountingRefiner refiner;
+  second.SetLocalPoseRefiner(&refiner);
+  const int after =
+      second.AddTrajectoryBuilder(SensorsWithLaserAt(options, 0.45), nullptr);
+  DriveThroughTheRoom(before, 10., &second);
+  DriveThroughTheRoom(after, 20., &second);
+  EXPECT_GT(refiner.scans[before], 0);
+  EXPECT_GT(refiner.scans[after], 0);
+  EXPECT_EQ(refiner.scans.size(), 2u);
+}
+
 TEST(MapBuilderTest, LoadingKeepsTheRecordsAndContinuationTheFrames) {
   const proto::ThermalSlamOptions options = LaserOnlyRobot();
   MapBuilder first(options);

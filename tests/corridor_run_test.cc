@@ -7,6 +7,7 @@
 #include <regex>
 #include <string>
 
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/tum_trajectory.h"
 #include "tests/testing/run_program.h"
@@ -98,23 +99,28 @@ TEST(CorridorRunTest, SummaryCountsFewOnSiteFloor) {
   EXPECT_LE(line.longest_run_s, 6.) << result.output;
 }
 
-// Issue 5's corridor criterion on the full 240 s run: with the thermal
-// residuals the ATE is at least 3x lower than the same run without them.
-// Seed 2: 4.04 vs 16.78 m (seed 1: 3.33 vs 14.90 m).
-TEST(CorridorRunTest, ThermalResidualsPlaceTheRobotAlongTheCorridor) {
+// Issue 26's corridor criterion on the full 240 s run: thermal odometry
+// (thermal.odometry) places the robot along the corridor within a metre,
+// several times better than the laser and the motion prediction alone (no
+// thermal odometry, no thermal residuals). Seed 2: 0.17 vs 16.8 m.
+TEST(CorridorRunTest, ThermalOdometryPlacesTheRobotAlongTheCorridor) {
   const SimulatedRun thermal =
       SimulateAndRun("corridor", "corridor_thermal", "240", "");
   ASSERT_EQ(thermal.result.exit_code, 0) << thermal.result.output;
+  EXPECT_THAT(thermal.result.output,
+              ::testing::HasSubstr("the walls' thermal texture the other "
+                                   "(thermal.odometry)"));
   const SimulatedRun geometry = SimulateAndRun(
       "corridor", "corridor_geometry", "240",
+      "options.thermal.odometry.enabled = false\n"
       "options.thermal.residuals.use_in_final_optimization = false\n");
   ASSERT_EQ(geometry.result.exit_code, 0) << geometry.result.output;
-  const double with_residuals = AteRmse(thermal);
+  const double with_thermal = AteRmse(thermal);
   const double geometry_only = AteRmse(geometry);
-  ASSERT_GT(with_residuals, 0.);
-  EXPECT_LT(with_residuals, 6.);
-  EXPECT_GT(geometry_only, 3. * with_residuals)
-      << "with " << with_residuals << " m, without " << geometry_only << " m";
+  ASSERT_GT(with_thermal, 0.);
+  EXPECT_LT(with_thermal, 1.);
+  EXPECT_GT(geometry_only, 5. * with_thermal)
+      << "with " << with_thermal << " m, without " << geometry_only << " m";
 }
 
 }  // namespace

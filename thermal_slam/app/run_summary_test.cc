@@ -78,6 +78,19 @@ TEST(RunSummaryTest, PredictionOnlyScansWhenFusionIsOn) {
             "  static return filter: off\n");
 }
 
+TEST(RunSummaryTest, SaysHowManyScansThermalOdometryFixed) {
+  mapping::LocalTrajectoryBuilder2D::Statistics statistics;
+  statistics.num_scans = 400;
+  statistics.num_scans_fused = 399;
+  statistics.num_scans_prediction_only = 100;
+  statistics.num_scans_refined = 33;
+  EXPECT_THAT(LocalSlamSummary(statistics),
+              ::testing::HasSubstr(
+                  "  scans whose match fixed one direction only, the walls' "
+                  "thermal texture the other (thermal.odometry): 33 (8.3%) of "
+                  "399 fused\n"));
+}
+
 TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
   mapping::LocalTrajectoryBuilder2D::Statistics statistics;
   statistics.num_scans = 910;

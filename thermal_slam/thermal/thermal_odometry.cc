@@ -1,7 +1,9 @@
 #include "thermal_slam/thermal/thermal_odometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace thermal_slam {
 namespace thermal {
@@ -32,6 +34,47 @@ ShiftCost CostAt(const std::vector<const TexturePoint*>& points,
   return cost;
 }
 
+// RegisterAlong's search over 'points', at least 'min_points' of them
+// overlapping the map at every step.
+std::optional<AlongRegistration> SearchAlong(
+    const std::vector<const TexturePoint*>& points, const WallTextureMap& map,
+    const Eigen::Vector2f& along, const int min_points,
+    const proto::ThermalOdometryOptions& options) {
+  const double step = options.search_step();
+  const int num_steps =
+      static_cast<int>(std::floor(options.search_half_width() / step));
+  if (num_steps < 1) return std::nullopt;
+  std::vector<ShiftCost> costs;
+  int best = -1;
+  for (int k = -num_steps; k <= num_steps; ++k) {
+    const float s = static_cast<float>(k * step);
+    costs.push_back(
+        CostAt(points, map, Eigen::Vector3f(s * along.x(), s * along.y(), 0.f)));
+    if (costs.back().num_points < min_points) return std::nullopt;
+    if (best < 0 || costs.back().variance < costs[best].variance) {
+      best = static_cast<int>(costs.size()) - 1;
+    }
+  }
+  if (best == 0 || best == static_cast<int>(costs.size()) - 1) {
+    return std::nullopt;
+  }
+  const double left = costs[best - 1].variance;
+  const double centre = costs[best].variance;
+  const double right = costs[best + 1].variance;
+  const double curvature = (left - 2. * centre + right) / (step * step);
+  if (!(curvature > 0.)) return std::nullopt;
+  AlongRegistration result;
+  result.shift = (best - num_steps) * step +
+                 0.5 * step * (left - right) / (left - 2. * centre + right);
+  result.num_points = costs[best].num_points;
+  result.residual_variance = centre;
+  for (const ShiftCost& cost : costs) result.mean_variance += cost.variance;
+  result.mean_variance /= static_cast<double>(costs.size());
+  result.shift_stddev =
+      std::sqrt(2. * std::max(centre, 1e-12) / (result.num_points * curvature));
+  return result;
+}
+
 }  // namespace
 
 std::optional<AlongRegistration> RegisterAlong(
@@ -51,36 +94,37 @@ std::optional<AlongRegistration> RegisterAlong(
           : 1;
   std::vector<const TexturePoint*> used;
   for (size_t i = 0; i < usable.size(); i += stride) used.push_back(usable[i]);
+  std::optional<AlongRegistration> result =
+      SearchAlong(used, map, along, options.min_points(), options);
+  if (!result.has_value()) return std::nullopt;
 
-  const int num_steps = static_cast<int>(
-      std::floor(options.search_half_width() / options.search_step()));
-  if (num_steps < 1) return std::nullopt;
-  std::vector<ShiftCost> costs;
-  int best = -1;
-  for (int k = -num_steps; k <= num_steps; ++k) {
-    const float s = static_cast<float>(k * options.search_step());
-    costs.push_back(CostAt(used, map, Eigen::Vector3f(s * along.x(),
-                                                      s * along.y(), 0.f)));
-    if (costs.back().num_points < options.min_points()) return std::nullopt;
-    if (best < 0 || costs.back().variance < costs[best].variance) {
-      best = static_cast<int>(costs.size()) - 1;
-    }
+  // The same search on the frame's two halves along the direction: their
+  // difference shows what the curvature cannot, a texture too weak for the
+  // frame's systematic errors (a rail's columns, parallax, tilt) and the
+  // correlation of neighbouring points. Independent halves of standard
+  // deviation sigma_h differ by sqrt(2) sigma_h, the whole frame has
+  // sigma_h / sqrt(2): half their difference estimates the frame's.
+  std::vector<std::pair<float, const TexturePoint*>> by_position;
+  by_position.reserve(used.size());
+  for (const TexturePoint* point : used) {
+    by_position.emplace_back(along.dot(point->position.head<2>()), point);
   }
-  if (best == 0 || best == static_cast<int>(costs.size()) - 1) {
-    return std::nullopt;
+  std::sort(by_position.begin(), by_position.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<const TexturePoint*> halves[2];
+  for (size_t i = 0; i < by_position.size(); ++i) {
+    halves[2 * i < by_position.size() ? 0 : 1].push_back(by_position[i].second);
   }
-  const double left = costs[best - 1].variance;
-  const double centre = costs[best].variance;
-  const double right = costs[best + 1].variance;
-  const double step = options.search_step();
-  const double curvature = (left - 2. * centre + right) / (step * step);
-  if (!(curvature > 0.)) return std::nullopt;
-  AlongRegistration result;
-  result.shift = (best - num_steps) * step +
-                 0.5 * step * (left - right) / (left - 2. * centre + right);
-  result.num_points = costs[best].num_points;
-  result.shift_stddev =
-      std::sqrt(2. * std::max(centre, 1e-12) / (result.num_points * curvature));
+  double half_shifts[2];
+  for (int h = 0; h < 2; ++h) {
+    const std::optional<AlongRegistration> half =
+        SearchAlong(halves[h], map, along, options.min_points() / 2, options);
+    if (!half.has_value()) return std::nullopt;
+    half_shifts[h] = half->shift;
+  }
+  result->shift_stddev =
+      std::max(result->shift_stddev,
+               0.5 * std::abs(half_shifts[0] - half_shifts[1]));
   return result;
 }
 

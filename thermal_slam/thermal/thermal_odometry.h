@@ -16,6 +16,11 @@ struct AlongRegistration {
   double shift = 0.;         // m along the direction
   double shift_stddev = 0.;  // m, from the cost's curvature and residuals
   int num_points = 0;        // points the texture map had a value for
+  // The variance of the temperature differences at the shift, and its mean
+  // over the search window (degC^2): how much of the texture the shift
+  // explains.
+  double residual_variance = 0.;
+  double mean_variance = 0.;
 };
 
 // Thermal odometry (issue #26): where the laser fixes nothing along
@@ -27,10 +32,12 @@ struct AlongRegistration {
 // a camera offset between frames does not move it). A parabola through the
 // best step and its neighbours refines s. Only points on walls along the
 // direction are used ('normals', horizontal, one per point: |n . d| <= 0.5).
-// shift_stddev = sqrt(2 sigma^2 / (n c)) with sigma^2 the best variance, n
-// the points and c the cost's curvature (Gauss-Newton: a sum of squares' second
-// derivative is twice its gradients' sum of squares). nullopt when fewer than
-// min_points points overlap the map at some step, when the best step is at
+// shift_stddev is the larger of sqrt(2 sigma^2 / (n c)), with sigma^2 the
+// best variance, n the points and c the cost's curvature (Gauss-Newton: a sum
+// of squares' second derivative is twice its gradients' sum of squares), and
+// half the difference between the shifts of the frame's two halves along the
+// direction, searched alike. nullopt when fewer than min_points points (half
+// as many for a half) overlap the map at some step, when the best step is at
 // the window's edge, or when the cost does not curve up around it (a
 // thermally flat wall).
 std::optional<AlongRegistration> RegisterAlong(

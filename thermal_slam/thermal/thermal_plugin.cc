@@ -813,12 +813,17 @@ std::optional<double> ThermalPlugin::RefineAlong(
   }
   const bool fixed = registration.has_value() &&
                      registration->shift_stddev <= odometry.max_shift_stddev();
+
   VLOG(2) << "thermal odometry at " << common::ToString(scan.time) << ": "
           << (!frame.has_value()       ? "no new frame"
               : !registration.has_value() ? "no registration"
                                           : "shift ")
           << (registration.has_value() ? registration->shift : 0.) << " +- "
-          << (registration.has_value() ? registration->shift_stddev : 0.);
+          << (registration.has_value() ? registration->shift_stddev : 0.)
+          << " variance "
+          << (registration.has_value() ? registration->residual_variance : 0.)
+          << " of "
+          << (registration.has_value() ? registration->mean_variance : 0.);
   if (frame.has_value()) trajectory.refined_frame = std::move(frame);
   absl::MutexLock lock(&mutex_);
   ++statistics_.num_odometry_requests;
