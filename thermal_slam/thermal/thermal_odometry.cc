@@ -1,0 +1,132 @@
+#include "thermal_slam/thermal/thermal_odometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace thermal_slam {
+namespace thermal {
+namespace {
+
+// The cost of one shift: the variance of the temperature differences.
+struct ShiftCost {
+  double variance = std::numeric_limits<double>::infinity();
+  int num_points = 0;
+};
+
+ShiftCost CostAt(const std::vector<const TexturePoint*>& points,
+                 const WallTextureMap& map, const Eigen::Vector3f& offset) {
+  double sum = 0.;
+  double sum_squares = 0.;
+  int n = 0;
+  for (const TexturePoint* point : points) {
+    const std::optional<float> seen = map.Lookup(point->position + offset);
+    if (!seen.has_value()) continue;
+    const double difference = point->temperature - *seen;
+    sum += difference;
+    sum_squares += difference * difference;
+    ++n;
+  }
+  ShiftCost cost;
+  cost.num_points = n;
+  if (n > 0) cost.variance = sum_squares / n - (sum / n) * (sum / n);
+  return cost;
+}
+
+// RegisterAlong's search over 'points', at least 'min_points' of them
+// overlapping the map at every step.
+std::optional<AlongRegistration> SearchAlong(
+    const std::vector<const TexturePoint*>& points, const WallTextureMap& map,
+    const Eigen::Vector2f& along, const int min_points,
+    const proto::ThermalOdometryOptions& options) {
+  const double step = options.search_step();
+  const int num_steps =
+      static_cast<int>(std::floor(options.search_half_width() / step));
+  if (num_steps < 1) return std::nullopt;
+  std::vector<ShiftCost> costs;
+  int best = -1;
+  for (int k = -num_steps; k <= num_steps; ++k) {
+    const float s = static_cast<float>(k * step);
+    costs.push_back(
+        CostAt(points, map, Eigen::Vector3f(s * along.x(), s * along.y(), 0.f)));
+    if (costs.back().num_points < min_points) return std::nullopt;
+    if (best < 0 || costs.back().variance < costs[best].variance) {
+      best = static_cast<int>(costs.size()) - 1;
+    }
+  }
+  if (best == 0 || best == static_cast<int>(costs.size()) - 1) {
+    return std::nullopt;
+  }
+  const double left = costs[best - 1].variance;
+  const double centre = costs[best].variance;
+  const double right = costs[best + 1].variance;
+  const double curvature = (left - 2. * centre + right) / (step * step);
+  if (!(curvature > 0.)) return std::nullopt;
+  AlongRegistration result;
+  result.shift = (best - num_steps) * step +
+                 0.5 * step * (left - right) / (left - 2. * centre + right);
+  result.num_points = costs[best].num_points;
+  result.residual_variance = centre;
+  for (const ShiftCost& cost : costs) result.mean_variance += cost.variance;
+  result.mean_variance /= static_cast<double>(costs.size());
+  result.shift_stddev =
+      std::sqrt(2. * std::max(centre, 1e-12) / (result.num_points * curvature));
+  return result;
+}
+
+}  // namespace
+
+std::optional<AlongRegistration> RegisterAlong(
+    const std::vector<TexturePoint>& points,
+    const std::vector<Eigen::Vector2f>& normals, const WallTextureMap& map,
+    const Eigen::Vector2d& direction,
+    const proto::ThermalOdometryOptions& options) {
+  const Eigen::Vector2f along = direction.normalized().cast<float>();
+  // Points on walls along the direction, thinned evenly to max_points.
+  std::vector<const TexturePoint*> usable;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (std::abs(normals[i].dot(along)) <= 0.5f) usable.push_back(&points[i]);
+  }
+  const size_t stride =
+      usable.size() > static_cast<size_t>(options.max_points())
+          ? (usable.size() + options.max_points() - 1) / options.max_points()
+          : 1;
+  std::vector<const TexturePoint*> used;
+  for (size_t i = 0; i < usable.size(); i += stride) used.push_back(usable[i]);
+  std::optional<AlongRegistration> result =
+      SearchAlong(used, map, along, options.min_points(), options);
+  if (!result.has_value()) return std::nullopt;
+
+  // The same search on the frame's two halves along the direction: their
+  // difference shows what the curvature cannot, a texture too weak for the
+  // frame's systematic errors (a rail's columns, parallax, tilt) and the
+  // correlation of neighbouring points. Independent halves of standard
+  // deviation sigma_h differ by sqrt(2) sigma_h, the whole frame has
+  // sigma_h / sqrt(2): half their difference estimates the frame's.
+  std::vector<std::pair<float, const TexturePoint*>> by_position;
+  by_position.reserve(used.size());
+  for (const TexturePoint* point : used) {
+    by_position.emplace_back(along.dot(point->position.head<2>()), point);
+  }
+  std::sort(by_position.begin(), by_position.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<const TexturePoint*> halves[2];
+  for (size_t i = 0; i < by_position.size(); ++i) {
+    halves[2 * i < by_position.size() ? 0 : 1].push_back(by_position[i].second);
+  }
+  double half_shifts[2];
+  for (int h = 0; h < 2; ++h) {
+    const std::optional<AlongRegistration> half =
+        SearchAlong(halves[h], map, along, options.min_points() / 2, options);
+    if (!half.has_value()) return std::nullopt;
+    half_shifts[h] = half->shift;
+  }
+  result->shift_stddev =
+      std::max(result->shift_stddev,
+               0.5 * std::abs(half_shifts[0] - half_shifts[1]));
+  return result;
+}
+
+}  // namespace thermal
+}  // namespace thermal_slam
