@@ -29,6 +29,18 @@ endif()
 
 option(THERMAL_SLAM_BUILD_TESTS "Build unit and integration tests" ON)
 option(THERMAL_SLAM_BUILD_BENCHMARKS "Build benchmarks" ON)
+# The libFuzzer targets of tests/fuzz: a separate build with clang (run.sh
+# there makes it); every library is then compiled for coverage-guided fuzzing
+# with the address and undefined-behaviour sanitizers.
+option(THERMAL_SLAM_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(THERMAL_SLAM_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Assertions stay on (Eigen's bounds checks find bugs too).
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -gline-tables-only")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -gline-tables-only")
+endif()
 
 # --- Dependencies: Debian 12 packages only (scripts/install_dependencies.sh). ---
 find_package(Threads REQUIRED)
@@ -144,6 +156,9 @@ target_compile_options(thermal_slam_program PRIVATE ${THERMAL_SLAM_WARNINGS})
 
 if(THERMAL_SLAM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(THERMAL_SLAM_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # cmake --install: headers, libraries, program, configuration files, CMake
