@@ -46,24 +46,51 @@ struct LoadContext {
   std::set<std::string> included;  // resolved paths already run
 };
 
+enum class IncludeLoad { kLoaded, kAlreadyIncluded, kFailed };
+
+// The C++ part of `include`: kLoaded with the file's chunk pushed, kFailed with
+// the error message pushed.
+IncludeLoad LoadInclude(lua_State* L, LoadContext* context,
+                        const char* basename) {
+  const absl::StatusOr<std::string> path = context->resolver->Resolve(basename);
+  if (!path.ok()) {
+    luaL_where(L, 1);
+    lua_pushfstring(L, "include \"%s\": %s", basename,
+                    std::string(path.status().message()).c_str());
+    lua_concat(L, 2);
+    return IncludeLoad::kFailed;
+  }
+  if (!context->included.insert(*path).second) {
+    return IncludeLoad::kAlreadyIncluded;
+  }
+  const absl::StatusOr<std::string> code = ReadFile(*path);
+  if (!code.ok()) {
+    luaL_where(L, 1);
+    lua_pushstring(L, std::string(code.status().message()).c_str());
+    lua_concat(L, 2);
+    return IncludeLoad::kFailed;
+  }
+  return luaL_loadbufferx(L, code->data(), code->size(),
+                          ("@" + *path).c_str(), "t") == LUA_OK
+             ? IncludeLoad::kLoaded
+             : IncludeLoad::kFailed;
+}
+
 // Lua: include "name.lua" -- runs the named configuration file once.
+// A Lua error longjmps past C++ destructors (the strings and statuses of the
+// lookup leaked on every failed include, found by the fuzzer), so errors are
+// raised only here, where no C++ object is alive.
 int LuaInclude(lua_State* L) {
   auto* context =
       static_cast<LoadContext*>(lua_touserdata(L, lua_upvalueindex(1)));
   const char* basename = luaL_checkstring(L, 1);
-  const absl::StatusOr<std::string> path = context->resolver->Resolve(basename);
-  if (!path.ok()) {
-    return luaL_error(L, "include \"%s\": %s", basename,
-                      std::string(path.status().message()).c_str());
-  }
-  if (!context->included.insert(*path).second) return 0;
-  const absl::StatusOr<std::string> code = ReadFile(*path);
-  if (!code.ok()) {
-    return luaL_error(L, "%s", std::string(code.status().message()).c_str());
-  }
-  if (luaL_loadbufferx(L, code->data(), code->size(), ("@" + *path).c_str(),
-                       "t") != LUA_OK) {
-    return lua_error(L);
+  switch (LoadInclude(L, context, basename)) {
+    case IncludeLoad::kAlreadyIncluded:
+      return 0;
+    case IncludeLoad::kFailed:
+      return lua_error(L);
+    case IncludeLoad::kLoaded:
+      break;
   }
   lua_call(L, 0, 0);
   return 0;

@@ -225,6 +225,27 @@ TEST_F(LuaConfigurationTest, IncludeOfMissingFileNamesFileAndPathsTried) {
                     HasSubstr(directory_.string())));
 }
 
+// A failed include is a Lua error the configuration may catch. Each one leaked
+// the lookup's strings and status (the error longjmped past their destructors;
+// found by tests/fuzz/lua_configuration_fuzzer, seen with AddressSanitizer):
+// many caught in a row leave a working load and keep the include's position.
+TEST_F(LuaConfigurationTest, FailedIncludeIsACatchableErrorWithItsPosition) {
+  Write("broken.lua", "x = = 1");
+  LuaTestOptions options;
+  const std::string code =
+      std::string(
+          "for i = 1, 1000 do\n"
+          "  assert(not pcall(function() include 'nowhere.lua' end))\n"
+          "end\n"
+          "assert(not pcall(function() include 'broken.lua' end))\n"
+          "local ok, message = pcall(function() include 'nowhere.lua' end)\n"
+          "assert(message:find('test.lua:5: include \"nowhere.lua\": ', 1,\n"
+          "                    true), message)\n") +
+      kComplete;
+  const absl::Status status = Load(code, &options);
+  EXPECT_TRUE(status.ok()) << status;
+}
+
 TEST_F(LuaConfigurationTest, UserDirectoryComesFirst) {
   const std::filesystem::path second = directory_ / "second";
   std::filesystem::create_directories(second);

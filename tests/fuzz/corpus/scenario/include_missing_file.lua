@@ -1,0 +1,2 @@
+include "scenarios/missing_defaults.lua"
+return SCENARIO
