@@ -10,7 +10,8 @@ set(fuzzers carmen_line lua_configuration mcap_reader ply ros2_messages
 # those libraries whole (Ceres, OpenCV, 86 files) would take most of the fuzz
 # build's time on CI. pose_graph_state.cc also holds the pose graph's save and
 # restore, which the reader does not use: the linker drops them
-# (--gc-sections), so the pose graph itself need not be built.
+# (--gc-sections; lld, as GNU ld keeps them for the coverage tables), so the
+# pose graph itself need not be built.
 add_library(thermal_slam_fuzz_state STATIC
   ${CMAKE_SOURCE_DIR}/mapping/map_frame.cc
   ${CMAKE_SOURCE_DIR}/mapping/map_limits.cc
@@ -39,4 +40,4 @@ foreach(name ${fuzzers})
   add_dependencies(thermal_slam_fuzzers ${name}_fuzzer)
 endforeach()
 target_link_libraries(state_file_fuzzer PRIVATE thermal_slam_fuzz_state)
-target_link_options(state_file_fuzzer PRIVATE -Wl,--gc-sections)
+target_link_options(state_file_fuzzer PRIVATE -fuse-ld=lld -Wl,--gc-sections)
