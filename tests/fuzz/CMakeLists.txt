@@ -1,4 +1,4 @@
-# libFuzzer targets, one per parser (tests/fuzz/README.md; tests/fuzz/run.sh
+# libFuzzer targets, one per parser (tests/fuzz/run.sh
 # builds and runs them). Only with -DTHERMAL_SLAM_BUILD_FUZZERS=ON and clang:
 # the top-level CMakeLists.txt then instruments every library for coverage and
 # the address and undefined-behaviour sanitizers.
