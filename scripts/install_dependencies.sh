@@ -18,6 +18,9 @@ PACKAGES=(
   bazel-bootstrap
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # The libFuzzer targets (tests/fuzz/run.sh): clang with ASan, UBSan, libFuzzer;
+  # lld links the state reader's target (tests/fuzz/CMakeLists.txt).
+  clang-14 libfuzzer-14-dev lld-14
   # Headless browser: tests/curing_report_test.cc renders the curing report.
   chromium
   # ROS 1 bags (C++ storage API and message headers) and Python's rosbag for tests.
