@@ -6,6 +6,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/numeric/int128.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "io/atomic_file.h"
@@ -194,17 +195,26 @@ absl::StatusOr<PlyVertices> ParsePly(const std::string& bytes,
   }
   if (!format_seen) return error("no 'format' line");
   if (count < 0) return error("no 'element vertex' line");
+  // Vertices without a property take no bytes: a huge count of them passed the
+  // size check and looped for hours (found by the fuzzer).
+  if (columns.empty() && count > 0) {
+    return error(absl::StrCat("'element vertex ", count,
+                              "' has no property (expected e.g. "
+                              "'property float x')"));
+  }
   size_t stride = 0;
   for (const Column& column : columns) {
     stride += column.type == PlyVertices::Type::kFloat ? 4 : 1;
   }
-  const size_t expected = stride * static_cast<size_t>(count);
-  if (bytes.size() - position < expected) {
+  // Compared by division: stride * count may not fit into 64 bits.
+  const size_t available = bytes.size() - position;
+  if (stride > 0 && static_cast<uint64_t>(count) > available / stride) {
     return absl::DataLossError(absl::StrFormat(
         "%s: PLY data truncated: %d vertices of %d bytes need %d bytes after "
-        "the "
-        "header (offset %d), the file has %d",
-        name, count, stride, expected, position, bytes.size() - position));
+        "the header (offset %d), the file has %d",
+        name, count, stride,
+        absl::uint128(static_cast<uint64_t>(count)) * stride, position,
+        available));
   }
   std::vector<std::vector<float>> floats(columns.size());
   std::vector<std::vector<uint8_t>> uchars(columns.size());

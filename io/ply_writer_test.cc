@@ -82,6 +82,35 @@ TEST(PlyReaderTest, TruncatedAndForeignFilesAreClearErrors) {
             absl::StatusCode::kNotFound);
 }
 
+// Found by tests/fuzz/ply_fuzzer: 4.5e15 vertices without a property passed
+// the size check (0 bytes) and the reader looped over them; a count whose size
+// does not fit into 64 bits wrapped around the size check.
+TEST(PlyReaderTest, HugeVertexCountsAreClearErrors) {
+  const std::string header = "ply\nformat binary_little_endian 1.0\n";
+  const auto no_property = ParsePly(
+      header + "element vertex 4499999999999999\nend_header\n", "p.ply");
+  ASSERT_FALSE(no_property.ok());
+  EXPECT_THAT(no_property.status().message(),
+              AllOf(HasSubstr("p.ply: PLY header line 4"),
+                    HasSubstr("'element vertex 4499999999999999' has no "
+                              "property")));
+  // 2^62 vertices of 4 bytes: 2^64 bytes, 0 after a wrap-around.
+  const auto wrapped = ParsePly(
+      header +
+          "element vertex 4611686018427387904\nproperty float x\nend_header\n",
+      "w.ply");
+  ASSERT_FALSE(wrapped.ok());
+  EXPECT_THAT(wrapped.status().message(),
+              AllOf(HasSubstr("w.ply: PLY data truncated"),
+                    HasSubstr("need 18446744073709551616 bytes"),
+                    HasSubstr("the file has 0")));
+  // No vertices and no properties (what WritePly writes for an empty set).
+  const auto empty =
+      ParsePly(header + "element vertex 0\nend_header\n", "e.ply");
+  ASSERT_TRUE(empty.ok()) << empty.status();
+  EXPECT_EQ(empty->num_vertices(), 0u);
+}
+
 }  // namespace
 }  // namespace io
 }  // namespace thermal_slam
