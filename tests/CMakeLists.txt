@@ -24,3 +24,12 @@ if(THERMAL_SLAM_BUILD_BENCHMARKS)
       ${CMAKE_BINARY_DIR}/benchmarks)
   endforeach()
 endif()
+
+# The soak benchmark's sampler and report on a 60 s recording (~20 s; the
+# benchmark itself, 2 h of recording, is not a test).
+add_test(NAME soak_benchmark_smoke
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/benchmarks/soak_benchmark_smoke.sh
+                 $<TARGET_FILE:thermal_slam_program> ${CMAKE_BINARY_DIR}/soak_smoke)
+math(EXPR soak_smoke_timeout "120 * ${THERMAL_SLAM_TEST_TIMEOUT_SCALE}")
+set_tests_properties(soak_benchmark_smoke PROPERTIES TIMEOUT ${soak_smoke_timeout}
+                     LABELS benchmark_smoke)
