@@ -46,26 +46,55 @@ struct LoadContext {
   std::set<std::string> included;  // resolved paths already run
 };
 
+// What LoadInclude left on the Lua stack.
+enum class IncludeStep {
+  kAlreadyRun,  // nothing
+  kRun,         // the file's chunk, to be called
+  kError,       // the error message, to be raised
+};
+
+// The C++ half of `include`: resolves and reads the file and loads its chunk.
+// Lua raises errors with longjmp (Debian's liblua is C), which skips C++
+// destructors, so this function raises none and LuaInclude, which does, holds
+// no C++ objects.
+IncludeStep LoadInclude(lua_State* L, LoadContext* context,
+                        const char* basename) {
+  const absl::StatusOr<std::string> path = context->resolver->Resolve(basename);
+  if (!path.ok()) {
+    luaL_where(L, 1);  // "file:line: " of the include, as luaL_error gives
+    lua_pushfstring(L, "include \"%s\": %s", basename,
+                    std::string(path.status().message()).c_str());
+    lua_concat(L, 2);
+    return IncludeStep::kError;
+  }
+  if (!context->included.insert(*path).second) return IncludeStep::kAlreadyRun;
+  const absl::StatusOr<std::string> code = ReadFile(*path);
+  if (!code.ok()) {
+    luaL_where(L, 1);
+    lua_pushstring(L, std::string(code.status().message()).c_str());
+    lua_concat(L, 2);
+    return IncludeStep::kError;
+  }
+  return luaL_loadbufferx(L, code->data(), code->size(), ("@" + *path).c_str(),
+                          "t") == LUA_OK
+             ? IncludeStep::kRun
+             : IncludeStep::kError;
+}
+
 // Lua: include "name.lua" -- runs the named configuration file once.
 int LuaInclude(lua_State* L) {
   auto* context =
       static_cast<LoadContext*>(lua_touserdata(L, lua_upvalueindex(1)));
   const char* basename = luaL_checkstring(L, 1);
-  const absl::StatusOr<std::string> path = context->resolver->Resolve(basename);
-  if (!path.ok()) {
-    return luaL_error(L, "include \"%s\": %s", basename,
-                      std::string(path.status().message()).c_str());
+  switch (LoadInclude(L, context, basename)) {
+    case IncludeStep::kAlreadyRun:
+      return 0;
+    case IncludeStep::kError:
+      return lua_error(L);
+    case IncludeStep::kRun:
+      lua_call(L, 0, 0);
+      return 0;
   }
-  if (!context->included.insert(*path).second) return 0;
-  const absl::StatusOr<std::string> code = ReadFile(*path);
-  if (!code.ok()) {
-    return luaL_error(L, "%s", std::string(code.status().message()).c_str());
-  }
-  if (luaL_loadbufferx(L, code->data(), code->size(), ("@" + *path).c_str(),
-                       "t") != LUA_OK) {
-    return lua_error(L);
-  }
-  lua_call(L, 0, 0);
   return 0;
 }
 

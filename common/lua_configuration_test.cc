@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "gmock/gmock.h"
 #include "google/protobuf/util/message_differencer.h"
@@ -223,6 +225,28 @@ TEST_F(LuaConfigurationTest, IncludeOfMissingFileNamesFileAndPathsTried) {
   EXPECT_THAT(std::string(status.message()),
               AllOf(HasSubstr("nowhere.lua"), HasSubstr("tried: "),
                     HasSubstr(directory_.string())));
+}
+
+// Every way an include can fail: the error unwinds through `include` (a
+// longjmp), which must leave no C++ object behind (scripts/sanitize.sh's leak
+// check found the message and status of a missing file leaked).
+TEST_F(LuaConfigurationTest, FailingIncludesNameTheFile) {
+  Write("bad_syntax.lua", "x = = 1");
+  Write("raises.lua", "error('raised in raises.lua')");
+  Write("includes_missing.lua", "include 'nowhere.lua'");
+  const std::pair<std::string, std::string> cases[] = {
+      {"nowhere.lua", "include \"nowhere.lua\""},
+      {"bad_syntax.lua", "bad_syntax.lua:1:"},
+      {"raises.lua", "raised in raises.lua"},
+      {"includes_missing.lua",
+       "includes_missing.lua:1: include \"nowhere.lua\""},
+  };
+  for (const auto& [file, expected] : cases) {
+    LuaTestOptions options;
+    const absl::Status status =
+        Load("include '" + file + "'\nreturn {}", &options);
+    EXPECT_THAT(std::string(status.message()), HasSubstr(expected)) << file;
+  }
 }
 
 TEST_F(LuaConfigurationTest, UserDirectoryComesFirst) {
