@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "glog/logging.h"
 
@@ -23,8 +24,11 @@ int64_t StaticReturnFilter2D::CellOf(const Eigen::Vector2f& point, const int dx,
   const double inverse_cell = 1. / options_.match_radius();
   const int ix = static_cast<int>(std::floor(point.x() * inverse_cell)) + dx;
   const int iy = static_cast<int>(std::floor(point.y() * inverse_cell)) + dy;
-  return (static_cast<int64_t>(ix) << 32) ^
-         static_cast<int64_t>(static_cast<uint32_t>(iy));
+  // ix in the high 32 bits, iy in the low ones, shifted unsigned: a left shift
+  // of a negative signed value is undefined (UBSan on any negative x).
+  return static_cast<int64_t>(
+      (static_cast<uint64_t>(static_cast<uint32_t>(ix)) << 32) |
+      static_cast<uint64_t>(static_cast<uint32_t>(iy)));
 }
 
 bool StaticReturnFilter2D::IsConfirmed(const Eigen::Vector2f& point,

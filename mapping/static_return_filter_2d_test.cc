@@ -121,6 +121,20 @@ TEST(StaticReturnFilter2DTest, ReturnsPointsInTheirOwnFrame) {
   EXPECT_EQ(confirmed, std::vector<int>{1});
 }
 
+// Cells in every quadrant are distinct (the cell key packs signed indices;
+// UBSan found a left shift of a negative index).
+TEST(StaticReturnFilter2DTest, NegativeCoordinatesAreCellsLikeAnyOther) {
+  StaticReturnFilter2D filter(Options());
+  filter.Remember(Eigen::Vector2f(0.f, 0.f),
+                  {Eigen::Vector3f(-5.f, -3.f, 0.f)});
+  const std::vector<int> confirmed = filter.ConfirmedIndices(
+      common::Rigid2d::Translation(Eigen::Vector2d(1., 0.)),
+      {Eigen::Vector3f(5.f, 3.f, 0.f), Eigen::Vector3f(-6.f, -3.f, 0.f),
+       Eigen::Vector3f(-6.f, 3.f, 0.f), Eigen::Vector3f(4.f, -3.f, 0.f),
+       Eigen::Vector3f(-4.f, -5.f, 0.f)});
+  EXPECT_EQ(confirmed, std::vector<int>{1});
+}
+
 }  // namespace
 }  // namespace mapping
 }  // namespace thermal_slam
