@@ -26,12 +26,18 @@ TEST(ThermalResidualTest, GradientMatchesFiniteDifferences) {
   ceres::NumericDiffOptions numeric_options;
   const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
   ceres::GradientChecker checker(cost.get(), no_manifolds, numeric_options);
-  ceres::GradientChecker::ProbeResults results;
-  EXPECT_TRUE(checker.Probe(parameters.data(), 1e-7, &results))
-      << results.error_log;
+  // No ProbeResults here: its Eigen matrices are allocated inside libceres and
+  // would be freed by this file, and under ASan Eigen frees with its own
+  // aligned scheme while Debian's libceres (no ASan) allocates with malloc
+  // (scripts/sanitize.sh: heap-buffer-overflow in handmade_aligned_free).
+  EXPECT_TRUE(checker.Probe(parameters.data(), 1e-7, nullptr));
   // The temperature residual depends on the poses (it can move them).
-  const Eigen::MatrixXd& jacobian_j = results.jacobians[1];
-  EXPECT_GT(jacobian_j.row(2).norm(), 0.1);
+  double residuals[3];
+  double jacobian_i[3 * 3];
+  double jacobian_j[3 * 3];  // row-major: row 2 is the temperature residual
+  double* jacobians[] = {jacobian_i, jacobian_j};
+  ASSERT_TRUE(cost->Evaluate(parameters.data(), residuals, jacobians));
+  EXPECT_GT(Eigen::Map<const Eigen::Vector3d>(jacobian_j + 6).norm(), 0.1);
 }
 
 TEST(ThermalResidualTest, ValueAtIdentity) {
