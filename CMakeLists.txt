@@ -60,6 +60,11 @@ set(THERMAL_SLAM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 get_filename_component(THERMAL_SLAM_SHARED_DIR "${THERMAL_SLAM_SHARED_DIR}" ABSOLUTE)
 
 set(THERMAL_SLAM_WARNINGS -Wall -Wextra)
+# CTest time limits (600 s per GoogleTest test, 900 s for the embedding test) are
+# multiplied by this; scripts/sanitize.sh raises it (ASan makes tests slower).
+set(THERMAL_SLAM_TEST_TIMEOUT_SCALE 1 CACHE STRING
+    "Factor applied to every CTest time limit")
+math(EXPR THERMAL_SLAM_GTEST_TIMEOUT "600 * ${THERMAL_SLAM_TEST_TIMEOUT_SCALE}")
 
 # thermal_slam_add_module(NAME DIR [DEPS ...]): a static library from DIR's *.cc
 # (recursively; *_test.cc, *_benchmark.cc and *_main.cc excluded) and, when tests are
@@ -109,7 +114,7 @@ function(thermal_slam_add_test_binary NAME SOURCES)
   set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
     ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${NAME} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${THERMAL_SLAM_GTEST_TIMEOUT})
 endfunction()
 
 if(THERMAL_SLAM_BUILD_TESTS)

@@ -123,5 +123,7 @@ if(THERMAL_SLAM_BUILD_TESTS)
   add_test(NAME embedding_test
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/embedding_test.sh
                    ${CMAKE_BINARY_DIR})
-  set_tests_properties(embedding_test PROPERTIES TIMEOUT 900 LABELS embedding)
+  math(EXPR embedding_timeout "900 * ${THERMAL_SLAM_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(embedding_test PROPERTIES TIMEOUT ${embedding_timeout}
+                       LABELS embedding)
 endif()

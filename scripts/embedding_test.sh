@@ -128,9 +128,11 @@ export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 [[ $(pkg-config --variable=configuration_dir thermal_slam) -ef $shipped ]] \
   || fail "pkg-config configuration_dir: $(pkg-config --variable=configuration_dir thermal_slam)"
 # shellcheck disable=SC2046  # the flags are words
-"${compiler[@]}" -std=c++17 -O0 -c -o "$tmp/pkg_config_check.o" \
+# (and the caller's CXXFLAGS/LDFLAGS, e.g. scripts/sanitize.sh's -fsanitize=...)
+"${compiler[@]}" -std=c++17 -O0 ${CXXFLAGS:-} -c -o "$tmp/pkg_config_check.o" \
   "$root/tests/embedding/pkg_config_check.cc" $(pkg-config --cflags thermal_slam) \
-  && g++ -o "$tmp/pkg_config_check" "$tmp/pkg_config_check.o" $(pkg-config --libs thermal_slam) \
+  && g++ ${LDFLAGS:-} -o "$tmp/pkg_config_check" "$tmp/pkg_config_check.o" \
+       $(pkg-config --libs thermal_slam) \
   || fail "building with pkg-config"
 "$tmp/pkg_config_check" "$shipped" sim_robot.lua | tee "$tmp/pkg.txt"
 grep -q "robot sim_robot, laser on /scan" "$tmp/pkg.txt" || fail "pkg_config_check output"
