@@ -219,6 +219,10 @@ void PoseGraph2D::InsertQueuedNode(const QueuedNode& node) {
       num_nodes_since_last_optimization_ >= options_.optimize_every_n_nodes()) {
     RunOptimization(/*final_optimization=*/false, node_id);
   }
+  const common::Rigid2d local_to_global =
+      LocalToGlobal2D(node_id.trajectory_id);
+  absl::MutexLock lock(&published_mutex_);
+  published_local_to_global_[node_id.trajectory_id] = local_to_global;
 }
 
 void PoseGraph2D::SearchAllNodesIn(const SubmapId& submap_id) {
@@ -370,6 +374,20 @@ std::vector<Constraint> PoseGraph2D::constraints() const {
 
 common::Rigid3d PoseGraph2D::GetLocalToGlobalTransform(
     const int trajectory_id) const {
+  // An optimisation holds mutex_ for up to seconds: then the transform
+  // published after the last inserted node (live poses must not wait).
+  if (mutex_.TryLock()) {
+    const common::Rigid2d local_to_global = LocalToGlobal2D(trajectory_id);
+    mutex_.Unlock();
+    return common::Rigid3d::FromRigid2(local_to_global);
+  }
+  {
+    absl::MutexLock lock(&published_mutex_);
+    const auto it = published_local_to_global_.find(trajectory_id);
+    if (it != published_local_to_global_.end()) {
+      return common::Rigid3d::FromRigid2(it->second);
+    }
+  }
   absl::MutexLock lock(&mutex_);
   return common::Rigid3d::FromRigid2(LocalToGlobal2D(trajectory_id));
 }

@@ -115,7 +115,9 @@ class PoseGraph2D {
   std::vector<Constraint> constraints() const;
   // Maps the trajectory's local frame into the global frame (from its newest
   // submap's poses); identity, or the initial pose, before its first submap.
-  // Does not wait: as of the nodes the pose graph's thread has taken so far.
+  // Does not wait: as of the nodes the pose graph's thread has taken so far;
+  // while that thread inserts a node or optimises, as of the node before
+  // (once the trajectory has one), without blocking.
   common::Rigid3d GetLocalToGlobalTransform(int trajectory_id) const;
 
   // A frozen trajectory keeps its poses in every optimisation (e.g. an old
@@ -236,6 +238,12 @@ class PoseGraph2D {
   // Declared after the graph, destroyed before it: waits for the searches
   // still running.
   ConstraintBuilder2D constraint_builder_;
+
+  // GetLocalToGlobalTransform's answer while mutex_ is held elsewhere: per
+  // trajectory, as of its last inserted node. Taken after mutex_.
+  mutable absl::Mutex published_mutex_;
+  std::map<int, common::Rigid2d> published_local_to_global_
+      ABSL_GUARDED_BY(published_mutex_);
 
   // Taken after mutex_ where both are held (AddNodeFromSavedState); the pose
   // graph's thread never holds both.
