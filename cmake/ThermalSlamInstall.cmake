@@ -37,6 +37,7 @@ set(THERMAL_SLAM_PUBLIC_HEADER_ROOTS
   sensor/source_report.h
   sensor/thermal_decoding.h
   sensor/thermal_image.h
+  thermal_slam/live/live_slam.h
   thermal_slam/state/state_builder.h
   thermal_slam/state/state_file.h
   thermal_slam/thermal/thermal_map.h

@@ -1,20 +1,13 @@
 #ifndef THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
 #define THERMAL_SLAM_THERMAL_SLAM_OFFLINE_RUN_H_
 
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "absl/status/status.h"
-#include "common/rigid_transform.h"
-#include "common/time.h"
-#include "io/tum_trajectory.h"
-#include "mapping/local_trajectory_builder_2d.h"
-#include "mapping/pose_graph_2d.h"
+#include "absl/status/statusor.h"
 #include "proto/thermal_slam_options.pb.h"
-#include "sensor/source_report.h"
-#include "thermal_slam/thermal/thermal_plugin.h"
+#include "thermal_slam/live/session_result.h"
 
 namespace thermal_slam {
 
@@ -40,37 +33,14 @@ struct OfflineRunOptions {
   std::optional<double> hours_since_pour;
 };
 
-struct OfflineRunResult {
-  int num_scans = 0;            // laser scans local SLAM matched
-  int num_nodes = 0;            // scans that became nodes
-  int num_constraints = 0;      // in the pose graph
-  int num_loop_closures = 0;    // inter-submap constraints
-  double data_duration_s = 0.;  // stamp of the last message minus the first
-  double wall_time_s = 0.;      // processing time, reading included
-  sensor::SourceReport report;
-  // Local SLAM's counters of the new trajectory.
-  mapping::LocalTrajectoryBuilder2D::Statistics local_slam;
-  // The pose graph's counters and timings (all trajectories).
-  mapping::PoseGraph2D::Statistics global_slam;
-  // A pose for every matched scan of the new trajectory in time order, in the
-  // map frame.
-  std::vector<io::TimedPose> trajectory;
-  int trajectory_id = 0;  // of the new trajectory
-  // Saving the state (state.pbstream), and its size.
-  double state_save_seconds = 0.;
-  uint64_t state_file_bytes = 0;
-  // The thermal plugin's counters (with thermal.enabled).
-  std::optional<thermal::ThermalPlugin::Statistics> thermal;
-  // Reading and loading --load_state.
-  double state_load_seconds = 0.;
-  // OK, or the error that ended reading (outputs were still written from
-  // everything read; a damaged part of the input is skipped and reported in
-  // report.damaged_parts, and the input then ends with an error).
-  absl::Status input_status;
-};
+// What the run did and wrote (the report and input_status are the source's).
+using OfflineRunResult = SessionResult;
 
-// Reads the inputs with the source configured in 'options', runs local and
-// global SLAM, the final optimisation, saves OUT/state.pbstream and writes the
+// Reads the inputs with the source configured in 'options', pushes every
+// message to a LiveSlam (thermal_slam/live/live_slam.h: the collator, local and
+// global SLAM, the thermal plugin; messages it rejects are counted in
+// num_rejected_messages and the first ones logged), runs the final
+// optimisation, saves OUT/state.pbstream and writes the
 // outputs from that state (state::WriteStateOutputs, as `export` does). Errors
 // that prevent writing outputs (no such source, cannot write the output folder)
 // are returned; a damaged input is reported in the result's input_status.

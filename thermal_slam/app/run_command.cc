@@ -83,6 +83,12 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       result->num_loop_closures, result->data_duration_s, result->wall_time_s,
       result->wall_time_s > 0. ? result->data_duration_s / result->wall_time_s
                                : 0.);
+  if (result->num_rejected_messages > 0) {
+    std::cout << absl::StrFormat(
+        "%d messages rejected (invalid, or older than what was already "
+        "processed: the first ones are logged)\n",
+        result->num_rejected_messages);
+  }
   if (!FLAGS_load_state.empty()) {
     std::cout << absl::StrFormat(
         "loaded %s in %.3f s; the new trajectory is %d%s\n", FLAGS_load_state,
