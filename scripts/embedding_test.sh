@@ -7,7 +7,8 @@
 #      flags;
 #   3. the example host of tests/embedding/ (its own CMake project, only
 #      find_package(thermal_slam)) builds against the prefix, runs SLAM on a
-#      short simulated run and writes a thermal map and a state file;
+#      short simulated run and writes a thermal map and a state file; the live
+#      example (live_replay) of the same project replays a short MCAP;
 #   4. the installed `thermal_slam info` reads that state file;
 #   5. a small program builds with `pkg-config --cflags --libs thermal_slam`.
 # Usage: scripts/embedding_test.sh [BUILD_DIR]
@@ -66,7 +67,8 @@ for file in bin/thermal_slam \
     include/thermal_slam/common/lua_configuration.h \
     include/thermal_slam/proto/thermal_slam_options.pb.h \
     include/thermal_slam/proto/thermal_slam_options.proto \
-    include/thermal_slam/thermal_slam/thermal/thermal_plugin.h; do
+    include/thermal_slam/thermal_slam/thermal/thermal_plugin.h \
+    include/thermal_slam/thermal_slam/live/live_slam.h; do
   [[ -e $prefix/$file ]] || fail "not installed: $file"
 done
 internal=$(cd "$prefix/include/thermal_slam" &&
@@ -109,6 +111,17 @@ step "example: run"
 "$tmp/host-build/host" "$tmp/out" | tee "$tmp/host.txt" || fail "the example failed"
 [[ -s $tmp/out/thermal_map.ply ]] || fail "no thermal_map.ply"
 [[ -s $tmp/out/host.state ]] || fail "no host.state"
+
+step "example: live replay"
+# The live example (tests/embedding/live_replay.cc) on a short recording of
+# the installed simulator, as fast as possible.
+"$prefix/bin/thermal_slam" simulate --scenario=site_floor --duration_s=6 --format=mcap \
+  --output_dir="$tmp/live_data" >/dev/null || fail "simulate --format=mcap"
+"$tmp/host-build/live_replay" "$tmp/live_data/site_floor.mcap" "$tmp/live_out" \
+  --as_fast_as_possible >"$tmp/live.txt" 2>&1 || { tail -20 "$tmp/live.txt"; fail "live_replay failed"; }
+grep -q '^latency: [1-9]' "$tmp/live.txt" || fail "live_replay gave no poses: $(tail -3 "$tmp/live.txt")"
+[[ -s $tmp/live_out/trajectory.tum ]] || fail "live_replay wrote no trajectory.tum"
+tail -1 "$tmp/live.txt"
 
 step "installed info on its state"
 "$prefix/bin/thermal_slam" info --state="$tmp/out/host.state" | tee "$tmp/info.txt" \

@@ -8,6 +8,18 @@ thermal_slam_add_test_binary(integration_tests "${integration_sources}"
   thermal_slam_thermal_slam thermal_slam_testing)
 add_dependencies(integration_tests thermal_slam_program)
 
+# The live replay example of tests/embedding/ (built there against the
+# installed package by scripts/embedding_test.sh), built in-tree for
+# tests/live_run_test.cc and tests/benchmarks/live_latency.sh.
+add_executable(live_replay ${CMAKE_SOURCE_DIR}/tests/embedding/live_replay.cc)
+target_link_libraries(live_replay PRIVATE thermal_slam_thermal_slam)
+target_compile_options(live_replay PRIVATE ${THERMAL_SLAM_WARNINGS})
+target_compile_definitions(live_replay PRIVATE
+  THERMAL_SLAM_CONFIGURATION_DIR="${CMAKE_SOURCE_DIR}/configuration_files")
+set_target_properties(live_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${CMAKE_BINARY_DIR}/tests)
+add_dependencies(integration_tests live_replay)
+
 if(THERMAL_SLAM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB benchmark_sources CONFIGURE_DEPENDS

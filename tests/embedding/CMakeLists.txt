@@ -16,3 +16,12 @@ target_link_libraries(host PRIVATE thermal_slam::thermal_slam)
 target_compile_options(host PRIVATE -Wall -Wextra)
 target_compile_definitions(host PRIVATE
   THERMAL_SLAM_CONFIGURATION_DIR="${thermal_slam_CONFIGURATION_DIR}")
+
+# Live use: replays a recording through thermal_slam::LiveSlam at its recorded
+# speed (tests/CMakeLists.txt builds the same file in-tree for the tests and
+# tests/benchmarks/live_latency.sh).
+add_executable(live_replay live_replay.cc)
+target_link_libraries(live_replay PRIVATE thermal_slam::thermal_slam)
+target_compile_options(live_replay PRIVATE -Wall -Wextra)
+target_compile_definitions(live_replay PRIVATE
+  THERMAL_SLAM_CONFIGURATION_DIR="${thermal_slam_CONFIGURATION_DIR}")
