@@ -59,6 +59,7 @@ void Collator::AddMessage(SensorMessage message) {
     return;
   }
   ++counts.added;
+  queue.newest = time;
   if (!newest_added_.has_value() || time > *newest_added_) newest_added_ = time;
   queue.entries.push_back(Entry{time, next_sequence_++, std::move(message)});
   ++queued_;
@@ -70,13 +71,9 @@ void Collator::Flush() { Dispatch(/*force=*/true); }
 void Collator::Dispatch(const bool force) {
   while (queued_ > 0) {
     Queue* oldest = nullptr;
-    bool all_expected_queued = true;
     bool overflow = false;
     for (auto& [id, queue] : queues_) {
-      if (queue.entries.empty()) {
-        if (queue.expected) all_expected_queued = false;
-        continue;
-      }
+      if (queue.entries.empty()) continue;
       if (queue.entries.size() > max_queue_size_) overflow = true;
       const Entry& head = queue.entries.front();
       if (oldest == nullptr) {
@@ -90,13 +87,21 @@ void Collator::Dispatch(const bool force) {
       }
     }
     const common::Time oldest_time = oldest->entries.front().time;
+    // An expected sensor with nothing queued has caught up if its newest
+    // message is at or after the oldest (its next one cannot be older).
+    const auto behind = [oldest_time](const Queue& queue) {
+      return queue.expected && queue.entries.empty() &&
+             !(queue.newest.has_value() && *queue.newest >= oldest_time);
+    };
+    bool all_expected_caught_up = true;
+    for (const auto& [id, queue] : queues_) {
+      if (behind(queue)) all_expected_caught_up = false;
+    }
     const bool lagging = *newest_added_ - oldest_time > max_lag_;
-    if (!(force || all_expected_queued || overflow || lagging)) return;
-    if (!all_expected_queued) {
+    if (!(force || all_expected_caught_up || overflow || lagging)) return;
+    if (!all_expected_caught_up) {
       for (const auto& [id, queue] : queues_) {
-        if (queue.expected && queue.entries.empty()) {
-          ++counts_[id].dispatched_without_waiting;
-        }
+        if (behind(queue)) ++counts_[id].dispatched_without_waiting;
       }
     }
     Entry entry = std::move(oldest->entries.front());

@@ -25,8 +25,9 @@ namespace sensor {
 // Each sensor's messages are queued. The oldest queued message (ties: the
 // sensor that comes first in 'tie_order', then the one added first) is
 // dispatched when
-//  - every expected sensor has a message queued (then nothing older can come
-//    from any of them, since each sensor's own messages arrive in order), or
+//  - every expected sensor has a message queued or its newest message is at
+//    or after the oldest's stamp (then nothing older can come from any of
+//    them, since each sensor's own messages arrive in order), or
 //  - some sensor's queue holds more than max_queue_size messages, or
 //  - the newest message added is more than max_lag_seconds newer than it,
 // so one silent or slow sensor can neither stall the stream nor make the queues
@@ -47,7 +48,8 @@ class Collator {
     int64_t dropped_older_than_dispatched = 0;
     // Dropped: older than the previous message of the same sensor.
     int64_t dropped_out_of_order = 0;
-    // Dispatched while this sensor was expected and had nothing queued.
+    // Dispatched while this sensor was expected and had not caught up
+    // (nothing queued, and its newest message older than the dispatched).
     int64_t dispatched_without_waiting = 0;
   };
 
@@ -85,6 +87,7 @@ class Collator {
   struct Queue {
     bool expected = false;
     int tie_rank = std::numeric_limits<int>::max();  // in tie_order
+    std::optional<common::Time> newest;              // of the messages added
     std::deque<Entry> entries;
   };
 

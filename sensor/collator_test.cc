@@ -102,6 +102,20 @@ TEST(CollatorTieOrderTest, EqualStampsFollowTheTieOrderWhateverTheArrival) {
   EXPECT_EQ(out, (std::vector<std::string>{"imu", "scan", "image"}));
 }
 
+TEST_F(CollatorTest, ASensorWhoseNewestMessageIsNotOlderIsNotWaitedFor) {
+  Make(Options(100, 100.), {"scan", "imu"});
+  collator_->AddMessage(Scan("imu", 0.995));
+  collator_->AddMessage(Scan("imu", 1.0));
+  EXPECT_TRUE(out_.empty());  // "scan" has sent nothing yet
+  collator_->AddMessage(Scan("scan", 1.0));
+  // The IMU's queue is empty then, but its 1.0 went out: nothing older can
+  // come from it, so the scan of 1.0 need not wait for the IMU's next one.
+  EXPECT_EQ(OutIds(), (std::vector<std::string>{"imu", "imu", "scan"}));
+  collator_->AddMessage(Scan("scan", 1.05));
+  EXPECT_EQ(out_.size(), 3u);  // the IMU is behind 1.05: wait
+  EXPECT_EQ(collator_->counts().at("imu").dispatched_without_waiting, 0);
+}
+
 TEST_F(CollatorTest, QueueIsBoundedWhenASensorIsSilent) {
   Make(Options(10, 1e6), {"scan", "imu"});
   for (int i = 0; i < 100; ++i) {

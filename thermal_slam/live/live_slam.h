@@ -53,7 +53,7 @@ struct LiveSlamOptions {
   // of configuration_files/collator.lua). Messages of the laser, the IMU and
   // the odometry (those of their topics that are set in options.sensors())
   // may arrive late with respect to each other by up to max_lag_seconds of
-  // data time: a message is processed once each of these sensors has a
+  // data time: a message is processed once each of these sensors has sent a
   // message at or after its stamp, or once a newer message is more than
   // max_lag_seconds newer, or once a queue holds more than max_queue_size
   // messages. So a configured sensor that does not send delays every scan by
