@@ -16,9 +16,9 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "io/builtin_sources.h"
-#include "io/tum_trajectory.h"
 #include "sensor/sensor_source.h"
 #include "tests/testing/run_program.h"
+#include "tests/testing/trajectory_comparison.h"
 #include "thermal_slam/live/live_slam.h"
 
 namespace thermal_slam {
@@ -27,27 +27,6 @@ namespace {
 using ::testing::HasSubstr;
 
 constexpr double kMaxDistance = 1e-3;  // m, live against offline
-
-// The largest distance between the positions of two trajectories with the
-// same stamps (a failure if the stamps differ).
-double MaxDistance(const std::string& a, const std::string& b) {
-  const auto first = io::ReadTumTrajectory(a);
-  const auto second = io::ReadTumTrajectory(b);
-  EXPECT_TRUE(first.ok()) << first.status();
-  EXPECT_TRUE(second.ok()) << second.status();
-  if (!first.ok() || !second.ok()) return INFINITY;
-  EXPECT_EQ(first->size(), second->size());
-  EXPECT_GT(first->size(), 100u);
-  if (first->size() != second->size()) return INFINITY;
-  double max_distance = 0.;
-  for (size_t i = 0; i < first->size(); ++i) {
-    EXPECT_EQ((*first)[i].time, (*second)[i].time) << i;
-    max_distance = std::max(max_distance, ((*first)[i].pose.translation() -
-                                           (*second)[i].pose.translation())
-                                              .norm());
-  }
-  return max_distance;
-}
 
 class LiveRunTest : public ::testing::Test {
  protected:
@@ -90,7 +69,8 @@ TEST_F(LiveRunTest, ReplayExampleGivesTheOfflineTrajectory) {
   EXPECT_THAT(result.output, HasSubstr("latency: "));
   EXPECT_THAT(result.output, HasSubstr(" node 0 latency "));
   EXPECT_THAT(result.output, HasSubstr("(0 rejected)"));
-  EXPECT_LT(MaxDistance(OfflineTrajectory(), out + "/trajectory.tum"),
+  EXPECT_LT(testing::MaxPositionDistance(OfflineTrajectory(),
+                                         out + "/trajectory.tum"),
             kMaxDistance);
   // The same path as `run`: the same bytes.
   EXPECT_EQ(testing::ReadFileOrEmpty(out + "/trajectory.tum"),
@@ -160,7 +140,8 @@ TEST_F(LiveRunTest, LateImuWithinToleranceAndBadMessagesBeyondIt) {
   ASSERT_TRUE(result.ok()) << result.status();
   EXPECT_EQ(result->num_scans, num_poses);
   EXPECT_EQ(result->num_rejected_messages, 3 * num_late);
-  EXPECT_LT(MaxDistance(OfflineTrajectory(), out + "/trajectory.tum"),
+  EXPECT_LT(testing::MaxPositionDistance(OfflineTrajectory(),
+                                         out + "/trajectory.tum"),
             kMaxDistance);
   // Equal stamps are taken in a fixed order: the same bytes.
   EXPECT_EQ(testing::ReadFileOrEmpty(out + "/trajectory.tum"),

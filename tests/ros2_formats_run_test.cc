@@ -10,31 +10,13 @@
 #include "absl/strings/str_cat.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "io/tum_trajectory.h"
 #include "tests/testing/run_program.h"
+#include "tests/testing/trajectory_comparison.h"
 
 namespace thermal_slam {
 namespace {
 
 using ::testing::HasSubstr;
-
-// Same stamps, positions within 'tolerance' metres.
-void ExpectCloseTrajectories(const std::string& a, const std::string& b,
-                             double tolerance) {
-  const auto first = io::ReadTumTrajectory(a);
-  const auto second = io::ReadTumTrajectory(b);
-  ASSERT_TRUE(first.ok()) << first.status();
-  ASSERT_TRUE(second.ok()) << second.status();
-  ASSERT_EQ(first->size(), second->size());
-  double max_distance = 0.;
-  for (size_t i = 0; i < first->size(); ++i) {
-    ASSERT_EQ((*first)[i].time, (*second)[i].time) << i;
-    max_distance = std::max(max_distance, ((*first)[i].pose.translation() -
-                                           (*second)[i].pose.translation())
-                                              .norm());
-  }
-  EXPECT_LT(max_distance, tolerance);
-}
 
 TEST(Ros2FormatsRunTest, EveryFormatMapsToTheSameTrajectory) {
   const std::string data = testing::MakeTemporaryDirectory("formats_data");
@@ -87,7 +69,9 @@ TEST(Ros2FormatsRunTest, EveryFormatMapsToTheSameTrajectory) {
     EXPECT_TRUE(map == reference_map)
         << format.name << ": map.pgm differs from the MCAP file's";
   }
-  ExpectCloseTrajectories(ros1_trajectory_path, mcap_trajectory_path, 0.01);
+  EXPECT_LT(
+      testing::MaxPositionDistance(ros1_trajectory_path, mcap_trajectory_path),
+      0.01);
 }
 
 TEST(Ros2FormatsRunTest, UnknownFormatIsAnError) {
