@@ -1,7 +1,5 @@
 #include "sensor/collator.h"
 
-#include <algorithm>
-#include <tuple>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -11,8 +9,7 @@ namespace sensor {
 
 absl::StatusOr<std::unique_ptr<Collator>> Collator::Create(
     const proto::CollatorOptions& options,
-    const std::vector<std::string>& expected_sensor_ids, Callback callback,
-    const std::vector<std::string>& tie_order) {
+    const std::vector<std::string>& expected_sensor_ids, Callback callback) {
   if (options.max_queue_size() < 1) {
     return absl::InvalidArgumentError(
         absl::StrCat("collator.max_queue_size is ", options.max_queue_size(),
@@ -26,23 +23,19 @@ absl::StatusOr<std::unique_ptr<Collator>> Collator::Create(
   if (!callback) {
     return absl::InvalidArgumentError("the collator needs a callback");
   }
-  return std::unique_ptr<Collator>(new Collator(
-      options, expected_sensor_ids, std::move(callback), tie_order));
+  return std::unique_ptr<Collator>(
+      new Collator(options, expected_sensor_ids, std::move(callback)));
 }
 
 Collator::Collator(const proto::CollatorOptions& options,
                    const std::vector<std::string>& expected_sensor_ids,
-                   Callback callback, const std::vector<std::string>& tie_order)
+                   Callback callback)
     : max_queue_size_(static_cast<size_t>(options.max_queue_size())),
       max_lag_(common::FromSeconds(options.max_lag_seconds())),
       callback_(std::move(callback)) {
   for (const std::string& id : expected_sensor_ids) {
     queues_[id].expected = true;
     counts_[id];
-  }
-  for (size_t i = 0; i < tie_order.size(); ++i) {
-    int& rank = queues_[tie_order[i]].tie_rank;
-    rank = std::min(rank, static_cast<int>(i));
   }
 }
 
@@ -81,8 +74,8 @@ void Collator::Dispatch(const bool force) {
         continue;
       }
       const Entry& other = oldest->entries.front();
-      if (std::tie(head.time, queue.tie_rank, head.sequence) <
-          std::tie(other.time, oldest->tie_rank, other.sequence)) {
+      if (head.time < other.time ||
+          (head.time == other.time && head.sequence < other.sequence)) {
         oldest = &queue;
       }
     }

@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,9 +21,8 @@ namespace sensor {
 // Merges the message streams of several sensors into one stream ordered by
 // time, with bounded buffering (the idea of Cartographer's OrderedMultiQueue).
 //
-// Each sensor's messages are queued. The oldest queued message (ties: the
-// sensor that comes first in 'tie_order', then the one added first) is
-// dispatched when
+// Each sensor's messages are queued. The oldest queued message (ties: the one
+// added first) is dispatched when
 //  - every expected sensor has a message queued or its newest message is at
 //    or after the oldest's stamp (then nothing older can come from any of
 //    them, since each sensor's own messages arrive in order), or
@@ -53,15 +51,10 @@ class Collator {
     int64_t dispatched_without_waiting = 0;
   };
 
-  // InvalidArgument for options out of range (naming the key). At equal
-  // stamps, the sensors of 'tie_order' go first, in that order, then the
-  // others in the order their messages were added: a tie order makes the
-  // output independent of the arrival order (e.g. an IMU reading before the
-  // scan of the same stamp, however late it arrives).
+  // InvalidArgument for options out of range (naming the key).
   static absl::StatusOr<std::unique_ptr<Collator>> Create(
       const proto::CollatorOptions& options,
-      const std::vector<std::string>& expected_sensor_ids, Callback callback,
-      const std::vector<std::string>& tie_order = {});
+      const std::vector<std::string>& expected_sensor_ids, Callback callback);
 
   // Queues 'message' and dispatches what may be dispatched.
   void AddMessage(SensorMessage message);
@@ -86,14 +79,13 @@ class Collator {
   };
   struct Queue {
     bool expected = false;
-    int tie_rank = std::numeric_limits<int>::max();  // in tie_order
-    std::optional<common::Time> newest;              // of the messages added
+    std::optional<common::Time> newest;  // of the messages added
     std::deque<Entry> entries;
   };
 
   Collator(const proto::CollatorOptions& options,
            const std::vector<std::string>& expected_sensor_ids,
-           Callback callback, const std::vector<std::string>& tie_order);
+           Callback callback);
   // Dispatches the oldest queued message while 'force' or the rules allow it.
   void Dispatch(bool force);
 

@@ -87,21 +87,6 @@ TEST_F(CollatorTest, EqualStampsKeepTheOrderOfArrival) {
   EXPECT_EQ(OutIds(), (std::vector<std::string>{"b", "a", "a"}));
 }
 
-TEST(CollatorTieOrderTest, EqualStampsFollowTheTieOrderWhateverTheArrival) {
-  std::vector<std::string> out;
-  auto collator = Collator::Create(
-      Options(100, 100.), {"scan", "imu"},
-      [&out](SensorMessage message) { out.push_back(message.sensor_id); },
-      {"imu", "scan"});
-  ASSERT_TRUE(collator.ok()) << collator.status();
-  // The IMU's reading at 1.0 arrives after the scan of 1.0 and an image.
-  (*collator)->AddMessage(Scan("scan", 1.0));
-  (*collator)->AddMessage(Scan("image", 1.0));
-  (*collator)->AddMessage(Scan("imu", 1.0));
-  (*collator)->Flush();
-  EXPECT_EQ(out, (std::vector<std::string>{"imu", "scan", "image"}));
-}
-
 TEST_F(CollatorTest, ASensorWhoseNewestMessageIsNotOlderIsNotWaitedFor) {
   Make(Options(100, 100.), {"scan", "imu"});
   collator_->AddMessage(Scan("imu", 0.995));

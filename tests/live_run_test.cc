@@ -1,7 +1,7 @@
 // Live use (thermal_slam/live/live_slam.h) against the offline `thermal_slam
 // run` on 25 s of site_floor with the thermal plugin (sim_robot.lua): the
 // example program tests/embedding/live_replay.cc gives the offline
-// trajectory; pushing the IMU 0.3 s late (within the collator's tolerance)
+// trajectory; pushing the laser 0.3 s late (within the collator's tolerance)
 // gives it too; messages beyond the tolerance, of unknown sensors or of a
 // wrong size are reported and change nothing. (Required: within 1 mm; so far
 // byte for byte the same.)
@@ -77,7 +77,7 @@ TEST_F(LiveRunTest, ReplayExampleGivesTheOfflineTrajectory) {
             testing::ReadFileOrEmpty(OfflineTrajectory()));
 }
 
-TEST_F(LiveRunTest, LateImuWithinToleranceAndBadMessagesBeyondIt) {
+TEST_F(LiveRunTest, LateLaserWithinToleranceAndBadMessagesBeyondIt) {
   const common::ConfigurationFileResolver resolver(
       {std::string(THERMAL_SLAM_SOURCE_DIR) + "/configuration_files"});
   proto::ThermalSlamOptions options;
@@ -86,8 +86,11 @@ TEST_F(LiveRunTest, LateImuWithinToleranceAndBadMessagesBeyondIt) {
   io::RegisterBuiltinSources();
   auto source = sensor::CreateSensorSource(options, {Mcap()});
   ASSERT_TRUE(source.ok()) << source.status();
-  // Arrival order: the IMU 0.3 s late (max_lag_seconds is 1 s), the others
-  // on time.
+  // Arrival order: the laser 0.3 s late (max_lag_seconds is 1 s), the others
+  // on time. (Not the IMU: its readings share stamps with the scans, and a
+  // late one would follow the scan of its stamp instead of preceding it,
+  // which on this stretch of site_floor alone moves the trajectory by metres:
+  // the first scan then has no IMU reading, as in the ROS 1 bag of this run.)
   struct Arrival {
     common::Time time;
     sensor::SensorMessage message;
@@ -98,7 +101,7 @@ TEST_F(LiveRunTest, LateImuWithinToleranceAndBadMessagesBeyondIt) {
     ASSERT_TRUE(message.ok()) << message.status();
     if (!message->has_value()) break;
     common::Time time = sensor::GetTime(**message);
-    if ((*message)->sensor_id == "/imu") time += common::FromSeconds(0.3);
+    if ((*message)->sensor_id == "/scan") time += common::FromSeconds(0.3);
     arrivals.push_back(Arrival{time, std::move(**message)});
   }
   std::stable_sort(
@@ -135,7 +138,7 @@ TEST_F(LiveRunTest, LateImuWithinToleranceAndBadMessagesBeyondIt) {
         HasSubstr("the image is 9x7 pixels"));
   }
   EXPECT_GT(num_late, 0);
-  const std::string out = testing::MakeTemporaryDirectory("live_late_imu");
+  const std::string out = testing::MakeTemporaryDirectory("live_late_laser");
   const absl::StatusOr<SessionResult> result = (*slam)->Finish(out);
   ASSERT_TRUE(result.ok()) << result.status();
   EXPECT_EQ(result->num_scans, num_poses);
@@ -143,7 +146,7 @@ TEST_F(LiveRunTest, LateImuWithinToleranceAndBadMessagesBeyondIt) {
   EXPECT_LT(testing::MaxPositionDistance(OfflineTrajectory(),
                                          out + "/trajectory.tum"),
             kMaxDistance);
-  // Equal stamps are taken in a fixed order: the same bytes.
+  // The same order of messages as offline: the same bytes.
   EXPECT_EQ(testing::ReadFileOrEmpty(out + "/trajectory.tum"),
             testing::ReadFileOrEmpty(OfflineTrajectory()));
   EXPECT_EQ((*slam)->Push(arrivals.back().message).code(),

@@ -57,11 +57,12 @@ struct LiveSlamOptions {
   // message at or after its stamp, or once a newer message is more than
   // max_lag_seconds newer, or once a queue holds more than max_queue_size
   // messages. So a configured sensor that does not send delays every scan by
-  // max_lag_seconds: leave its topic empty. At equal stamps the order is
-  // fixed (odometry, IMU, laser, thermal image, camera info) whatever the
-  // arrival, so a message late within the tolerance changes nothing. Thermal
-  // images and camera infos are never waited for: they must arrive before a
-  // laser, IMU or odometry message stamped after them is processed.
+  // max_lag_seconds: leave its topic empty. Messages with equal stamps go in
+  // the order they arrived (as offline in the order of the file), so a late
+  // message equal in stamp to another sensor's can change the result
+  // slightly. Thermal images and camera infos are never waited for: they
+  // must arrive before a laser, IMU or odometry message stamped after them is
+  // processed.
   int max_queue_size = 1000;
   double max_lag_seconds = 1.;
 

@@ -44,30 +44,19 @@ absl::Status LiveSlamImpl::Start() {
   proto::CollatorOptions collator_options;
   collator_options.set_max_queue_size(live_options_.max_queue_size);
   collator_options.set_max_lag_seconds(live_options_.max_lag_seconds);
-  // Local SLAM's sensors are waited for; the camera is not. At equal stamps:
-  // odometry and IMU before the scan that needs them, then the camera (the
-  // simulator's order, and CARMEN's odometry first), whatever the arrival.
+  // Local SLAM's sensors are waited for; the camera is not.
   const proto::SensorSetupOptions& sensors = options_.sensors();
-  std::vector<std::string> expected, tie_order;
+  std::vector<std::string> expected;
   for (const std::string& topic :
-       {sensors.odometry().topic(), sensors.imu().topic(),
-        sensors.laser().topic()}) {
-    if (topic.empty()) continue;
-    expected.push_back(topic);
-    tie_order.push_back(topic);
-  }
-  for (const std::string& topic :
-       {sensors.thermal_camera().image_topic(),
-        sensors.thermal_camera().camera_info_topic()}) {
-    if (!topic.empty()) tie_order.push_back(topic);
+       {sensors.laser().topic(), sensors.imu().topic(),
+        sensors.odometry().topic()}) {
+    if (!topic.empty()) expected.push_back(topic);
   }
   absl::StatusOr<std::unique_ptr<sensor::Collator>> collator =
-      sensor::Collator::Create(
-          collator_options, expected,
-          [this](sensor::SensorMessage message) {
-            Dispatch(std::move(message));
-          },
-          tie_order);
+      sensor::Collator::Create(collator_options, expected,
+                               [this](sensor::SensorMessage message) {
+                                 Dispatch(std::move(message));
+                               });
   if (!collator.ok()) return collator.status();
   collator_ = std::move(*collator);
 
