@@ -59,8 +59,10 @@ struct LiveSlamOptions {
   // messages. So a configured sensor that does not send delays every scan by
   // max_lag_seconds: leave its topic empty. Messages with equal stamps go in
   // the order they arrived (as offline in the order of the file), so a late
-  // message equal in stamp to another sensor's can change the result
-  // slightly. Thermal images and camera infos are never waited for: they
+  // message whose stamp equals another sensor's can change the result (on
+  // the first 25 s of site_floor, seed 3, an IMU reading after instead of
+  // before the scan of its stamp moved the trajectory by metres). Thermal
+  // images and camera infos are never waited for: they
   // must arrive before a laser, IMU or odometry message stamped after them is
   // processed.
   int max_queue_size = 1000;
