@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CTest (soak_benchmark_smoke, ~20 s): soak_benchmark.sh on a 60 s recording,
-# sampled every second, to check that the RSS sampler and the report work (the
-# figures themselves are the long benchmark's business).
+# sampled every 0.1 s (its first minute, the robot standing still, maps in
+# ~2 s), to check that the RSS sampler and the report work (the figures
+# themselves are the long benchmark's business).
 # Usage: tests/benchmarks/soak_benchmark_smoke.sh PROGRAM OUT_DIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -9,7 +10,7 @@ program=${1:?usage: $0 PROGRAM OUT_DIR}
 out=${2:?usage: $0 PROGRAM OUT_DIR}
 rm -rf "$out"
 bash "$here/soak_benchmark.sh" --program="$program" --out="$out" --duration_s=60 \
-  --sample_s=1 --marks=10,30,60 > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
+  --sample_s=0.1 --marks=10,30,60 > "$out.log" 2>&1 || { cat "$out.log"; exit 1; }
 fail() { cat "$out.log"; echo "soak_benchmark_smoke: FAILED: $*" >&2; exit 1; }
 samples=$(($(wc -l < "$out/rss.tsv") - 1))
 [[ $samples -ge 3 ]] || fail "$samples RSS samples, expected >= 3"

@@ -142,10 +142,19 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
     // Frames older than every pending node's window are not needed.
     const common::Duration window =
         common::FromSeconds(options_.projection().max_image_time_offset_s());
-    const common::Time oldest_needed =
+    common::Time oldest_needed =
         trajectory.pending.empty()
             ? image->time - window
             : std::min(trajectory.pending.front().time, image->time) - window;
+    // Thermal odometry uses the frames up to each scan: keep those of the
+    // scans still to come when the camera runs ahead of the laser (before
+    // the first scan, at most 10 s of them).
+    if (options_.odometry().enabled()) {
+      oldest_needed = std::min(
+          oldest_needed, trajectory.newest_scan.has_value()
+                             ? *trajectory.newest_scan - window
+                             : image->time - common::FromSeconds(10.));
+    }
     while (trajectory.images.size() > 1 &&
            trajectory.images.front().raw.time < oldest_needed) {
       trajectory.images.pop_front();
@@ -218,7 +227,8 @@ void ThermalPlugin::ProcessPending(TrajectoryState* trajectory,
 }
 
 ThermalPlugin::Image* ThermalPlugin::NearestImage(TrajectoryState* trajectory,
-                                                  const common::Time time) {
+                                                  const common::Time time,
+                                                  const bool not_after) {
   const common::Duration window =
       common::FromSeconds(options_.projection().max_image_time_offset_s());
   const auto distance = [time](const Image& image) {
@@ -227,7 +237,10 @@ ThermalPlugin::Image* ThermalPlugin::NearestImage(TrajectoryState* trajectory,
   };
   Image* nearest = nullptr;
   for (Image& image : trajectory->images) {
-    if (distance(image) > window || image.decode_failed) continue;
+    if (distance(image) > window || image.decode_failed ||
+        (not_after && image.raw.time > time)) {
+      continue;
+    }
     if (nearest == nullptr || distance(image) < distance(*nearest)) {
       nearest = &image;
     }
@@ -733,7 +746,10 @@ std::optional<ThermalPlugin::OdometryFrame> ThermalPlugin::MakeOdometryFrame(
   common::Time image_time;
   {
     absl::MutexLock lock(&mutex_);
-    Image* const nearest = NearestImage(trajectory, scan.time);
+    // Frames up to the scan only: what has arrived by then in stamp order,
+    // so a camera whose messages run ahead of the laser changes nothing.
+    Image* const nearest =
+        NearestImage(trajectory, scan.time, /*not_after=*/true);
     if (nearest == nullptr ||
         (trajectory->newest_texture_image.has_value() &&
          nearest->raw.time <= *trajectory->newest_texture_image) ||
@@ -844,6 +860,7 @@ void ThermalPlugin::AddScan(const Scan& scan) {
   if (!odometry.enabled()) return;
   const auto start = std::chrono::steady_clock::now();
   TrajectoryState& trajectory = GetTrajectory(scan.trajectory_id);
+  trajectory.newest_scan = scan.time;
   std::optional<OdometryFrame> frame;
   if (trajectory.refined_frame.has_value() &&
       trajectory.refined_frame->time == scan.time) {

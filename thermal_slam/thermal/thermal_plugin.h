@@ -141,6 +141,8 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
     // frame RefineAlong made for AddScan of the same scan.
     std::optional<WallTextureMap> texture;
     std::optional<common::Time> newest_texture_image;
+    // The newest scan the odometry saw: its frames are kept until then.
+    std::optional<common::Time> newest_scan;
     std::optional<OdometryFrame> refined_frame;
   };
 
@@ -176,9 +178,10 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // The clouds made before OnNode(node_id) (all of them for no node).
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
   CloudsBefore(const std::optional<mapping::NodeId>& node_id) const;
-  // The frame nearest to 'time' within max_image_time_offset_s and its
-  // decoded image (null if there is none or it does not decode).
-  Image* NearestImage(TrajectoryState* trajectory, common::Time time)
+  // The frame nearest to 'time' within max_image_time_offset_s (not after
+  // it if 'not_after'), null if there is none.
+  Image* NearestImage(TrajectoryState* trajectory, common::Time time,
+                      bool not_after = false)
       ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_);
   // Decodes 'image' once; false (and counted) if it does not decode.
   bool Decode(const CameraProjector& projector, Image* image)
