@@ -337,15 +337,18 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
     refiner_scan.time = scan.time;
     refiner_scan.gravity_alignment = gravity_alignment;
     refiner_scan.returns = &returns;
+    // The prediction's motion from the scan to 't', from wherever local_pose
+    // is (before and after the refinement; the extrapolator's pose at the
+    // scan's time is the same before and after AddPose).
+    refiner_scan.local_pose_at = [this, &local_pose, &scan](common::Time t) {
+      return local_pose * extrapolator_.ExtrapolatePose(scan.time).inverse() *
+             extrapolator_.ExtrapolatePose(t);
+    };
   }
   bool refined = false;
   if (pose_refiner_ != nullptr && !unconstrained_direction.isZero() &&
       extrapolator_.HasPose()) {
     refiner_scan.local_pose = local_pose;
-    refiner_scan.local_pose_at = [this, &local_pose, &scan](common::Time t) {
-      return local_pose * extrapolator_.ExtrapolatePose(scan.time).inverse() *
-             extrapolator_.ExtrapolatePose(t);
-    };
     const std::optional<double> shift =
         pose_refiner_->RefineAlong(refiner_scan, unconstrained_direction);
     if (shift.has_value()) {
@@ -366,12 +369,6 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   extrapolator_.AddPose(scan.time, local_pose);
   if (pose_refiner_ != nullptr) {
     refiner_scan.local_pose = local_pose;
-    refiner_scan.local_pose_at = [this, &local_pose](common::Time t) {
-      return local_pose *
-             extrapolator_.ExtrapolatePose(extrapolator_.last_pose_time())
-                 .inverse() *
-             extrapolator_.ExtrapolatePose(t);
-    };
     pose_refiner_->AddScan(refiner_scan);
   }
 
