@@ -70,8 +70,8 @@ IncludeLoad LoadInclude(lua_State* L, LoadContext* context,
     lua_concat(L, 2);
     return IncludeLoad::kFailed;
   }
-  return luaL_loadbufferx(L, code->data(), code->size(),
-                          ("@" + *path).c_str(), "t") == LUA_OK
+  return luaL_loadbufferx(L, code->data(), code->size(), ("@" + *path).c_str(),
+                          "t") == LUA_OK
              ? IncludeLoad::kLoaded
              : IncludeLoad::kFailed;
 }

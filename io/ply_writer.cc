@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "absl/numeric/int128.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
-#include "absl/numeric/int128.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "io/atomic_file.h"

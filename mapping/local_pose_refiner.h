@@ -42,8 +42,8 @@ class LocalPoseRefiner {
   // local frame), along which the laser fixed nothing; nullopt when this
   // refiner cannot tell either (no data, or data without information along
   // it).
-  virtual std::optional<double> RefineAlong(const Scan& scan,
-                                            const Eigen::Vector2d& direction) = 0;
+  virtual std::optional<double> RefineAlong(
+      const Scan& scan, const Eigen::Vector2d& direction) = 0;
 
   // The scan's final pose (refined or not): what it saw can be remembered.
   virtual void AddScan(const Scan& scan) = 0;

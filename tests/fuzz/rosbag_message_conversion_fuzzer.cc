@@ -10,8 +10,8 @@
 #include <string>
 #include <type_traits>
 
-#include "io/rosbag_message_conversion.h"
 #include "io/ros2_messages.h"
+#include "io/rosbag_message_conversion.h"
 #include "proto/sensor_options.pb.h"
 #include "tests/fuzz/ros2_message_types.h"
 

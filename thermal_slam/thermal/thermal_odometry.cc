@@ -48,8 +48,8 @@ std::optional<AlongRegistration> SearchAlong(
   int best = -1;
   for (int k = -num_steps; k <= num_steps; ++k) {
     const float s = static_cast<float>(k * step);
-    costs.push_back(
-        CostAt(points, map, Eigen::Vector3f(s * along.x(), s * along.y(), 0.f)));
+    costs.push_back(CostAt(points, map,
+                           Eigen::Vector3f(s * along.x(), s * along.y(), 0.f)));
     if (costs.back().num_points < min_points) return std::nullopt;
     if (best < 0 || costs.back().variance < costs[best].variance) {
       best = static_cast<int>(costs.size()) - 1;
@@ -122,9 +122,8 @@ std::optional<AlongRegistration> RegisterAlong(
     if (!half.has_value()) return std::nullopt;
     half_shifts[h] = half->shift;
   }
-  result->shift_stddev =
-      std::max(result->shift_stddev,
-               0.5 * std::abs(half_shifts[0] - half_shifts[1]));
+  result->shift_stddev = std::max(
+      result->shift_stddev, 0.5 * std::abs(half_shifts[0] - half_shifts[1]));
   return result;
 }
 

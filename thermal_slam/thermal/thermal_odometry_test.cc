@@ -46,8 +46,9 @@ std::vector<Eigen::Vector2f> Normals(size_t n) {
 
 // Patches 0.1-0.3 m wide and half a degree deep, as curing concrete shows.
 float Patchy(float x, float z) {
-  return 20.f + 0.5f * std::sin(2.f * M_PI * x / 0.37f) *
-                    std::cos(2.f * M_PI * z / 0.53f) +
+  return 20.f +
+         0.5f * std::sin(2.f * M_PI * x / 0.37f) *
+             std::cos(2.f * M_PI * z / 0.53f) +
          0.3f * std::sin(2.f * M_PI * x / 0.11f + 1.f);
 }
 
@@ -89,15 +90,17 @@ TEST(ThermalOdometryTest, NeedsOverlapAndAWallAlongTheDirection) {
   const std::vector<TexturePoint> frame = Wall(0.2f, 0.8f, 0.f, Patchy);
   const std::vector<Eigen::Vector2f> facing(frame.size(),
                                             Eigen::Vector2f(1.f, 0.f));
-  EXPECT_FALSE(RegisterAlong(frame, facing, map, Eigen::Vector2d::UnitX(),
-                             Options())
-                   .has_value());
+  EXPECT_FALSE(
+      RegisterAlong(frame, facing, map, Eigen::Vector2d::UnitX(), Options())
+          .has_value());
 }
 
 TEST(ThermalOdometryTest, AShiftBeyondTheWindowIsNotTakenForItsEdge) {
   // The cost falls towards the window's edge and beyond (its minimum at
   // 0.3 m): no shift at the edge is taken for the answer.
-  const Texture bowl = [](float x, float) { return 20.f + (x - 2.f) * (x - 2.f); };
+  const Texture bowl = [](float x, float) {
+    return 20.f + (x - 2.f) * (x - 2.f);
+  };
   WallTextureMap map(0.02, 1000000);
   map.Insert(Wall(0.f, 4.f, 0.f, bowl), 1.);
   const std::vector<TexturePoint> frame = Wall(1.f, 3.f, 0.3f, bowl);

@@ -150,10 +150,10 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
     // scans still to come when the camera runs ahead of the laser (before
     // the first scan, at most 10 s of them).
     if (options_.odometry().enabled()) {
-      oldest_needed = std::min(
-          oldest_needed, trajectory.newest_scan.has_value()
-                             ? *trajectory.newest_scan - window
-                             : image->time - common::FromSeconds(10.));
+      oldest_needed =
+          std::min(oldest_needed, trajectory.newest_scan.has_value()
+                                      ? *trajectory.newest_scan - window
+                                      : image->time - common::FromSeconds(10.));
     }
     while (trajectory.images.size() > 1 &&
            trajectory.images.front().raw.time < oldest_needed) {
@@ -760,7 +760,8 @@ std::optional<ThermalPlugin::OdometryFrame> ThermalPlugin::MakeOdometryFrame(
     image_time = nearest->raw.time;
   }
   // The camera where the motion prediction puts it at the frame's stamp.
-  const common::Rigid3d scan_pose = common::Rigid3d::FromRigid2(scan.local_pose);
+  const common::Rigid3d scan_pose =
+      common::Rigid3d::FromRigid2(scan.local_pose);
   const NodePoseHistory::Pose at_image{
       common::Rigid3d::FromRigid2(scan.local_pose_at(image_time)),
       scan.gravity_alignment};
@@ -769,8 +770,8 @@ std::optional<ThermalPlugin::OdometryFrame> ThermalPlugin::MakeOdometryFrame(
           .inverse() *
       scan_pose;
   proto::ThermalProjectionOptions projection = options_.projection();
-  projection.set_max_viewing_range(
-      std::min(projection.max_viewing_range(), options_.odometry().max_range()));
+  projection.set_max_viewing_range(std::min(projection.max_viewing_range(),
+                                            options_.odometry().max_range()));
   const ThermalCloud cloud = ComputeThermalCloud(
       ComputeWallColumns(*scan.returns, options_.extrusion(), projection),
       *heights_, camera_from_scan, projector, celsius, projection);
@@ -823,15 +824,16 @@ std::optional<double> ThermalPlugin::RefineAlong(
   std::optional<OdometryFrame> frame = MakeOdometryFrame(&trajectory, scan);
   std::optional<AlongRegistration> registration;
   if (frame.has_value() && trajectory.texture.has_value()) {
-    registration = RegisterAlong(InLocalFrame(frame->points, scan.local_pose),
-                                 RotatedNormals(frame->normals, scan.local_pose),
-                                 *trajectory.texture, direction, odometry);
+    registration =
+        RegisterAlong(InLocalFrame(frame->points, scan.local_pose),
+                      RotatedNormals(frame->normals, scan.local_pose),
+                      *trajectory.texture, direction, odometry);
   }
   const bool fixed = registration.has_value() &&
                      registration->shift_stddev <= odometry.max_shift_stddev();
 
   VLOG(2) << "thermal odometry at " << common::ToString(scan.time) << ": "
-          << (!frame.has_value()       ? "no new frame"
+          << (!frame.has_value()          ? "no new frame"
               : !registration.has_value() ? "no registration"
                                           : "shift ")
           << (registration.has_value() ? registration->shift : 0.) << " +- "
@@ -878,8 +880,7 @@ void ThermalPlugin::AddScan(const Scan& scan) {
                              common::ToSeconds(scan.time));
   trajectory.newest_texture_image = frame->image_time;
   absl::MutexLock lock(&mutex_);
-  statistics_.num_texture_voxels +=
-      trajectory.texture->num_voxels() - before;
+  statistics_.num_texture_voxels += trajectory.texture->num_voxels() - before;
   statistics_.odometry_seconds += SecondsSince(start);
 }
 

@@ -35,13 +35,13 @@ void WallTextureMap::Insert(const std::vector<TexturePoint>& points,
                             const double time_s) {
   const double inverse = 1. / voxel_size_;
   for (const TexturePoint& point : points) {
-    if (!std::isfinite(point.temperature) ||
-        !point.position.allFinite()) {
+    if (!std::isfinite(point.temperature) || !point.position.allFinite()) {
       continue;
     }
-    Voxel& voxel = voxels_[Key(std::lround(std::floor(point.position.x() * inverse)),
-                               std::lround(std::floor(point.position.y() * inverse)),
-                               std::lround(std::floor(point.position.z() * inverse)))];
+    Voxel& voxel =
+        voxels_[Key(std::lround(std::floor(point.position.x() * inverse)),
+                    std::lround(std::floor(point.position.y() * inverse)),
+                    std::lround(std::floor(point.position.z() * inverse)))];
     voxel.temperature_sum += point.temperature;
     voxel.count += 1.f;
     voxel.last_seen_s = time_s;
