@@ -62,6 +62,28 @@ function APPEND(a, b)
   return a
 end
 
+-- The errors of a real thermal camera (proto SimCameraRealismOptions), here
+-- all neutral. Not part of SCENARIO: the camera is ideal unless a scenario sets
+--   scenario.thermal_camera.realism = CAMERA_REALISM
+-- and changes the values it wants (see site_floor_real_camera.lua).
+CAMERA_REALISM = {
+  offset_celsius = 0.,            -- degC added to every reading
+  gain = 1.,                      -- reading = gain * apparent degC + ...
+  drift_celsius_per_10_min = 0.,  -- degC per 600 s of run time
+  flat_field_interval_s = 0.,     -- s between flat-field steps (0: none)
+  flat_field_max_step_celsius = 0.,  -- each step uniform in +- this (degC)
+  vignetting_corner_celsius = 0.,    -- degC at the corners, ~ r^2
+  -- 1: black bodies (no reflection).
+  emissivity = { concrete = 1., glass = 1., obstacle = 1., floor = 1.,
+                 ceiling = 1. },
+  reflected_temperature_celsius = 20.,  -- degC of the reflected surroundings
+  time_offset_s = 0.,                   -- stamp minus exposure (s)
+  -- The true mounting minus the stated laser_from_camera (m; roll, pitch,
+  -- yaw in degrees).
+  mounting_error_translation = { x = 0., y = 0., z = 0. },
+  mounting_error_degrees = { x = 0., y = 0., z = 0. },
+}
+
 SCENARIO = {
   name = "unnamed",
   -- 2026-06-01T08:00:00Z, the moment the site's concrete was poured.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/match.h"
@@ -228,6 +230,48 @@ absl::Status ValidateScenario(const proto::SimulationOptions& options) {
   check.Expect(camera.min_pixels_for_seen_face() >= 1,
                "thermal_camera.min_pixels_for_seen_face", ">= 1",
                camera.min_pixels_for_seen_face());
+
+  if (camera.has_realism()) {
+    const proto::SimCameraRealismOptions& realism = camera.realism();
+    const std::string key = "thermal_camera.realism.";
+    check.Finite(realism.offset_celsius(), key + "offset_celsius");
+    check.Positive(realism.gain(), key + "gain");
+    check.Finite(realism.drift_celsius_per_10_min(),
+                 key + "drift_celsius_per_10_min");
+    check.NonNegative(realism.flat_field_interval_s(),
+                      key + "flat_field_interval_s");
+    check.NonNegative(realism.flat_field_max_step_celsius(),
+                      key + "flat_field_max_step_celsius");
+    check.Finite(realism.vignetting_corner_celsius(),
+                 key + "vignetting_corner_celsius");
+    const proto::SimEmissivityOptions& e = realism.emissivity();
+    for (const auto& [value, name] :
+         {std::pair<double, const char*>{e.concrete(), "concrete"},
+          {e.glass(), "glass"},
+          {e.obstacle(), "obstacle"},
+          {e.floor(), "floor"},
+          {e.ceiling(), "ceiling"}}) {
+      check.Expect(value > 0. && value <= 1., key + "emissivity." + name,
+                   "in (0, 1]", value);
+    }
+    check.Expect(std::isfinite(realism.reflected_temperature_celsius()) &&
+                     realism.reflected_temperature_celsius() > -273.15,
+                 key + "reflected_temperature_celsius", "above -273.15 degC",
+                 realism.reflected_temperature_celsius());
+    check.Expect(std::isfinite(realism.time_offset_s()) &&
+                     std::abs(realism.time_offset_s()) <= 1.,
+                 key + "time_offset_s", "within [-1, 1] s",
+                 realism.time_offset_s());
+    for (const auto& [v, name] :
+         {std::pair<proto::Vector3d, const char*>{
+              realism.mounting_error_translation(),
+              "mounting_error_translation"},
+          {realism.mounting_error_degrees(), "mounting_error_degrees"}}) {
+      check.Finite(v.x(), key + name + ".x");
+      check.Finite(v.y(), key + name + ".y");
+      check.Finite(v.z(), key + name + ".z");
+    }
+  }
 
   const proto::SimTemperatureOptions& temperature = options.temperature();
   check.Positive(temperature.hydration_peak_hours(),

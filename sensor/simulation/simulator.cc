@@ -81,6 +81,9 @@ absl::StatusOr<std::unique_ptr<Simulator>> Simulator::Create(
   simulator->camera_ = std::make_unique<ThermalCameraModel>(
       o.thermal_camera(), simulator->scene_.get(), simulator->field_.get(),
       simulator->trajectory_.get());
+  // A stream of its own: the realism never shifts the noise draws.
+  std::mt19937_64 realism_random = MakeEngine(seed, "thermal_camera_realism");
+  simulator->camera_->DrawFlatFieldSteps(o.duration_s(), &realism_random);
   return simulator;
 }
 

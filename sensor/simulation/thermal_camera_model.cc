@@ -21,6 +21,29 @@ constexpr double kCameraMaxDistance = 1000.;
 
 }  // namespace
 
+double ApparentTemperature(const double surface_celsius,
+                           const double emissivity,
+                           const double reflected_celsius) {
+  const double surface = surface_celsius + kZeroCelsiusInKelvin;
+  const double reflected = reflected_celsius + kZeroCelsiusInKelvin;
+  const double radiance = emissivity * std::pow(surface, 4.) +
+                          (1. - emissivity) * std::pow(reflected, 4.);
+  return std::pow(radiance, 0.25) - kZeroCelsiusInKelvin;
+}
+
+common::Rigid3d TrueLaserFromCamera(
+    const common::Rigid3d& stated,
+    const proto::SimCameraRealismOptions& realism) {
+  const proto::Vector3d& degrees = realism.mounting_error_degrees();
+  const common::Rigid3d error = common::Rigid3d::FromRollPitchYaw(
+      Eigen::Vector3d::Zero(), common::DegToRad(degrees.x()),
+      common::DegToRad(degrees.y()), common::DegToRad(degrees.z()));
+  const proto::Vector3d& t = realism.mounting_error_translation();
+  return common::Rigid3d(
+      stated.translation() + Eigen::Vector3d(t.x(), t.y(), t.z()),
+      (error.rotation() * stated.rotation()).normalized());
+}
+
 uint16_t CelsiusToCentikelvin(double celsius) {
   const double centikelvin =
       std::round((celsius + kZeroCelsiusInKelvin) * 100.);
@@ -57,7 +80,12 @@ ThermalCameraModel::ThermalCameraModel(
       scene_(scene),
       field_(field),
       trajectory_(trajectory),
-      laser_from_camera_(common::ToRigid3(options.laser_from_camera())),
+      laser_from_camera_(
+          options.has_realism()
+              ? TrueLaserFromCamera(
+                    common::ToRigid3(options.laser_from_camera()),
+                    options.realism())
+              : common::ToRigid3(options.laser_from_camera())),
       distortion_(options.distortion_coefficients().begin(),
                   options.distortion_coefficients().end()) {
   const double f =
@@ -91,6 +119,61 @@ CameraCalibration ThermalCameraModel::Calibration(common::Time time) const {
   return calibration;
 }
 
+double ThermalCameraModel::Emissivity(const Material material) const {
+  const proto::SimEmissivityOptions& e = options_.realism().emissivity();
+  switch (material) {
+    case Material::kConcrete:
+      return e.concrete();
+    case Material::kGlass:
+      return e.glass();
+    case Material::kObstacle:
+      return e.obstacle();
+    case Material::kFloor:
+      return e.floor();
+    case Material::kCeiling:
+      return e.ceiling();
+  }
+  return 1.;
+}
+
+void ThermalCameraModel::DrawFlatFieldSteps(const double duration_s,
+                                            std::mt19937_64* random) {
+  flat_field_offsets_.clear();
+  if (!options_.has_realism()) return;
+  const proto::SimCameraRealismOptions& realism = options_.realism();
+  if (!(realism.flat_field_interval_s() > 0.)) return;
+  std::uniform_real_distribution<double> step(
+      -realism.flat_field_max_step_celsius(),
+      realism.flat_field_max_step_celsius());
+  const int segments = static_cast<int>(
+      std::floor(duration_s / realism.flat_field_interval_s()));
+  flat_field_offsets_.push_back(0.);
+  for (int k = 1; k <= segments; ++k) {
+    flat_field_offsets_.push_back(flat_field_offsets_.back() + step(*random));
+  }
+}
+
+double ThermalCameraModel::FlatFieldOffset(const double exposure_s) const {
+  if (flat_field_offsets_.empty() || !(exposure_s > 0.)) return 0.;
+  const size_t segment = static_cast<size_t>(
+      std::floor(exposure_s / options_.realism().flat_field_interval_s()));
+  return flat_field_offsets_[std::min(segment, flat_field_offsets_.size() - 1)];
+}
+
+double ThermalCameraModel::Reading(const double apparent_celsius, const int u,
+                                   const int v, const double exposure_s) const {
+  if (!options_.has_realism()) return apparent_celsius;
+  const proto::SimCameraRealismOptions& realism = options_.realism();
+  const double du = u - K_(0, 2), dv = v - K_(1, 2);
+  const double corner_squared =
+      K_(0, 2) * K_(0, 2) + K_(1, 2) * K_(1, 2);  // centre to pixel (0, 0)
+  return realism.gain() * apparent_celsius + realism.offset_celsius() +
+         realism.drift_celsius_per_10_min() * exposure_s / 600. +
+         FlatFieldOffset(exposure_s) +
+         realism.vignetting_corner_celsius() * (du * du + dv * dv) /
+             corner_squared;
+}
+
 ThermalImage ThermalCameraModel::Render(common::Time run_start, double elapsed,
                                         std::mt19937_64* random,
                                         std::vector<FaceId>* faces,
@@ -100,8 +183,11 @@ ThermalImage ThermalCameraModel::Render(common::Time run_start, double elapsed,
   image.frame_id = options_.frame_id();
   image.encoding = "16UC1";
   image.pixels = cv::Mat(options_.height(), options_.width(), CV_16UC1);
+  const bool realism = options_.has_realism();
+  const double exposure =
+      realism ? elapsed - options_.realism().time_offset_s() : elapsed;
   const common::Rigid3d world_from_camera =
-      trajectory_->WorldFromLaser(elapsed) * laser_from_camera_;
+      trajectory_->WorldFromLaser(exposure) * laser_from_camera_;
   const Eigen::Matrix3d rotation =
       world_from_camera.rotation().toRotationMatrix();
   const Eigen::Vector3d origin = world_from_camera.translation();
@@ -120,6 +206,14 @@ ThermalImage ThermalCameraModel::Render(common::Time run_start, double elapsed,
         if (hit.has_value()) {
           temperatures[index] = field_->Temperature(*hit);
           pixel_faces[index] = hit->face;
+          if (realism) {
+            temperatures[index] = ApparentTemperature(
+                temperatures[index], Emissivity(hit->material),
+                options_.realism().reflected_temperature_celsius());
+          }
+        }
+        if (realism) {
+          temperatures[index] = Reading(temperatures[index], u, v, exposure);
         }
       }
     }
