@@ -88,11 +88,14 @@ std::string SerializePly(const PlyVertices& vertices,
                          const std::string& comment) {
   std::string header = "ply\nformat binary_little_endian 1.0\n";
   if (!comment.empty()) {
-    std::string line = comment;
-    for (char& c : line) {
-      if (c == '\n' || c == '\r') c = ' ';
+    // One comment line per line of 'comment'.
+    for (absl::string_view line : absl::StrSplit(comment, '\n')) {
+      std::string text(line);
+      for (char& c : text) {
+        if (c == '\r') c = ' ';
+      }
+      absl::StrAppend(&header, "comment ", text, "\n");
     }
-    absl::StrAppend(&header, "comment ", line, "\n");
   }
   absl::StrAppend(&header, "element vertex ", vertices.num_vertices(), "\n");
   size_t stride = 0;

@@ -46,7 +46,8 @@ class PlyVertices {
 };
 
 // The file's bytes: binary little-endian PLY 1.0 with one "vertex" element.
-// 'comment' (one line, may be empty) goes into the header.
+// 'comment' (may be empty) goes into the header, a "comment" line for each of
+// its '\n'-separated lines.
 std::string SerializePly(const PlyVertices& vertices,
                          const std::string& comment);
 

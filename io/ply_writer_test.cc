@@ -35,6 +35,18 @@ TEST(PlyWriterTest, HeaderAndLittleEndianBody) {
   EXPECT_EQ(static_cast<unsigned char>(bytes[header.size() + 8]), 0);
 }
 
+TEST(PlyWriterTest, EveryLineOfTheCommentIsACommentLine) {
+  const std::string bytes = SerializePly(Example(), "first\nsecond\r\nthird");
+  EXPECT_THAT(bytes, HasSubstr("format binary_little_endian 1.0\ncomment "
+                               "first\ncomment second \ncomment third\n"
+                               "element vertex 3\n"));
+  const std::string path = ::testing::TempDir() + "/ply_comments.ply";
+  ASSERT_TRUE(WritePly(path, Example(), "first\nsecond").ok());
+  const absl::StatusOr<PlyVertices> read = ReadPly(path);
+  ASSERT_TRUE(read.ok()) << read.status();
+  EXPECT_EQ(read->num_vertices(), 3u);
+}
+
 TEST(PlyWriterTest, RoundTripsThroughAFile) {
   const std::string path = ::testing::TempDir() + "/ply_round_trip.ply";
   ASSERT_TRUE(WritePly(path, Example(), "").ok());
