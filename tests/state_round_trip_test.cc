@@ -3,12 +3,19 @@
 // loading the state into a map builder and saving it again gives the same
 // file; `info` summarises it and names a damaged file.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "io/ply_writer.h"
+#include "io/tum_trajectory.h"
 #include "mapping/map_builder.h"
 #include "tests/testing/run_program.h"
 #include "thermal_slam/state/state_builder.h"
@@ -132,6 +139,103 @@ TEST_F(StateRoundTripTest, InfoSummarisesAndDamageIsReported) {
                                 " --output_dir=" + *out_ + "/unused");
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_THAT(result.output, HasSubstr(damaged));
+  }
+}
+
+// Two probes at thermal map points, read 2 degC below what the map says there
+// (the map value is the mean within 10 cm: close to the point's own).
+std::string ProbeCsv(const std::string& out, const std::string& extra_row) {
+  const absl::StatusOr<std::vector<io::TimedPose>> poses =
+      io::ReadTumTrajectory(out + "/trajectory.tum");
+  EXPECT_TRUE(poses.ok()) << poses.status();
+  const double time = 0.5e-9 * (common::ToNanoseconds(poses->front().time) +
+                                common::ToNanoseconds(poses->back().time));
+  const absl::StatusOr<io::PlyVertices> map =
+      io::ReadPly(out + "/thermal_map.ply");
+  EXPECT_TRUE(map.ok()) << map.status();
+  const std::vector<float>& x = *map->FloatProperty("x");
+  const std::vector<float>& y = *map->FloatProperty("y");
+  const std::vector<float>& z = *map->FloatProperty("z");
+  const std::vector<float>& t = *map->FloatProperty("temperature");
+  // The coldest and the warmest point.
+  const size_t cold = std::min_element(t.begin(), t.end()) - t.begin();
+  const size_t warm = std::max_element(t.begin(), t.end()) - t.begin();
+  std::string csv = "time,x,y,z,temperature_c\n";
+  for (const size_t i : {cold, warm}) {
+    absl::StrAppendFormat(&csv, "%.3f,%.4f,%.4f,%.4f,%.3f\n", time, x[i], y[i],
+                          z[i], t[i] - 2.);
+  }
+  absl::StrAppend(&csv, extra_row);
+  return csv;
+}
+
+TEST_F(StateRoundTripTest, ExportAnchorsTheThermalMapToProbes) {
+  const std::string dir = testing::MakeTemporaryDirectory("state_probes");
+  const std::string csv = dir + "/probes.csv";
+  std::ofstream(csv) << ProbeCsv(*out_, "");
+  const std::string exported = dir + "/anchored";
+  const auto result = testing::RunThermalSlam(
+      "export --state=" + *out_ + "/state.pbstream --output_dir=" + exported +
+      " --reference_temperatures=" + csv);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("2 probes): fitted offset and gain"));
+  EXPECT_THAT(result.output, HasSubstr("  line 2 ("));
+  EXPECT_THAT(result.output, HasSubstr("  line 3 ("));
+  const std::string ply =
+      testing::ReadFileOrEmpty(exported + "/thermal_map.ply");
+  EXPECT_THAT(ply, HasSubstr("\ncomment temperatures anchored to 2 contact "
+                             "probe(s) of "));
+  EXPECT_THAT(ply, HasSubstr("\ncomment probe line 2 at ("));
+  EXPECT_THAT(ply, HasSubstr("\ncomment probe line 3 at ("));
+  // The map reads about 2 degC colder; the rest as without probes.
+  const absl::StatusOr<io::PlyVertices> before =
+      io::ReadPly(*out_ + "/thermal_map.ply");
+  const absl::StatusOr<io::PlyVertices> after =
+      io::ReadPly(exported + "/thermal_map.ply");
+  ASSERT_TRUE(before.ok() && after.ok());
+  ASSERT_EQ(before->num_vertices(), after->num_vertices());
+  double shift = 0.;
+  const std::vector<float>& t0 = *before->FloatProperty("temperature");
+  const std::vector<float>& t1 = *after->FloatProperty("temperature");
+  for (size_t i = 0; i < t0.size(); ++i) shift += t1[i] - t0[i];
+  EXPECT_NEAR(shift / t0.size(), -2., 0.5);
+  EXPECT_EQ(testing::ReadFileOrEmpty(*out_ + "/trajectory.tum"),
+            testing::ReadFileOrEmpty(exported + "/trajectory.tum"));
+}
+
+TEST_F(StateRoundTripTest, BadProbesAreErrorsNamingTheLineAndWriteNothing) {
+  const std::string dir = testing::MakeTemporaryDirectory("state_bad_probes");
+  for (const auto& [row, message] :
+       {std::pair<std::string, std::string>{"1,2,3\n",
+                                            "probes.csv:4: expected 5 columns"},
+        {"1780387200,0,0,x,20\n",
+         "probes.csv:4: column 4 (z): expected a "
+         "finite number, got \"x\""},
+        {"0,0,0,1,20\n", "probes.csv:4: time 0.000 s is outside the session"},
+        {"", ""}}) {
+    std::string csv = ProbeCsv(*out_, row);
+    std::string expected = message;
+    if (row.empty()) {
+      // A probe 5 m above the first one: no wall point near it.
+      const size_t start = csv.find('\n') + 1;
+      const size_t end = csv.find('\n', start);
+      std::vector<std::string> fields =
+          absl::StrSplit(csv.substr(start, end - start), ',');
+      fields[3] = absl::StrCat(std::stod(fields[3]) + 5.);
+      csv = absl::StrCat(csv, absl::StrJoin(fields, ","), "\n");
+      expected = "m from the nearest wall point of the thermal map";
+    }
+    std::ofstream(dir + "/probes.csv") << csv;
+    const std::string exported = dir + "/out";
+    const auto result = testing::RunThermalSlam(
+        "export --state=" + *out_ + "/state.pbstream --output_dir=" + exported +
+        " --reference_temperatures=" + dir + "/probes.csv");
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_THAT(result.output, HasSubstr(expected));
+    if (row.empty()) {
+      EXPECT_THAT(result.output, HasSubstr("probes.csv:4: "));
+    }
+    EXPECT_FALSE(std::filesystem::exists(exported)) << expected;
   }
 }
 

@@ -95,6 +95,8 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   live_options.site_name = run_options.site_name;
   live_options.hours_since_pour = run_options.hours_since_pour;
   live_options.inputs = run_options.inputs;
+  live_options.reference_temperatures = run_options.reference_temperatures;
+  live_options.reference_max_distance = run_options.reference_max_distance;
   absl::StatusOr<std::unique_ptr<LiveSlam>> slam =
       LiveSlam::Create(options, std::move(live_options));
   if (!slam.ok()) return slam.status();

@@ -8,6 +8,7 @@
 #include "absl/status/statusor.h"
 #include "proto/thermal_slam_options.pb.h"
 #include "thermal_slam/live/session_result.h"
+#include "thermal_slam/thermal/reference_temperatures.h"
 
 namespace thermal_slam {
 
@@ -31,6 +32,9 @@ struct OfflineRunOptions {
   // from the first input's file name without its extension.
   std::string site_name;
   std::optional<double> hours_since_pour;
+  // LiveSlamOptions::reference_temperatures and reference_max_distance.
+  std::optional<thermal::ReferenceReadings> reference_temperatures;
+  double reference_max_distance = 0.10;
 };
 
 // What the run did and wrote (the report and input_status are the source's).

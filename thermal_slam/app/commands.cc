@@ -46,18 +46,22 @@ const std::vector<Command>& AllCommands() {
        "thermal_slam run [--configuration_directory=DIR] "
        "--configuration_basename=ROBOT.lua --input=FILE [--input=FILE2 ...] "
        "--output_dir=OUT [--load_state=FILE [--localize_only]] "
-       "[--site_name=NAME] [--hours_since_pour=H] [--allow_missing_thermal]",
+       "[--site_name=NAME] [--hours_since_pour=H] [--allow_missing_thermal] "
+       "[--reference_temperatures=FILE.csv [--reference_max_distance=M]]",
        {"configuration_directory", "configuration_basename", "input",
         "output_dir", "progress", "load_state", "localize_only", "site_name",
-        "hours_since_pour", "allow_missing_thermal"},
+        "hours_since_pour", "allow_missing_thermal", "reference_temperatures",
+        "reference_max_distance"},
        &RunRunCommand},
       {"export",
        "Write the outputs `run` wrote (trajectory, maps, thermal map) from a "
        "state file, byte for byte.",
        "thermal_slam export --state=FILE --output_dir=DIR [--format=mcap] "
+       "[--reference_temperatures=FILE.csv [--reference_max_distance=M]] "
        "(mcap: also DIR/outputs.mcap with /trajectory, /map, /thermal_map as "
        "ROS 2 messages)",
-       {"state", "output_dir", "format"},
+       {"state", "output_dir", "format", "reference_temperatures",
+        "reference_max_distance"},
        &RunExportCommand},
       {"info",
        "Summarise a state file: versions, session, trajectories, "

@@ -2,14 +2,18 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "gflags/gflags.h"
+#include "thermal_slam/app/run_command.h"
 #include "thermal_slam/state/state_file.h"
 #include "thermal_slam/state/state_mcap.h"
 #include "thermal_slam/state/state_outputs.h"
 
 DECLARE_string(output_dir);
 DECLARE_string(format);
+DECLARE_string(reference_temperatures);
+DECLARE_double(reference_max_distance);
 DEFINE_string(state, "", "export, info: the state file (OUT/state.pbstream).");
 
 namespace thermal_slam {
@@ -38,6 +42,24 @@ int RunExportCommand(const std::vector<std::string>& arguments) {
     std::cerr << "export: " << saved.status().message() << "\n";
     return 1;
   }
+  // The probes are checked before anything is written.
+  std::optional<thermal::TemperatureCorrection> correction;
+  if (!FLAGS_reference_temperatures.empty()) {
+    const absl::StatusOr<thermal::ReferenceReadings> readings =
+        ReadReferenceTemperaturesFromFlags();
+    if (!readings.ok()) {
+      std::cerr << "export: " << readings.status().message() << "\n";
+      return 1;
+    }
+    absl::StatusOr<thermal::TemperatureCorrection> fitted =
+        state::AnchorThermalMap(*saved, *readings,
+                                FLAGS_reference_max_distance);
+    if (!fitted.ok()) {
+      std::cerr << "export: " << fitted.status().message() << "\n";
+      return 1;
+    }
+    correction = std::move(*fitted);
+  }
   std::error_code error;
   std::filesystem::create_directories(FLAGS_output_dir, error);
   if (error) {
@@ -46,7 +68,8 @@ int RunExportCommand(const std::vector<std::string>& arguments) {
     return 1;
   }
   const absl::Status status =
-      state::WriteStateOutputs(*saved, FLAGS_output_dir);
+      state::WriteStateOutputs(*saved, FLAGS_output_dir, /*occupancy=*/nullptr,
+                               correction.has_value() ? &*correction : nullptr);
   if (!status.ok()) {
     std::cerr << "export: " << FLAGS_state << ": " << status.message() << "\n";
     return 1;
@@ -62,6 +85,9 @@ int RunExportCommand(const std::vector<std::string>& arguments) {
   }
   std::cout << "wrote the outputs of " << FLAGS_state << " to "
             << FLAGS_output_dir << (mcap ? " (and outputs.mcap)" : "") << "\n";
+  if (correction.has_value()) {
+    std::cout << thermal::TemperatureCorrectionSummary(*correction);
+  }
   return 0;
 }
 

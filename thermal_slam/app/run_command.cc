@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "gflags/gflags.h"
 #include "thermal_slam/app/configuration_flags.h"
@@ -25,12 +26,36 @@ DEFINE_bool(allow_missing_thermal, false,
             "camera gave no usable image (no thermal map); the warning that "
             "ends the summary is printed either way. Without it such a run "
             "exits 1 (its outputs are written).");
+DEFINE_string(
+    reference_temperatures, "",
+    "run, export: contact readings (CSV with the header "
+    "time,x,y,z,temperature_c: time in s since the Unix epoch, position in m "
+    "in the session's map frame, degC) that anchor the thermal map: one fixes "
+    "the offset, two or more the gain too, three or more seen at distinct "
+    "times the drift; the corrected map goes into thermal_map.ply/.pcd and "
+    "the pictures (the state keeps the map as measured). Any bad reading is "
+    "an error naming its line, with nothing written.");
+DEFINE_double(reference_max_distance, 0.10,
+              "run, export: a probe's map value is the mean of the thermal "
+              "map points within this distance (m); a probe farther than "
+              "this from every point is an error.");
 DEFINE_string(site_name, "",
               "run: site name for the state's session metadata (default: the "
               "loaded state's, else the first input's file name).");
 
 namespace thermal_slam {
 namespace app {
+
+absl::StatusOr<thermal::ReferenceReadings>
+ReadReferenceTemperaturesFromFlags() {
+  if (!(FLAGS_reference_max_distance > 0.) ||
+      !std::isfinite(FLAGS_reference_max_distance)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--reference_max_distance must be > 0 m (got ",
+                     FLAGS_reference_max_distance, ")"));
+  }
+  return thermal::ReadReferenceTemperatures(FLAGS_reference_temperatures);
+}
 
 int RunRunCommand(const std::vector<std::string>& arguments) {
   if (!arguments.empty()) {
@@ -65,6 +90,17 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       return 1;
     }
     run_options.hours_since_pour = FLAGS_hours_since_pour;
+  }
+  if (!FLAGS_reference_temperatures.empty()) {
+    // Read before the run: a malformed file fails at once.
+    absl::StatusOr<thermal::ReferenceReadings> readings =
+        ReadReferenceTemperaturesFromFlags();
+    if (!readings.ok()) {
+      std::cerr << "run: " << readings.status().message() << "\n";
+      return 1;
+    }
+    run_options.reference_temperatures = std::move(*readings);
+    run_options.reference_max_distance = FLAGS_reference_max_distance;
   }
   const absl::StatusOr<OfflineRunResult> result =
       RunOffline(*options, run_options);
@@ -101,6 +137,10 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       FLAGS_output_dir, result->state_file_bytes, result->state_save_seconds);
   std::cout << "wrote " << FLAGS_output_dir
             << "/{state.pbstream,trajectory.tum,map.png,map.pgm,map.yaml}\n";
+  if (result->temperature_correction.has_value()) {
+    std::cout << thermal::TemperatureCorrectionSummary(
+        *result->temperature_correction);
+  }
   std::cout << DamagedInputSummary(result->report);
   // Last, where it is seen: a thermal run without a thermal map.
   const std::string thermal_warning =

@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/statusor.h"
+#include "thermal_slam/thermal/reference_temperatures.h"
+
 namespace thermal_slam {
 namespace app {
 
@@ -12,6 +15,10 @@ namespace app {
 // and OUT/map.yaml; --load_state=FILE continues a saved map (--localize_only:
 // localises in it without keeping new submaps).
 int RunRunCommand(const std::vector<std::string>& arguments);
+
+// The readings of --reference_temperatures (shared by `run` and `export`),
+// after checking --reference_max_distance.
+absl::StatusOr<thermal::ReferenceReadings> ReadReferenceTemperaturesFromFlags();
 
 }  // namespace app
 }  // namespace thermal_slam

@@ -15,6 +15,7 @@
 #include "proto/thermal_slam_options.pb.h"
 #include "sensor/sensor_message.h"
 #include "thermal_slam/live/session_result.h"
+#include "thermal_slam/thermal/reference_temperatures.h"
 
 namespace thermal_slam {
 
@@ -79,6 +80,14 @@ struct LiveSlamOptions {
   std::optional<double> hours_since_pour;
   // What the data came from (recorded in the state's session metadata).
   std::vector<std::string> inputs;
+  // Contact readings to anchor the thermal map's temperatures to (`run
+  // --reference_temperatures`, thermal_slam/thermal/reference_temperatures.h):
+  // fitted at Finish() before anything is written, so that a probe off the
+  // walls or outside the session fails Finish() with nothing written; the
+  // correction goes into the thermal outputs (not the state) and the result.
+  std::optional<thermal::ReferenceReadings> reference_temperatures;
+  // A probe's map value is the mean of the map points within this (m).
+  double reference_max_distance = 0.10;
 };
 
 // SLAM on messages pushed as they arrive, with the same results as the

@@ -10,6 +10,7 @@
 #include "mapping/local_trajectory_builder_2d.h"
 #include "mapping/pose_graph_2d.h"
 #include "sensor/source_report.h"
+#include "thermal_slam/thermal/reference_temperatures.h"
 #include "thermal_slam/thermal/thermal_plugin.h"
 
 namespace thermal_slam {
@@ -42,6 +43,9 @@ struct SessionResult {
   uint64_t state_file_bytes = 0;
   // The thermal plugin's counters (with thermal.enabled).
   std::optional<thermal::ThermalPlugin::Statistics> thermal;
+  // The probe anchoring applied to the thermal outputs (with
+  // LiveSlamOptions::reference_temperatures).
+  std::optional<thermal::TemperatureCorrection> temperature_correction;
   // Reading and loading the state to continue from.
   double state_load_seconds = 0.;
   // RunOffline: OK, or the error that ended reading (outputs were still

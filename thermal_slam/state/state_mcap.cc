@@ -84,15 +84,9 @@ sensor_msgs::PointCloud2 ToPointCloud(
 }  // namespace
 
 absl::Status WriteStateMcap(const SavedState& state, const std::string& path) {
-  if (state.trajectories.empty()) {
-    return absl::InvalidArgumentError("the state holds no trajectory");
-  }
   const absl::StatusOr<std::vector<io::TimedPose>> poses =
-      ScanPosesInMap(state, state.trajectories.back().trajectory_id());
+      NewestScanPosesInMap(state);
   if (!poses.ok()) return poses.status();
-  if (poses->empty()) {
-    return absl::InvalidArgumentError("the newest trajectory has no pose");
-  }
   absl::StatusOr<OccupancyImage> map =
       RenderNodesOccupancy(state.nodes, state.options);
   if (!map.ok()) return map.status();

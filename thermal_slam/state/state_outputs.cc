@@ -131,6 +131,19 @@ absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
   return poses;
 }
 
+absl::StatusOr<std::vector<io::TimedPose>> NewestScanPosesInMap(
+    const SavedState& state) {
+  if (state.trajectories.empty()) {
+    return absl::InvalidArgumentError("the state holds no trajectory");
+  }
+  absl::StatusOr<std::vector<io::TimedPose>> poses =
+      ScanPosesInMap(state, state.trajectories.back().trajectory_id());
+  if (poses.ok() && poses->empty()) {
+    return absl::InvalidArgumentError("the newest trajectory has no pose");
+  }
+  return poses;
+}
+
 absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
     const std::vector<proto::NodeState>& nodes,
     const proto::ThermalSlamOptions& options) {
@@ -151,9 +164,33 @@ absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
                          options.map_output());
 }
 
-absl::Status WriteStateOutputs(const SavedState& state,
-                               const std::string& output_dir,
-                               const OccupancyImage* occupancy) {
+absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
+    const SavedState& state, const thermal::ReferenceReadings& readings,
+    const double max_distance) {
+  if (!state.options.thermal().enabled()) {
+    return absl::FailedPreconditionError(
+        absl::StrCat(readings.path,
+                     ": the session has no thermal map (thermal.enabled is "
+                     "false) to anchor to the reference temperatures"));
+  }
+  const absl::StatusOr<std::vector<io::TimedPose>> poses =
+      NewestScanPosesInMap(state);
+  if (!poses.ok()) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        readings.path,
+        ": no time span for the session: ", poses.status().message()));
+  }
+  const absl::StatusOr<std::vector<thermal::ThermalMapPoint>> points =
+      thermal::ThermalMapFromProto(state.thermal_map);
+  if (!points.ok()) return points.status();
+  return thermal::FitReferenceTemperatures(
+      readings, *points, poses->front().time, poses->back().time, max_distance);
+}
+
+absl::Status WriteStateOutputs(
+    const SavedState& state, const std::string& output_dir,
+    const OccupancyImage* occupancy,
+    const thermal::TemperatureCorrection* correction) {
   const std::filesystem::path out(output_dir);
   if (state.trajectories.empty()) {
     return absl::InvalidArgumentError("the state holds no trajectory");
@@ -201,8 +238,13 @@ absl::Status WriteStateOutputs(const SavedState& state,
   absl::StatusOr<std::vector<thermal::ThermalMapPoint>> points =
       thermal::ThermalMapFromProto(state.thermal_map);
   if (!points.ok()) return points.status();
+  std::string ply_comment;
+  if (correction != nullptr) {
+    thermal::ApplyTemperatureCorrection(*correction, &*points);
+    ply_comment = thermal::TemperatureCorrectionComment(*correction);
+  }
   status = thermal::WriteThermalMapOutputs(output_dir, *points,
-                                           thermal.output(), &map);
+                                           thermal.output(), &map, ply_comment);
   if (!status.ok()) return status;
   if (thermal.output().has_ground_truth_trajectory()) {
     std::map<mapping::NodeId, std::shared_ptr<const thermal::ThermalCloud>>

@@ -13,6 +13,7 @@
 #include "io/tum_trajectory.h"
 #include "thermal_slam/map_rendering.h"
 #include "thermal_slam/state/state_file.h"
+#include "thermal_slam/thermal/reference_temperatures.h"
 
 namespace thermal_slam {
 namespace state {
@@ -25,11 +26,25 @@ namespace state {
 absl::StatusOr<std::vector<io::TimedPose>> ScanPosesInMap(
     const SavedState& state, int trajectory_id);
 
+// ScanPosesInMap of the newest trajectory (trajectory.tum's poses); an error
+// when the state has no trajectory or that trajectory no pose.
+absl::StatusOr<std::vector<io::TimedPose>> NewestScanPosesInMap(
+    const SavedState& state);
+
 // The occupancy map of map.png: every node's returns placed with its global
 // pose, as local SLAM inserted them into its submaps.
 absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
     const std::vector<proto::NodeState>& nodes,
     const proto::ThermalSlamOptions& options);
+
+// Fits the contact readings to the state's thermal map
+// (thermal::FitReferenceTemperatures): the session's time span is that of the
+// newest trajectory's scans (trajectory.tum's stamps). Errors name the CSV
+// and its line; a state without the thermal plugin or without a thermal map
+// is an error too.
+absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
+    const SavedState& state, const thermal::ReferenceReadings& readings,
+    double max_distance);
 
 // Writes into 'output_dir' (which must exist), everything in the one map
 // frame (the floor at z = 0; no offset between the files):
@@ -47,9 +62,13 @@ absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
 //                             thermal_map_ground_truth_poses.ply
 // 'occupancy', if given, is RenderNodesOccupancy(state.nodes, state.options)
 // made earlier (the run's thermal map uses it); otherwise it is rendered here.
-absl::Status WriteStateOutputs(const SavedState& state,
-                               const std::string& output_dir,
-                               const OccupancyImage* occupancy = nullptr);
+// With 'correction' (AnchorThermalMap), the thermal outputs show the corrected
+// temperatures and thermal_map.ply's header records the correction and every
+// probe's residual (the state keeps the map as measured).
+absl::Status WriteStateOutputs(
+    const SavedState& state, const std::string& output_dir,
+    const OccupancyImage* occupancy = nullptr,
+    const thermal::TemperatureCorrection* correction = nullptr);
 
 }  // namespace state
 }  // namespace thermal_slam

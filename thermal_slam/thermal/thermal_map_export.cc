@@ -72,7 +72,8 @@ constexpr char kFrameComment[] =
 
 absl::Status WriteThermalMapPly(const std::string& path,
                                 const std::vector<ThermalMapPoint>& points,
-                                const proto::ThermalOutputOptions& options) {
+                                const proto::ThermalOutputOptions& options,
+                                const std::string& extra_comment) {
   std::vector<float> x, y, z, temperature, views, stddev;
   std::vector<uint8_t> red, green, blue;
   for (const ThermalMapPoint& p : points) {
@@ -106,7 +107,8 @@ absl::Status WriteThermalMapPly(const std::string& path,
       absl::StrFormat("thermal_slam thermal map: %s; temperature in degC, "
                       "colours on a fixed %g-%g degC rainbow",
                       kFrameComment, options.colour_scale_min(),
-                      options.colour_scale_max()));
+                      options.colour_scale_max()) +
+          (extra_comment.empty() ? "" : "\n" + extra_comment));
 }
 
 absl::Status WriteThermalMapPcd(const std::string& path,
@@ -249,10 +251,11 @@ std::vector<WallFace> ExtractWallFaces(
 absl::Status WriteThermalMapOutputs(const std::string& output_dir,
                                     const std::vector<ThermalMapPoint>& points,
                                     const proto::ThermalOutputOptions& options,
-                                    const OccupancyImage* occupancy) {
+                                    const OccupancyImage* occupancy,
+                                    const std::string& ply_comment) {
   const std::filesystem::path out(output_dir);
-  absl::Status status =
-      WriteThermalMapPly((out / "thermal_map.ply").string(), points, options);
+  absl::Status status = WriteThermalMapPly((out / "thermal_map.ply").string(),
+                                           points, options, ply_comment);
   if (!status.ok()) return status;
   status =
       WriteThermalMapPcd((out / "thermal_map.pcd").string(), points, options);

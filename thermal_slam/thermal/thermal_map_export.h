@@ -25,10 +25,12 @@ std::array<uint8_t, 3> RainbowColour(double celsius, double min, double max);
 //
 // OUT/thermal_map.ply: binary little endian; float x, y, z, float temperature
 // (degC), uchar red, green, blue (rainbow on the output scale), float
-// view_count, float temperature_std (degC).
+// view_count, float temperature_std (degC). 'extra_comment' (lines), when
+// not empty, follows the header's comment (e.g. the probe anchoring's).
 absl::Status WriteThermalMapPly(const std::string& path,
                                 const std::vector<ThermalMapPoint>& points,
-                                const proto::ThermalOutputOptions& options);
+                                const proto::ThermalOutputOptions& options,
+                                const std::string& extra_comment = "");
 
 // OUT/thermal_map.pcd for PCL: binary; fields x y z temperature rgb (PCL's
 // packed float) view_count (uint32) temperature_std.
@@ -58,10 +60,12 @@ inline constexpr char kWallPictureFolder[] = "thermal_walls";
 // Writes thermal_map.ply, thermal_map.pcd, thermal_top_view.png (over
 // 'occupancy', the map.png image, when given) and thermal_walls/wall_NN.png
 // (one per wall face, numbered from 1 as in the top view) into 'output_dir'.
+// 'ply_comment' goes into thermal_map.ply's header (WriteThermalMapPly).
 absl::Status WriteThermalMapOutputs(const std::string& output_dir,
                                     const std::vector<ThermalMapPoint>& points,
                                     const proto::ThermalOutputOptions& options,
-                                    const OccupancyImage* occupancy);
+                                    const OccupancyImage* occupancy,
+                                    const std::string& ply_comment = "");
 
 }  // namespace thermal
 }  // namespace thermal_slam

@@ -234,7 +234,11 @@ absl::StatusOr<SessionResult> LiveSlamImpl::Finish(
   result.state_load_seconds = state_load_seconds_;
   absl::Status status = WriteSessionOutputs(
       options_, MakeSession(), trajectory_id_, loaded_clouds_,
-      std::move(map_builder_), thermal_plugin_.get(), output_dir, &result);
+      std::move(map_builder_), thermal_plugin_.get(), output_dir,
+      live_options_.reference_temperatures.has_value()
+          ? &*live_options_.reference_temperatures
+          : nullptr,
+      live_options_.reference_max_distance, &result);
   if (!status.ok()) return status;
   return result;
 }

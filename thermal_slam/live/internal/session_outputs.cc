@@ -40,7 +40,8 @@ absl::Status WriteSessionOutputs(
     const std::vector<proto::ThermalCloudState>& loaded_clouds,
     std::unique_ptr<mapping::MapBuilder> map_builder,
     thermal::ThermalPlugin* thermal_plugin, const std::string& output_dir,
-    SessionResult* result_pointer) {
+    const thermal::ReferenceReadings* references,
+    const double reference_max_distance, SessionResult* result_pointer) {
   SessionResult& result = *result_pointer;
   result.trajectory_id = trajectory_id;
   std::error_code error;
@@ -186,6 +187,14 @@ absl::Status WriteSessionOutputs(
   // the state file is written.
   malloc_trim(0);
 
+  // The probes before any file: a bad one leaves the output folder as it was.
+  if (references != nullptr) {
+    absl::StatusOr<thermal::TemperatureCorrection> correction =
+        state::AnchorThermalMap(saved, *references, reference_max_distance);
+    if (!correction.ok()) return correction.status();
+    result.temperature_correction = std::move(*correction);
+  }
+
   const std::filesystem::path out(output_dir);
   const std::string state_path = (out / "state.pbstream").string();
   // The state file (compression, ~2 s for site_floor with the plugin) and the
@@ -205,7 +214,10 @@ absl::Status WriteSessionOutputs(
   absl::Status status = poses.ok()
                             ? state::WriteStateOutputs(
                                   saved, output_dir,
-                                  occupancy.has_value() ? &*occupancy : nullptr)
+                                  occupancy.has_value() ? &*occupancy : nullptr,
+                                  result.temperature_correction.has_value()
+                                      ? &*result.temperature_correction
+                                      : nullptr)
                             : poses.status();
   state_writer.join();
   if (!state_status.ok()) return state_status;
