@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "Eigen/Geometry"
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "opencv2/imgcodecs.hpp"
 #include "opencv2/imgproc.hpp"
-#include "thermal_slam/curing/base64.h"
 #include "thermal_slam/curing/forecast_report.h"
 #include "thermal_slam/curing/svg_plot.h"
 
@@ -198,7 +198,9 @@ absl::StatusOr<std::string> SitePlanHtml(const SiteSeries& site,
       "xmlns=\"http://www.w3.org/2000/svg\" role=\"img\" "
       "aria-label=\"site plan\">\n<image x=\"0\" y=\"0\" width=\"%.0f\" "
       "height=\"%.0f\" href=\"data:image/png;base64,%s\"/>\n",
-      width, height, width, height, Base64Encode(png));
+      width, height, width, height,
+      absl::Base64Escape(absl::string_view(
+          reinterpret_cast<const char*>(png.data()), png.size())));
   std::map<WallStatus, int> counts;
   std::string labels;
   for (size_t w = 0; w < site.walls.size(); ++w) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/math.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "opencv2/imgcodecs.hpp"
@@ -11,8 +12,6 @@ namespace curing {
 namespace {
 
 using ::testing::HasSubstr;
-
-constexpr double kPi = 3.14159265358979323846;
 
 SessionMap Map(int64_t session_id, int cols, int rows, Eigen::Vector2d origin,
                int occupied_col, int occupied_row) {
@@ -48,7 +47,7 @@ SiteSeries TwoMapSite() {
   site.sessions[0].id = 1;
   site.sessions[1].id = 2;
   site.sessions[1].site_from_session_translation = Eigen::Vector2d(10., 0.);
-  site.sessions[1].site_from_session_yaw = 0.5 * kPi;
+  site.sessions[1].site_from_session_yaw = 0.5 * common::kPi;
   // Session 1: 4 m x 2 m from (-1, -1); occupied pixel (5, 19), centre
   // (-1 + 0.55, -1 + 0.05) = (-0.45, -0.95).
   site.maps.push_back(Map(1, 40, 20, Eigen::Vector2d(-1., -1.), 5, 19));

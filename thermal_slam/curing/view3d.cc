@@ -10,10 +10,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_replace.h"
-#include "thermal_slam/curing/base64.h"
 #include "thermal_slam/curing/colour_scale.h"
 #include "thermal_slam/curing/svg_plot.h"
 
@@ -57,7 +57,8 @@ std::string Base64Of(const std::vector<T>& values) {
           (static_cast<uint64_t>(value) >> (8 * b)) & 0xff));
     }
   }
-  return Base64Encode(bytes);
+  return absl::Base64Escape(absl::string_view(
+      reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 // A JSON string; "</" is escaped too, so the JSON can sit in a <script>.

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "absl/strings/escaping.h"
 #include "glog/logging.h"
 #include "opencv2/imgcodecs.hpp"
 #include "opencv2/imgproc.hpp"
-#include "thermal_slam/curing/base64.h"
 
 namespace thermal_slam {
 namespace curing {
@@ -110,7 +110,9 @@ absl::StatusOr<std::string> PngDataUri(const cv::Mat& image) {
   if (image.empty() || !cv::imencode(".png", image, png)) {
     return absl::InternalError("could not encode a wall image as PNG");
   }
-  return "data:image/png;base64," + Base64Encode(png);
+  return "data:image/png;base64," +
+         absl::Base64Escape(absl::string_view(
+             reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace curing

@@ -10,6 +10,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/math.h"
 #include "io/atomic_file.h"
 #include "io/image_writer.h"
 #include "io/ply_writer.h"
@@ -19,9 +20,8 @@ namespace thermal_slam {
 namespace thermal {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Normals within this angle vote for the same wall line.
-constexpr double kNormalToleranceRadians = 10. * kPi / 180.;
+constexpr double kNormalToleranceRadians = 10. * common::kPi / 180.;
 // Gap along a wall line (m) that splits it into separate faces.
 constexpr double kMaxGapAlongWall = 1.0;
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/strings/str_format.h"
+#include "common/math.h"
 #include "opencv2/imgproc.hpp"
 
 namespace thermal_slam {
@@ -13,7 +14,6 @@ namespace thermal {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 // A 20 m wall is at least 800 px wide; very long walls stop growing here.
 constexpr double kMinPixelsPerMetre = 40.;
 constexpr int kMaxImageWidth = 4000;
@@ -143,11 +143,11 @@ double RowPhase(const WallFace& wall,
                 const std::vector<ThermalMapPoint>& points, double resolution) {
   double sine = 0., cosine = 0.;
   for (const int i : wall.points) {
-    const double angle = 2. * kPi * points[i].position.z() / resolution;
+    const double angle = 2. * common::kPi * points[i].position.z() / resolution;
     sine += std::sin(angle);
     cosine += std::cos(angle);
   }
-  return std::atan2(sine, cosine) / (2. * kPi) * resolution;
+  return std::atan2(sine, cosine) / (2. * common::kPi) * resolution;
 }
 
 WallCells MakeWallCells(const WallFace& wall,
@@ -417,9 +417,10 @@ cv::Mat RenderTopView(const std::vector<ThermalMapPoint>& points,
   // A scale bar of a nice length (about a fifth of the width) below.
   const double bar = NiceStep(0.2 * (max.x() - min.x()), 1);
   const int bar_y = top + height + 14;
-  cv::line(canvas, cv::Point(10, bar_y),
-           cv::Point(10 + static_cast<int>(std::lround(bar / resolution)), bar_y),
-           kBlack, 3);
+  cv::line(
+      canvas, cv::Point(10, bar_y),
+      cv::Point(10 + static_cast<int>(std::lround(bar / resolution)), bar_y),
+      kBlack, 3);
   Text(&canvas, absl::StrFormat("%g m", bar),
        cv::Point(18 + static_cast<int>(std::lround(bar / resolution)),
                  bar_y + 5));
