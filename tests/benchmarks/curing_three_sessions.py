@@ -12,10 +12,11 @@ Usage: curing_three_sessions.py SITE_DB T0 SIM_1 OUT_1 SIM_2 OUT_2 ...
 """
 import math
 import sqlite3
-import struct
 import sys
 
 import numpy as np
+
+import binary_ply
 
 
 def read_tum(path):
@@ -30,22 +31,9 @@ def read_tum(path):
 
 
 def read_ply(path):
-    with open(path, 'rb') as f:
-        data = f.read()
-    end = data.index(b'end_header\n') + len(b'end_header\n')
-    header = data[:end].decode().splitlines()
-    count, props = 0, []
-    for line in header:
-        p = line.split()
-        if p[:2] == ['element', 'vertex']:
-            count = int(p[2])
-        elif p and p[0] == 'property':
-            props.append((p[2], 'f' if p[1] in ('float', 'float32') else 'B'))
-    fmt = '<' + ''.join(t for _, t in props)
-    size = struct.calcsize(fmt)
-    values = np.array(
-        [struct.unpack_from(fmt, data, end + i * size) for i in range(count)])
-    return {name: values[:, i] for i, (name, _) in enumerate(props)}
+    names, rows = binary_ply.read_vertices(path)
+    values = np.array(rows)
+    return {name: values[:, i] for i, name in enumerate(names)}
 
 
 def fit_2d(source, target):

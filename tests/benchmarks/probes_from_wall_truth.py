@@ -15,8 +15,9 @@ Usage: probes_from_wall_truth.py SIM OUT N PROBES.csv
 """
 import bisect
 import math
-import struct
 import sys
+
+import binary_ply
 
 
 def read_tum(path):
@@ -30,21 +31,8 @@ def read_tum(path):
 
 
 def read_ply(path):
-    with open(path, 'rb') as f:
-        data = f.read()
-    end = data.index(b'end_header\n') + len(b'end_header\n')
-    count, props = 0, []
-    for line in data[:end].decode().splitlines():
-        p = line.split()
-        if p[:2] == ['element', 'vertex']:
-            count = int(p[2])
-        elif p and p[0] == 'property':
-            props.append((p[2], 'f' if p[1] in ('float', 'float32') else 'B'))
-    fmt = '<' + ''.join(t for _, t in props)
-    size = struct.calcsize(fmt)
-    names = [n for n, _ in props]
-    return [dict(zip(names, struct.unpack_from(fmt, data, end + i * size)))
-            for i in range(count)]
+    names, rows = binary_ply.read_vertices(path)
+    return [dict(zip(names, row)) for row in rows]
 
 
 def interpolate(t, times, values):
