@@ -139,7 +139,7 @@ add_subdirectory(proto)
 thermal_slam_add_module(common common
   DEPS thermal_slam_proto Eigen3::Eigen absl::status absl::statusor absl::strings
        absl::str_format absl::synchronization absl::time absl::flat_hash_map
-       absl::flat_hash_set PkgConfig::LUA glog::glog
+       absl::flat_hash_set PkgConfig::LUA glog::glog nanoflann::nanoflann
        Threads::Threads)
 thermal_slam_add_module(sensor sensor
   DEPS thermal_slam_common opencv_core opencv_imgproc opencv_calib3d

@@ -4,24 +4,15 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/kd_tree.h"
 #include "common/math.h"
-#include "nanoflann.hpp"
 
 namespace thermal_slam {
 namespace monitor {
 namespace {
 
-struct Adaptor {
-  const std::vector<SurfacePoint>* points;
-  size_t kdtree_get_point_count() const { return points->size(); }
-  double kdtree_get_pt(size_t i, size_t dim) const {
-    return (*points)[i].position[dim];
-  }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
+using Adaptor =
+    common::PointsAdaptor<SurfacePoint, double, common::PointPosition>;
 
 }  // namespace
 
@@ -30,9 +21,7 @@ struct PointSampler::Tree {
       : adaptor{points},
         index(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
   Adaptor adaptor;
-  nanoflann::KDTreeSingleIndexAdaptor<
-      nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3>
-      index;
+  common::KdTree<Adaptor, double, 3> index;
 };
 
 absl::Status ValidateSamplingOptions(const proto::MonitorSamplingOptions& o) {

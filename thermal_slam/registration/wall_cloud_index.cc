@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "nanoflann.hpp"
+#include "common/kd_tree.h"
 
 namespace thermal_slam {
 namespace registration {
@@ -12,28 +12,16 @@ namespace {
 // thin wall and a few points of a crossing wall.
 constexpr size_t kNumCandidates = 8;
 
-struct Adaptor {
-  const WallCloud* cloud;
-  size_t kdtree_get_point_count() const { return cloud->points.size(); }
-  double kdtree_get_pt(size_t i, size_t dim) const {
-    return cloud->points[i][dim];
-  }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
+using Adaptor = common::PointsAdaptor<Eigen::Vector2d, double>;
 
 }  // namespace
 
 struct WallCloudIndex::Tree {
   explicit Tree(const WallCloud* cloud)
-      : adaptor{cloud},
+      : adaptor{&cloud->points},
         index(2, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
   Adaptor adaptor;
-  nanoflann::KDTreeSingleIndexAdaptor<
-      nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 2>
-      index;
+  common::KdTree<Adaptor, double, 2> index;
 };
 
 WallCloudIndex::WallCloudIndex(const WallCloud* cloud) : cloud_(cloud) {

@@ -5,25 +5,16 @@
 #include <limits>
 
 #include "Eigen/Eigenvalues"
+#include "common/kd_tree.h"
 #include "glog/logging.h"
-#include "nanoflann.hpp"
 
 namespace thermal_slam {
 namespace thermal {
 
 namespace {
 
-struct ScanAdaptor {
-  const std::vector<Eigen::Vector2f>* points;
-  size_t kdtree_get_point_count() const { return points->size(); }
-  float kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][dim]; }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
-using ScanTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<float, ScanAdaptor>, ScanAdaptor, 2>;
+using ScanAdaptor = common::PointsAdaptor<Eigen::Vector2f, float>;
+using ScanTree = common::KdTree<ScanAdaptor, float, 2>;
 
 // Keeps the points [begin, end) of one column (ascending height) that continue
 // the surface the laser saw, walking away from 'anchor' in steps of 'step'

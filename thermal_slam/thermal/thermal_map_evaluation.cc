@@ -4,24 +4,15 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "common/kd_tree.h"
 #include "io/ply_writer.h"
-#include "nanoflann.hpp"
 
 namespace thermal_slam {
 namespace thermal {
 namespace {
 
-struct SampleAdaptor {
-  const std::vector<Eigen::Vector3d>* points;
-  size_t kdtree_get_point_count() const { return points->size(); }
-  double kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][dim]; }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
-using SampleTree = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<double, SampleAdaptor>, SampleAdaptor, 3>;
+using SampleAdaptor = common::PointsAdaptor<Eigen::Vector3d, double>;
+using SampleTree = common::KdTree<SampleAdaptor, double, 3>;
 
 // Index and squared distance of the nearest point of 'tree'.
 std::pair<uint32_t, double> Nearest(const SampleTree& tree,

@@ -17,29 +17,6 @@ constexpr size_t kLeafSize = 32;
 
 }  // namespace
 
-struct ThermalCloudIndex::Adaptor {
-  const std::vector<Eigen::Vector4f>* points;
-  size_t kdtree_get_point_count() const { return points->size(); }
-  float kdtree_get_pt(size_t i, size_t dim) const { return (*points)[i][dim]; }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
-
-// A 3D tree over positions only, for the gradient fits.
-struct ThermalCloudIndex::PositionAdaptor {
-  const ThermalCloud* cloud;
-  size_t kdtree_get_point_count() const { return cloud->points.size(); }
-  float kdtree_get_pt(size_t i, size_t dim) const {
-    return cloud->points[i].position[dim];
-  }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
-
 ThermalCloudIndex::ThermalCloudIndex(std::shared_ptr<const ThermalCloud> cloud,
                                      const double temperature_scale,
                                      const int gradient_neighbours)
@@ -109,7 +86,7 @@ const ThermalCloudIndex::PositionTree& ThermalCloudIndex::position_tree()
     const {
   if (position_tree_ == nullptr) {
     position_adaptor_ =
-        std::make_unique<PositionAdaptor>(PositionAdaptor{cloud_.get()});
+        std::make_unique<PositionAdaptor>(PositionAdaptor{&cloud_->points});
     position_tree_ = std::make_unique<PositionTree>(
         3, *position_adaptor_,
         nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));

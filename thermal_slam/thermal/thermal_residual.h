@@ -7,8 +7,8 @@
 
 #include "Eigen/Core"
 #include "ceres/ceres.h"
+#include "common/kd_tree.h"
 #include "common/rigid_transform.h"
-#include "nanoflann.hpp"
 #include "proto/thermal_options.pb.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 
@@ -116,12 +116,12 @@ class ThermalCloudIndex {
   const Eigen::Vector3d& gradient(int i) const;
 
  private:
-  struct Adaptor;
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<
-      nanoflann::L2_Simple_Adaptor<float, Adaptor>, Adaptor, 4>;
-  struct PositionAdaptor;
-  using PositionTree = nanoflann::KDTreeSingleIndexAdaptor<
-      nanoflann::L2_Simple_Adaptor<float, PositionAdaptor>, PositionAdaptor, 3>;
+  using Adaptor = common::PointsAdaptor<Eigen::Vector4f, float>;
+  using Tree = common::KdTree<Adaptor, float, 4>;
+  // A 3D tree over positions only, for the gradient fits.
+  using PositionAdaptor =
+      common::PointsAdaptor<ThermalPoint, float, common::PointPosition>;
+  using PositionTree = common::KdTree<PositionAdaptor, float, 3>;
 
   Eigen::Vector3d FitGradient(int i) const;
   // Builds position_tree_ on first use.
