@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "common/options_checks.h"
 #include "mapping/motion_filter.h"
 #include "mapping/pose_extrapolator_2d.h"
 #include "mapping/scan_matching/ceres_scan_matcher_2d.h"
@@ -20,50 +21,11 @@ namespace thermal_slam {
 namespace mapping {
 namespace {
 
-using Field = std::pair<const char*, double>;
-
-// The child's message under the parent's key ("trajectory_builder." +
-// "submaps.num_range_data: ...").
-absl::Status Prefixed(absl::string_view prefix, const absl::Status& status) {
-  if (status.ok()) return status;
-  return absl::Status(status.code(), absl::StrCat(prefix, status.message()));
-}
-
-// The first field that is not finite and >= 0 (or > 0 if 'positive').
-absl::Status CheckFinite(absl::string_view group,
-                         std::initializer_list<Field> fields,
-                         const bool positive) {
-  for (const auto& [name, value] : fields) {
-    if ((positive ? value > 0. : value >= 0.) && std::isfinite(value)) {
-      continue;
-    }
-    return absl::InvalidArgumentError(
-        absl::StrCat(group, name, ": expected a finite number ",
-                     positive ? "> 0" : ">= 0", ", got ", value));
-  }
-  return absl::OkStatus();
-}
-
-absl::Status CheckAtLeast(absl::string_view key, const int64_t value,
-                          const int64_t minimum) {
-  if (value >= minimum) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat(key, ": expected an integer >= ", minimum, ", got ", value));
-}
-
-absl::Status CheckRatio(absl::string_view key, const double value) {
-  if (value >= 0. && value <= 1.) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat(key, ": expected a number in [0, 1], got ", value));
-}
-
-// The first error of 'statuses', in order.
-absl::Status FirstError(std::initializer_list<absl::Status> statuses) {
-  for (const absl::Status& status : statuses) {
-    if (!status.ok()) return status;
-  }
-  return absl::OkStatus();
-}
+using common::CheckAtLeast;
+using common::CheckFinite;
+using common::CheckRatio;
+using common::FirstError;
+using common::Prefixed;
 
 }  // namespace
 

@@ -7,41 +7,17 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "common/options_checks.h"
 
 namespace thermal_slam {
 namespace thermal {
 namespace {
 
-using Field = std::pair<const char*, double>;
+using common::CheckAtLeast;
+using common::CheckFinite;
+using common::FirstError;
 
-// The first field that is not finite and > 0 (or >= 0).
-absl::Status CheckFinite(absl::string_view group,
-                         std::initializer_list<Field> fields,
-                         const bool positive) {
-  for (const auto& [name, value] : fields) {
-    if ((positive ? value > 0. : value >= 0.) && std::isfinite(value)) {
-      continue;
-    }
-    return absl::InvalidArgumentError(
-        absl::StrCat("thermal.", group, name, ": expected a finite number ",
-                     positive ? "> 0" : ">= 0", ", got ", value));
-  }
-  return absl::OkStatus();
-}
-
-absl::Status CheckAtLeast(absl::string_view key, const int64_t value,
-                          const int64_t minimum) {
-  if (value >= minimum) return absl::OkStatus();
-  return absl::InvalidArgumentError(absl::StrCat(
-      "thermal.", key, ": expected an integer >= ", minimum, ", got ", value));
-}
-
-absl::Status FirstError(std::initializer_list<absl::Status> statuses) {
-  for (const absl::Status& status : statuses) {
-    if (!status.ok()) return status;
-  }
-  return absl::OkStatus();
-}
+// Keys below are relative to "thermal." (ValidateThermalOptions adds it).
 
 absl::Status ValidateExtrusion(const proto::WallExtrusionOptions& o) {
   if (absl::Status status = FirstError(
@@ -57,7 +33,7 @@ absl::Status ValidateExtrusion(const proto::WallExtrusionOptions& o) {
   }
   if (!(o.max_range() > o.min_range()) || !std::isfinite(o.max_range())) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "thermal.extrusion.max_range: expected a finite number of metres > "
+        "extrusion.max_range: expected a finite number of metres > "
         "thermal.extrusion.min_range (",
         o.min_range(), "), got ", o.max_range()));
   }
@@ -66,10 +42,10 @@ absl::Status ValidateExtrusion(const proto::WallExtrusionOptions& o) {
 
 absl::Status ValidateProjection(const proto::ThermalProjectionOptions& o) {
   if (!(o.max_incidence_angle() > 0. && o.max_incidence_angle() <= M_PI / 2.)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "thermal.projection.max_incidence_angle: expected radians in (0, "
-        "pi/2], got ",
-        o.max_incidence_angle()));
+    return absl::InvalidArgumentError(
+        absl::StrCat("projection.max_incidence_angle: expected radians in (0, "
+                     "pi/2], got ",
+                     o.max_incidence_angle()));
   }
   const proto::ColumnContinuityOptions& c = o.column_continuity();
   return FirstError(
@@ -100,7 +76,7 @@ absl::Status ValidateNonWallFilter(const proto::NonWallFilterOptions& o) {
   if (!(o.max_inconsistent_fraction() >= 0. &&
         o.max_inconsistent_fraction() <= 1.)) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "thermal.non_wall_filter.max_inconsistent_fraction: expected a number "
+        "non_wall_filter.max_inconsistent_fraction: expected a number "
         "in [0, 1], got ",
         o.max_inconsistent_fraction()));
   }
@@ -178,10 +154,10 @@ absl::Status ValidateOutput(const proto::ThermalOutputOptions& o) {
   if (!std::isfinite(o.colour_scale_min()) ||
       !std::isfinite(o.colour_scale_max()) ||
       !(o.colour_scale_max() > o.colour_scale_min())) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "thermal.output.colour_scale_max: expected finite degC with "
-        "colour_scale_max > colour_scale_min, got min ",
-        o.colour_scale_min(), ", max ", o.colour_scale_max()));
+    return absl::InvalidArgumentError(
+        absl::StrCat("output.colour_scale_max: expected finite degC with "
+                     "colour_scale_max > colour_scale_min, got min ",
+                     o.colour_scale_min(), ", max ", o.colour_scale_max()));
   }
   return absl::OkStatus();
 }
@@ -199,7 +175,7 @@ absl::Status ValidateOdometry(const proto::ThermalOdometryOptions& o) {
        o.search_step() <= o.search_half_width()
            ? absl::OkStatus()
            : absl::InvalidArgumentError(absl::StrCat(
-                 "thermal.odometry.search_step: expected metres <= "
+                 "odometry.search_step: expected metres <= "
                  "thermal.odometry.search_half_width (",
                  o.search_half_width(), "), got ", o.search_step())),
        CheckAtLeast("odometry.max_voxels", o.max_voxels(), 1),
@@ -210,18 +186,21 @@ absl::Status ValidateOdometry(const proto::ThermalOdometryOptions& o) {
 }  // namespace
 
 absl::Status ValidateThermalOptions(const proto::ThermalOptions& options) {
-  return FirstError(
-      {ValidateExtrusion(options.extrusion()),
-       ValidateProjection(options.projection()),
-       ValidateNonWallFilter(options.non_wall_filter()),
-       CheckFinite("map.",
-                   {{"voxel_size", options.map().voxel_size()},
-                    {"reference_range", options.map().reference_range()}},
-                   /*positive=*/true),
-       CheckAtLeast("map.min_views", options.map().min_views(), 1),
-       ValidateResiduals(options.residuals()), ValidateOutput(options.output()),
-       CheckAtLeast("num_cloud_threads", options.num_cloud_threads(), 0),
-       ValidateOdometry(options.odometry())});
+  return common::Prefixed(
+      "thermal.",
+      FirstError(
+          {ValidateExtrusion(options.extrusion()),
+           ValidateProjection(options.projection()),
+           ValidateNonWallFilter(options.non_wall_filter()),
+           CheckFinite("map.",
+                       {{"voxel_size", options.map().voxel_size()},
+                        {"reference_range", options.map().reference_range()}},
+                       /*positive=*/true),
+           CheckAtLeast("map.min_views", options.map().min_views(), 1),
+           ValidateResiduals(options.residuals()),
+           ValidateOutput(options.output()),
+           CheckAtLeast("num_cloud_threads", options.num_cloud_threads(), 0),
+           ValidateOdometry(options.odometry())}));
 }
 
 }  // namespace thermal
