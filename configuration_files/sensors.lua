@@ -27,6 +27,8 @@ SENSORS = {
     image_topic = "",
     camera_info_topic = "",
     laser_from_camera = IDENTITY,
+    -- Seconds added to the image stamps (exposure = stamp + time_offset).
+    time_offset = 0.,
     encoding = {
       -- 16UC1/mono16 as FLIR Lepton TLinear centikelvin, 32FC1 as degrees Celsius.
       kind = "FROM_IMAGE_ENCODING",

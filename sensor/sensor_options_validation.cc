@@ -14,6 +14,9 @@ namespace {
 
 // Tolerance on the norm of a rotation quaternion given in Lua.
 constexpr double kQuaternionNormTolerance = 1e-3;
+// A camera's latency is tens of milliseconds; more than a second is a unit
+// mistake (milliseconds given as seconds) or another clock.
+constexpr double kMaxCameraTimeOffsetS = 1.;
 
 absl::Status NonNegativeFinite(const std::string& key, const double value) {
   if (value >= 0. && std::isfinite(value)) return absl::OkStatus();
@@ -101,6 +104,14 @@ absl::Status ValidateSensorSetupOptions(
                                  "sensors.thermal_camera.laser_from_camera");
       !status.ok()) {
     return status;
+  }
+  if (!(std::abs(camera.time_offset()) <= kMaxCameraTimeOffsetS)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "sensors.thermal_camera.time_offset: expected seconds within [-",
+        kMaxCameraTimeOffsetS, ", ", kMaxCameraTimeOffsetS,
+        "] (added to "
+        "the image stamps), got ",
+        camera.time_offset()));
   }
   if (camera.image_topic().empty()) return absl::OkStatus();
   if (absl::Status status = CheckThermalEncodingOptions(camera.encoding());

@@ -88,6 +88,19 @@ TEST(SensorOptionsValidationTest, Extrinsics) {
               HasSubstr("sensors.imu.laser_from_imu.translation: expected"));
 }
 
+TEST(SensorOptionsValidationTest, CameraTimeOffset) {
+  proto::SensorSetupOptions options = ValidSetup();
+  options.mutable_thermal_camera()->set_time_offset(-0.04);
+  EXPECT_TRUE(ValidateSensorSetupOptions(options).ok());
+  options.mutable_thermal_camera()->set_time_offset(-40.);  // milliseconds
+  EXPECT_THAT(Message(options),
+              HasSubstr("sensors.thermal_camera.time_offset: expected seconds "
+                        "within [-1, 1] (added to the image stamps), got -40"));
+  options.mutable_thermal_camera()->set_time_offset(std::nan(""));
+  EXPECT_THAT(Message(options),
+              HasSubstr("sensors.thermal_camera.time_offset: expected"));
+}
+
 TEST(SensorOptionsValidationTest, ThermalCameraOnlyWhenThereIsOne) {
   proto::SensorSetupOptions options = ValidSetup();
   options.mutable_thermal_camera()->mutable_encoding()->set_kind(

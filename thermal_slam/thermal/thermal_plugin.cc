@@ -103,6 +103,8 @@ ThermalPlugin::ThermalPlugin(const proto::ThermalSlamOptions& options,
       sensors_(options.sensors()),
       laser_from_camera_(common::ToRigid3(
           options.sensors().thermal_camera().laser_from_camera())),
+      image_time_offset_(common::FromSeconds(
+          options.sensors().thermal_camera().time_offset())),
       lua_projector_(std::move(lua_projector)),
       heights_(std::make_shared<const std::vector<float>>(std::move(heights))),
       pair_cache_(
@@ -134,7 +136,8 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
     const auto* image = std::get_if<sensor::ThermalImage>(&message.data);
     if (image == nullptr) return;
     TrajectoryState& trajectory = GetTrajectory(trajectory_id);
-    trajectory.images.push_back(Image{*image, cv::Mat(), false});
+    const common::Time exposure = image->time + image_time_offset_;
+    trajectory.images.push_back(Image{*image, exposure, cv::Mat(), false});
     {
       absl::MutexLock lock(&mutex_);
       ++statistics_.num_images;
@@ -144,8 +147,8 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
         common::FromSeconds(options_.projection().max_image_time_offset_s());
     common::Time oldest_needed =
         trajectory.pending.empty()
-            ? image->time - window
-            : std::min(trajectory.pending.front().time, image->time) - window;
+            ? exposure - window
+            : std::min(trajectory.pending.front().time, exposure) - window;
     // Thermal odometry uses the frames up to each scan: keep those of the
     // scans still to come when the camera runs ahead of the laser (before
     // the first scan, at most 10 s of them).
@@ -153,10 +156,10 @@ void ThermalPlugin::OnSensorData(const int trajectory_id,
       oldest_needed =
           std::min(oldest_needed, trajectory.newest_scan.has_value()
                                       ? *trajectory.newest_scan - window
-                                      : image->time - common::FromSeconds(10.));
+                                      : exposure - common::FromSeconds(10.));
     }
     while (trajectory.images.size() > 1 &&
-           trajectory.images.front().raw.time < oldest_needed) {
+           trajectory.images.front().exposure < oldest_needed) {
       trajectory.images.pop_front();
     }
   } else if (!camera.camera_info_topic().empty() &&
@@ -212,13 +215,15 @@ void ThermalPlugin::Flush() {
 
 void ThermalPlugin::ProcessPending(TrajectoryState* trajectory,
                                    const bool flush) {
-  const common::Duration window =
-      common::FromSeconds(options_.projection().max_image_time_offset_s());
+  // Every frame exposed within the window has arrived and a later node
+  // brackets it once the newest node is a window ahead (and, for stamps that
+  // lag the exposures, that lag).
+  const common::Duration wait =
+      common::FromSeconds(options_.projection().max_image_time_offset_s()) +
+      std::max(common::Duration::zero(), -image_time_offset_);
   while (!trajectory->pending.empty()) {
     const PendingNode& node = trajectory->pending.front();
-    // Every frame within the window has arrived and a later node brackets it
-    // once the newest node is a window ahead.
-    if (!flush && *trajectory->history.newest_time() < node.time + window) {
+    if (!flush && *trajectory->history.newest_time() < node.time + wait) {
       return;
     }
     ProcessNode(trajectory, node);
@@ -232,8 +237,8 @@ ThermalPlugin::Image* ThermalPlugin::NearestImage(TrajectoryState* trajectory,
   const common::Duration window =
       common::FromSeconds(options_.projection().max_image_time_offset_s());
   const auto distance = [time](const Image& image) {
-    return image.raw.time > time ? image.raw.time - time
-                                 : time - image.raw.time;
+    return image.exposure > time ? image.exposure - time
+                                 : time - image.exposure;
   };
   Image* nearest = nullptr;
   for (Image& image : trajectory->images) {
@@ -298,7 +303,7 @@ void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
     return;
   }
   const std::optional<NodePoseHistory::Pose> at_image =
-      trajectory->history.Interpolate(nearest->raw.time, window);
+      trajectory->history.Interpolate(nearest->exposure, window);
   if (!at_image.has_value()) {
     ++statistics_.num_nodes_without_image;
     return;
@@ -310,14 +315,14 @@ void ThermalPlugin::ProcessNode(TrajectoryState* trajectory,
   statistics_.cloud_seconds += SecondsSince(start);
   if (cloud_pool_ == nullptr) {
     StoreCloud(node.id, current_event_,
-               MakeCloud(node.time, nearest->raw.time, node.returns,
+               MakeCloud(node.time, nearest->exposure, node.returns,
                          camera_from_node, projector, nearest->celsius));
     return;
   }
   ++unfinished_clouds_[current_event_];
   // The cv::Mat shares the decoded frame, which stays as it is.
   cloud_pool_->Schedule([this, id = node.id, event = current_event_,
-                         node_time = node.time, image_time = nearest->raw.time,
+                         node_time = node.time, image_time = nearest->exposure,
                          returns = node.returns, camera_from_node, projector,
                          celsius = nearest->celsius] {
     MadeCloud cloud = MakeCloud(node_time, image_time, returns,
@@ -752,12 +757,12 @@ std::optional<ThermalPlugin::OdometryFrame> ThermalPlugin::MakeOdometryFrame(
         NearestImage(trajectory, scan.time, /*not_after=*/true);
     if (nearest == nullptr ||
         (trajectory->newest_texture_image.has_value() &&
-         nearest->raw.time <= *trajectory->newest_texture_image) ||
+         nearest->exposure <= *trajectory->newest_texture_image) ||
         !Decode(projector, nearest)) {
       return std::nullopt;
     }
     celsius = nearest->celsius;
-    image_time = nearest->raw.time;
+    image_time = nearest->exposure;
   }
   // The camera where the motion prediction puts it at the frame's stamp.
   const common::Rigid3d scan_pose =

@@ -115,6 +115,9 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
  private:
   struct Image {
     sensor::ThermalImage raw;
+    // raw.time + sensors.thermal_camera.time_offset: the time the camera is
+    // placed at. raw.time stays the stamp (the order the frames arrive in).
+    common::Time exposure;
     cv::Mat celsius;  // decoded on first use
     bool decode_failed = false;
   };
@@ -178,8 +181,9 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   // The clouds made before OnNode(node_id) (all of them for no node).
   std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>
   CloudsBefore(const std::optional<mapping::NodeId>& node_id) const;
-  // The frame nearest to 'time' within max_image_time_offset_s (not after
-  // it if 'not_after'), null if there is none.
+  // The frame whose exposure is nearest to 'time' within
+  // max_image_time_offset_s (not stamped after it if 'not_after'), null if
+  // there is none.
   Image* NearestImage(TrajectoryState* trajectory, common::Time time,
                       bool not_after = false)
       ABSL_EXCLUSIVE_LOCKS_REQUIRED(mutex_);
@@ -196,6 +200,7 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
   const proto::ThermalOptions options_;
   const proto::SensorSetupOptions sensors_;
   const common::Rigid3d laser_from_camera_;
+  const common::Duration image_time_offset_;
   const std::optional<CameraProjector> lua_projector_;
   const std::shared_ptr<const std::vector<float>> heights_;
 
