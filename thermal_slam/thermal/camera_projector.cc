@@ -7,15 +7,6 @@
 
 namespace thermal_slam {
 namespace thermal {
-namespace {
-
-double Coefficient(const sensor::CameraCalibration& calibration, size_t i) {
-  return i < calibration.distortion_coefficients.size()
-             ? calibration.distortion_coefficients[i]
-             : 0.;
-}
-
-}  // namespace
 
 absl::StatusOr<CameraProjector> CameraProjector::Create(
     const sensor::CameraCalibration& calibration) {
@@ -40,39 +31,6 @@ absl::StatusOr<CameraProjector> CameraProjector::Create(
     consider(w - 0.5, v - 0.5);
   }
   return CameraProjector(calibration, max_tan);
-}
-
-Eigen::Vector2d CameraProjector::Distort(const Eigen::Vector2d& n) const {
-  const sensor::CameraCalibration& c = calibration_;
-  switch (c.distortion_model) {
-    case sensor::DistortionModel::kNone:
-      return n;
-    case sensor::DistortionModel::kPlumbBob: {
-      const double k1 = Coefficient(c, 0), k2 = Coefficient(c, 1);
-      const double p1 = Coefficient(c, 2), p2 = Coefficient(c, 3);
-      const double k3 = Coefficient(c, 4);
-      const double x = n.x(), y = n.y();
-      const double r2 = x * x + y * y;
-      const double radial = 1. + r2 * (k1 + r2 * (k2 + r2 * k3));
-      return Eigen::Vector2d(
-          x * radial + 2. * p1 * x * y + p2 * (r2 + 2. * x * x),
-          y * radial + p1 * (r2 + 2. * y * y) + 2. * p2 * x * y);
-    }
-    case sensor::DistortionModel::kEquidistant: {
-      const double r = n.norm();
-      if (r < 1e-12) return n;
-      const double theta = std::atan(r);
-      const double t2 = theta * theta;
-      const double theta_d =
-          theta *
-          (1. +
-           t2 * (Coefficient(c, 0) +
-                 t2 * (Coefficient(c, 1) +
-                       t2 * (Coefficient(c, 2) + t2 * Coefficient(c, 3)))));
-      return n * (theta_d / r);
-    }
-  }
-  return n;
 }
 
 std::optional<Eigen::Vector2d> CameraProjector::Project(

@@ -1,6 +1,8 @@
 #ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_CAMERA_PROJECTOR_H_
 #define THERMAL_SLAM_THERMAL_SLAM_THERMAL_CAMERA_PROJECTOR_H_
 
+#include <cmath>
+#include <cstddef>
 #include <optional>
 
 #include "Eigen/Core"
@@ -30,6 +32,20 @@ class CameraProjector {
   std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& point,
                                          double border) const;
 
+  // The pixel of 'point' (optical frame, in front of the camera) without the
+  // field-of-view and border tests, with the arithmetic of Project; T is
+  // double or a ceres::Jet (for automatic differentiation).
+  template <typename T>
+  Eigen::Matrix<T, 2, 1> ProjectUnchecked(
+      const Eigen::Matrix<T, 3, 1>& point) const {
+    const Eigen::Matrix<T, 2, 1> normalized =
+        point.template head<2>() / point.z();
+    const Eigen::Matrix<T, 2, 1> d = Distort(normalized);
+    const Eigen::Matrix3d& K = calibration_.K;
+    return Eigen::Matrix<T, 2, 1>(K(0, 0) * d.x() + K(0, 1) * d.y() + K(0, 2),
+                                  K(1, 1) * d.y() + K(1, 2));
+  }
+
   int width() const { return calibration_.width; }
   int height() const { return calibration_.height; }
   double fx() const { return calibration_.K(0, 0); }
@@ -44,11 +60,52 @@ class CameraProjector {
       : calibration_(calibration), max_tan_angle_(max_tan_angle) {}
 
   // Distorted normalized coordinates of the undistorted (x/z, y/z).
-  Eigen::Vector2d Distort(const Eigen::Vector2d& normalized) const;
+  template <typename T>
+  Eigen::Matrix<T, 2, 1> Distort(const Eigen::Matrix<T, 2, 1>& n) const;
+  // Distortion coefficient i (0 past the given ones).
+  double coefficient(size_t i) const {
+    return i < calibration_.distortion_coefficients.size()
+               ? calibration_.distortion_coefficients[i]
+               : 0.;
+  }
 
   sensor::CameraCalibration calibration_;
   double max_tan_angle_ = 0.;
 };
+
+template <typename T>
+Eigen::Matrix<T, 2, 1> CameraProjector::Distort(
+    const Eigen::Matrix<T, 2, 1>& n) const {
+  using std::atan;
+  switch (calibration_.distortion_model) {
+    case sensor::DistortionModel::kNone:
+      return n;
+    case sensor::DistortionModel::kPlumbBob: {
+      const double k1 = coefficient(0), k2 = coefficient(1);
+      const double p1 = coefficient(2), p2 = coefficient(3);
+      const double k3 = coefficient(4);
+      const T x = n.x(), y = n.y();
+      const T r2 = x * x + y * y;
+      const T radial = 1. + r2 * (k1 + r2 * (k2 + r2 * k3));
+      return Eigen::Matrix<T, 2, 1>(
+          x * radial + 2. * p1 * x * y + p2 * (r2 + 2. * x * x),
+          y * radial + p1 * (r2 + 2. * y * y) + 2. * p2 * x * y);
+    }
+    case sensor::DistortionModel::kEquidistant: {
+      const T r = n.norm();
+      if (r < 1e-12) return n;
+      const T theta = atan(r);
+      const T t2 = theta * theta;
+      const T theta_d =
+          theta *
+          (1. + t2 * (coefficient(0) +
+                      t2 * (coefficient(1) +
+                            t2 * (coefficient(2) + t2 * coefficient(3)))));
+      return n * (theta_d / r);
+    }
+  }
+  return n;
+}
 
 }  // namespace thermal
 }  // namespace thermal_slam
