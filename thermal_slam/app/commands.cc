@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_format.h"
 #include "gflags/gflags.h"
+#include "thermal_slam/app/calibrate_camera_command.h"
 #include "thermal_slam/app/command.h"
 #include "thermal_slam/app/config_command.h"
 #include "thermal_slam/app/evaluate_command.h"
@@ -69,6 +70,19 @@ const std::vector<Command>& AllCommands() {
        "thermal_slam info --state=FILE",
        {"state"},
        &RunInfoCommand},
+      {"calibrate_camera",
+       "Estimate the thermal camera's extrinsic and time offset from an "
+       "ordinary recording (SLAM, then cross-view thermal consistency and "
+       "wall edges); writes a Lua file the robot file includes.",
+       "thermal_slam calibrate_camera [--configuration_directory=DIR] "
+       "--configuration_basename=ROBOT.lua --input=BAG --output=FILE.lua "
+       "[--state=OUT/state.pbstream] [--max_rotation_error_degrees=D] "
+       "[--max_translation_error=M] [--max_time_offset_error=S]",
+       {"configuration_directory", "configuration_basename", "input", "output",
+        "state", "progress", "max_rotation_error_degrees",
+        "max_translation_error", "max_time_offset_error", "calibration_images",
+        "calibration_threads", "slam_output_dir"},
+       &RunCalibrateCameraCommand},
       {"evaluate",
        "Accuracy of a TUM trajectory: ATE against ground truth, relations "
        "metric.",

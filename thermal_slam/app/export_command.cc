@@ -14,7 +14,11 @@ DECLARE_string(output_dir);
 DECLARE_string(format);
 DECLARE_string(reference_temperatures);
 DECLARE_double(reference_max_distance);
-DEFINE_string(state, "", "export, info: the state file (OUT/state.pbstream).");
+DEFINE_string(state, "",
+              "export, info: the state file (OUT/state.pbstream); "
+              "calibrate_camera: a state of `run` on the same --input to "
+              "take the trajectory and the walls from instead of running "
+              "SLAM.");
 
 namespace thermal_slam {
 namespace app {
