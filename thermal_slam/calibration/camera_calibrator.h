@@ -76,13 +76,17 @@ struct CameraCalibrationResult {
 // same temperature in all the images that see it (cross-view consistency),
 // and that put the laser walls' feet and heads (where they meet the floor at
 // map z = 0 and the ceiling) on the thermal edges there. The images are
-// first blurred to reach over the windows of 'options', a coarse grid search
-// takes the largest steps, Ceres refines each finer level. The covariance of
-// the result tells which parameters the data constrain; the others are held
-// at their stated values and the rest solved again.
+// first blurred (by a size on the walls) to reach over the windows of
+// 'options', a coarse grid search takes the largest steps, Ceres refines
+// each finer level. Every few views share a segment correction of the
+// laser's height and tilt, which the 2D trajectory does not know; their means
+// become the camera's z, roll and pitch (SegmentCorrection). The information
+// (ComputeInformation, AnalyseInformation) and the spread between the two
+// halves of the data tell which parameters the data constrain; the others
+// are held at their stated values and the rest solved again.
 // Errors: InvalidArgument when 'data' lacks a camera, images, walls or a
 // trajectory, or no image overlaps the trajectory; FailedPrecondition when no
-// wall point is seen by three images.
+// wall point is seen by two images.
 absl::StatusOr<CameraCalibrationResult> CalibrateCamera(
     const CalibrationData& data, const CameraCalibratorOptions& options);
 
