@@ -159,6 +159,9 @@ set_target_properties(thermal_slam_program PROPERTIES OUTPUT_NAME thermal_slam)
 target_link_libraries(thermal_slam_program PRIVATE thermal_slam_thermal_slam)
 target_compile_options(thermal_slam_program PRIVATE ${THERMAL_SLAM_WARNINGS})
 
+# docs/configuration.md's generator and its staleness test.
+add_subdirectory(scripts/configuration_doc)
+
 if(THERMAL_SLAM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
