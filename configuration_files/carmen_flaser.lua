@@ -63,8 +63,8 @@ options.trajectory_builder.real_time_correlative_scan_matcher.angular_search_win
 -- scans, seconds apart: a 0.1 m window around a constant-velocity guess
 -- cannot follow. Where a match fits the last 3 nodes' scans poorly, search
 -- +-2 m / +-90 degrees against them, with a weak turn weight so that a
--- corridor is not matched 90 degrees turned (README "Running SLAM on
--- recorded data").
+-- corridor is not matched 90 degrees turned (docs/method.md, "Scans far
+-- apart: the scan-to-scans matcher").
 options.trajectory_builder.scan_to_scans_matcher.num_reference_scans = 3
 options.trajectory_builder.scan_to_scans_matcher.rotation_delta_cost_weight = 0.05
 -- The search's pose seeds a new match on the submap; where the submap holds an

@@ -41,7 +41,8 @@ POSE_GRAPH = {
     huber_scale = 0.75,
     rotation_huber_scale = 22.,
     -- 1: local SLAM's constraints keep their weight along directions its
-    -- scans did not fix (README "Corridors").
+    -- scans did not fix (superseded by thermal odometry; docs/design_notes.md,
+    -- "Options that are off and why").
     unconstrained_direction_weight_scale = 1.,
     max_num_iterations = 50,
     num_threads = 1,

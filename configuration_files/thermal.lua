@@ -85,9 +85,10 @@ THERMAL = {
     -- far points carry the floor-hit and tilt errors.
     max_point_range = 10.,
     -- Nodes whose scans fixed nothing along a corridor are paired with the
-    -- next node, searched for along it: off here, on in sim_robot.lua (proto
-    -- ThermalResidualOptions.unconstrained_search_window, README
-    -- "Corridors").
+    -- next node, searched for along it (proto
+    -- ThermalResidualOptions.unconstrained_search_window): off, superseded by
+    -- thermal odometry, and no robot file sets it (docs/design_notes.md,
+    -- "Options that are off and why").
     unconstrained_search_window = 0.,
     unconstrained_search_step = 0.1,
     unconstrained_search_points = 1000,

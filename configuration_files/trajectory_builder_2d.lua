@@ -35,13 +35,14 @@ TRAJECTORY_BUILDER_2D = {
     ceres_solver_options = CERES_SCAN_MATCHER_2D.ceres_solver_options,
   },
   -- Keep the prediction along directions the scan does not constrain (off:
-  -- see README "Local SLAM on uneven floors").
+  -- see docs/method.md, "Uneven floors").
   prediction_fusion = {
     enabled = false,
     prediction_information = 1.,
     hessian_step = 0.025,
     degenerate_curvature = 0.,
-    -- Off: nodes are never marked unconstrained (README "Corridors").
+    -- Off: nodes are never marked unconstrained (superseded by thermal
+    -- odometry; docs/design_notes.md, "Options that are off and why").
     unconstrained_run_s = 0.,
     unconstrained_run_gap_s = 0.,
   },

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Bazel build's check (README "Building with Bazel"): builds everything and runs the
+# The Bazel build's check (docs/development.md, "Building with Bazel"): builds everything and runs the
 # unit tests with Bazel, offline, then checks that Bazel builds the same unit tests as
 # the CMake build (scripts/compare_test_lists.py; the CMake build folder must be
 # current, scripts/test.sh runs this after ctest).
