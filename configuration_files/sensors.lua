@@ -37,7 +37,9 @@ SENSORS = {
       planck_b = 0.,
       planck_f = 0.,
       planck_o = 0.,
-      emissivity = 1.,
+      -- Concrete's (Barreira et al., Sensors 2021: 0.9-0.95), reflecting
+      -- surroundings at room temperature.
+      emissivity = 0.93,
       reflected_temperature_celsius = 20.,
     },
   },

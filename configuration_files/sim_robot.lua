@@ -31,6 +31,9 @@ options.sensors.thermal_camera.laser_from_camera = {
   translation = { x = 0.05, y = 0., z = 0.10 },
   rotation = { x = -0.5, y = 0.5, z = -0.5, w = 0.5 },
 }
+-- The simulator's surfaces are black bodies unless a scenario sets their
+-- emissivity (scenario thermal_camera.realism).
+options.sensors.thermal_camera.encoding.emissivity = 1.
 options.sensors.laser_height_above_floor = 0.40
 options.sensors.floor_to_ceiling_height = 3.00
 

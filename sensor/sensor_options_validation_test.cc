@@ -91,7 +91,8 @@ TEST(SensorOptionsValidationTest, Extrinsics) {
 TEST(SensorOptionsValidationTest, ThermalCameraOnlyWhenThereIsOne) {
   proto::SensorSetupOptions options = ValidSetup();
   options.mutable_thermal_camera()->mutable_encoding()->set_kind(
-      proto::ThermalEncodingOptions::LINEAR);             // linear_scale 0
+      proto::ThermalEncodingOptions::LINEAR);  // linear_scale 0
+  options.mutable_thermal_camera()->mutable_encoding()->set_emissivity(1.);
   EXPECT_TRUE(ValidateSensorSetupOptions(options).ok());  // no image topic
   options.mutable_thermal_camera()->set_image_topic("/thermal");
   EXPECT_THAT(Message(options),

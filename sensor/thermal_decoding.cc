@@ -63,14 +63,43 @@ cv::Mat MapAnyPixels(const cv::Mat& pixels, Function to_celsius) {
   }
 }
 
+// The apparent temperature corrected for emissivity < 1 (exactly the
+// apparent one at 1).
+double ObjectCelsius(const double apparent_celsius,
+                     const proto::ThermalEncodingOptions& options) {
+  if (options.emissivity() == 1.) return apparent_celsius;
+  return ObjectCelsiusFromApparent(apparent_celsius, options.emissivity(),
+                                   options.reflected_temperature_celsius());
+}
+
 std::string KindName(proto::ThermalEncodingOptions::Kind kind) {
   return proto::ThermalEncodingOptions::Kind_Name(kind);
 }
 
 }  // namespace
 
-absl::Status CheckThermalEncodingOptions(
-    const proto::ThermalEncodingOptions& options) {
+namespace {
+
+// The surfaces' emissivity and the reflected temperature, which every kind
+// uses.
+absl::Status CheckEmissivity(const proto::ThermalEncodingOptions& options) {
+  if (!(options.emissivity() > 0. && options.emissivity() <= 1.)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "emissivity must be in (0, 1] (1: no correction; concrete about "
+        "0.93), got ",
+        options.emissivity()));
+  }
+  if (!std::isfinite(options.reflected_temperature_celsius()) ||
+      options.reflected_temperature_celsius() <= -kZeroCelsiusInKelvin) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "reflected_temperature_celsius must be a finite temperature above "
+        "absolute zero, got ",
+        options.reflected_temperature_celsius()));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckKindOptions(const proto::ThermalEncodingOptions& options) {
   switch (options.kind()) {
     case proto::ThermalEncodingOptions::FROM_IMAGE_ENCODING:
       return absl::OkStatus();
@@ -86,18 +115,14 @@ absl::Status CheckThermalEncodingOptions(
       }
       return absl::OkStatus();
     case proto::ThermalEncodingOptions::FLIR_PLANCK: {
-      const double values[] = {options.planck_r1(),
-                               options.planck_r2(),
-                               options.planck_b(),
-                               options.planck_f(),
-                               options.planck_o(),
-                               options.emissivity(),
-                               options.reflected_temperature_celsius()};
+      const double values[] = {options.planck_r1(), options.planck_r2(),
+                               options.planck_b(), options.planck_f(),
+                               options.planck_o()};
       for (double value : values) {
         if (!std::isfinite(value)) {
           return absl::InvalidArgumentError(
-              "thermal encoding FLIR_PLANCK: every Planck constant, the "
-              "emissivity and the reflected temperature must be finite");
+              "thermal encoding FLIR_PLANCK: every Planck constant must be "
+              "finite");
         }
       }
       if (options.planck_r1() <= 0. || options.planck_r2() <= 0. ||
@@ -108,23 +133,34 @@ absl::Status CheckThermalEncodingOptions(
             options.planck_r1(), " R2=", options.planck_r2(),
             " B=", options.planck_b()));
       }
-      if (!(options.emissivity() > 0. && options.emissivity() <= 1.)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("thermal encoding FLIR_PLANCK needs an emissivity in "
-                         "(0, 1], got ",
-                         options.emissivity()));
-      }
-      if (options.reflected_temperature_celsius() <= -kZeroCelsiusInKelvin) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "reflected_temperature_celsius must be above absolute zero, got ",
-            options.reflected_temperature_celsius()));
-      }
       return absl::OkStatus();
     }
     default:
       return absl::InvalidArgumentError(
           absl::StrCat("unknown thermal encoding kind ", options.kind()));
   }
+}
+
+}  // namespace
+
+absl::Status CheckThermalEncodingOptions(
+    const proto::ThermalEncodingOptions& options) {
+  if (absl::Status status = CheckKindOptions(options); !status.ok()) {
+    return status;
+  }
+  return CheckEmissivity(options);
+}
+
+double ObjectCelsiusFromApparent(const double apparent_celsius,
+                                 const double emissivity,
+                                 const double reflected_celsius) {
+  const double apparent = apparent_celsius + kZeroCelsiusInKelvin;
+  const double reflected = reflected_celsius + kZeroCelsiusInKelvin;
+  const double object_radiance =
+      (std::pow(apparent, 4.) - (1. - emissivity) * std::pow(reflected, 4.)) /
+      emissivity;
+  if (!(object_radiance > 0.)) return std::numeric_limits<double>::quiet_NaN();
+  return std::pow(object_radiance, 0.25) - kZeroCelsiusInKelvin;
 }
 
 double PlanckRawToCelsius(double raw,
@@ -178,19 +214,25 @@ absl::StatusOr<cv::Mat> DecodeThermalImage(
   switch (options.kind()) {
     case proto::ThermalEncodingOptions::FROM_IMAGE_ENCODING:
       if (IsSixteenBit(encoding)) {
-        return MapAnyPixels(image.pixels, [](double raw) {
-          return raw / kCentikelvinPerKelvin - kZeroCelsiusInKelvin;
+        return MapAnyPixels(image.pixels, [&options](double raw) {
+          return ObjectCelsius(
+              raw / kCentikelvinPerKelvin - kZeroCelsiusInKelvin, options);
         });
       }
-      if (IsFloat(encoding)) return image.pixels.clone();
+      if (IsFloat(encoding)) {
+        if (options.emissivity() == 1.) return image.pixels.clone();
+        return MapAnyPixels(image.pixels, [&options](double celsius) {
+          return ObjectCelsius(celsius, options);
+        });
+      }
       return error(
           "8-bit pixels carry no temperature by themselves; set the camera's "
           "encoding.kind to LINEAR with its scale and offset");
     case proto::ThermalEncodingOptions::LINEAR: {
       const double scale = options.linear_scale();
       const double offset = options.linear_offset();
-      return MapAnyPixels(image.pixels, [scale, offset](double raw) {
-        return scale * raw + offset;
+      return MapAnyPixels(image.pixels, [scale, offset, &options](double raw) {
+        return ObjectCelsius(scale * raw + offset, options);
       });
     }
     case proto::ThermalEncodingOptions::FLIR_PLANCK:

@@ -25,6 +25,10 @@ absl::Status CheckThermalEncodingOptions(
 //    float pixels;
 //  - FLIR_PLANCK: 16-bit raw counts through FLIR's Planck relation (see
 //    PlanckRawToCelsius).
+// The first two give the camera's apparent temperature, which is corrected
+// for the surfaces' emissivity and the reflected temperature when
+// emissivity < 1 (ObjectCelsiusFromApparent); FLIR_PLANCK corrects in its
+// signal.
 // A pixel outside the conversion's domain (a Planck logarithm of a
 // non-positive number, a NaN float pixel) becomes NaN. An encoding the kind
 // cannot decode, or pixels whose type does not match the encoding, is an
@@ -32,6 +36,17 @@ absl::Status CheckThermalEncodingOptions(
 absl::StatusOr<cv::Mat> DecodeThermalImage(
     const ThermalImage& image, const proto::ThermalEncodingOptions& options,
     const std::string& topic);
+
+// The object temperature behind a camera's apparent temperature (degC) of a
+// grey surface of 'emissivity' that reflects surroundings at
+// 'reflected_celsius', by the Stefan-Boltzmann law:
+//   T_app^4 = e * T_obj^4 + (1 - e) * T_refl^4   (kelvin)
+// Total radiance stands in for the camera's 8-14 um band: in the band the
+// radiance grows about as T^4.1 near 300 K, so the error is a few hundredths
+// of a degree per degree of T_app - T_refl at e = 0.93. NaN when the
+// reflection alone outshines the reading.
+double ObjectCelsiusFromApparent(double apparent_celsius, double emissivity,
+                                 double reflected_celsius);
 
 // FLIR's radiometric model for one raw count S, with the object signal
 // corrected for emissivity e and the reflected temperature T_refl:

@@ -16,9 +16,17 @@ using common::testing::DataFileExists;
 
 const std::string kThermalDir = common::testing::SharedDataPath("thermal/");
 
+// Options of a camera looking at black bodies (no emissivity correction).
+proto::ThermalEncodingOptions BlackBody() {
+  proto::ThermalEncodingOptions options;
+  options.set_emissivity(1.);
+  options.set_reflected_temperature_celsius(20.);
+  return options;
+}
+
 proto::ThermalEncodingOptions Planck(double r1, double r2, double b, double f,
                                      double o, double emissivity) {
-  proto::ThermalEncodingOptions options;
+  proto::ThermalEncodingOptions options = BlackBody();
   options.set_kind(proto::ThermalEncodingOptions::FLIR_PLANCK);
   options.set_planck_r1(r1);
   options.set_planck_r2(r2);
@@ -39,7 +47,7 @@ ThermalImage MakeImage(const std::string& encoding, const cv::Mat& pixels) {
 
 struct RealFrame {
   std::string path;
-  proto::ThermalEncodingOptions options;
+  proto::ThermalEncodingOptions options = BlackBody();
   int raw_min, raw_max;
   double celsius_min, celsius_max;  // from the data README
 };
@@ -150,7 +158,7 @@ TEST(ThermalDecodingTest, PlanckOutsideDomainIsNaN) {
 }
 
 TEST(ThermalDecodingTest, CentikelvinAndFloatFromEncoding) {
-  proto::ThermalEncodingOptions options;  // FROM_IMAGE_ENCODING
+  proto::ThermalEncodingOptions options = BlackBody();  // FROM_IMAGE_ENCODING
   cv::Mat raw(2, 2, CV_16UC1);
   raw.at<uint16_t>(0, 0) = 27315;  // 0 degC
   raw.at<uint16_t>(0, 1) = 29815;  // 25 degC
@@ -173,7 +181,7 @@ TEST(ThermalDecodingTest, CentikelvinAndFloatFromEncoding) {
 }
 
 TEST(ThermalDecodingTest, LinearScaleAndOffset) {
-  proto::ThermalEncodingOptions options;
+  proto::ThermalEncodingOptions options = BlackBody();
   options.set_kind(proto::ThermalEncodingOptions::LINEAR);
   options.set_linear_scale(0.5);
   options.set_linear_offset(-10.);
@@ -193,7 +201,7 @@ TEST(ThermalDecodingTest, LinearScaleAndOffset) {
 }
 
 TEST(ThermalDecodingTest, ErrorsNameTopicAndEncoding) {
-  proto::ThermalEncodingOptions options;
+  proto::ThermalEncodingOptions options = BlackBody();
   const auto rgb = DecodeThermalImage(MakeImage("rgb8", cv::Mat(1, 1, CV_8UC3)),
                                       options, "/thermal/image");
   ASSERT_FALSE(rgb.ok());
@@ -223,6 +231,49 @@ TEST(ThermalDecodingTest, ErrorsNameTopicAndEncoding) {
   linear.set_kind(proto::ThermalEncodingOptions::LINEAR);
   linear.set_linear_scale(0.);
   EXPECT_FALSE(CheckThermalEncodingOptions(linear).ok());
+}
+
+TEST(ThermalDecodingTest, EmissivityCorrectionByStefanBoltzmann) {
+  // By hand: a camera reads 25 degC off concrete of emissivity 0.93 that
+  // reflects surroundings at 15 degC:
+  //   T_obj = ((298.15^4 - 0.07 * 288.15^4) / 0.93)^(1/4) = 298.8631 K
+  //         = 25.7131 degC.
+  EXPECT_NEAR(ObjectCelsiusFromApparent(25., 0.93, 15.), 25.7131, 1e-4);
+  // At the reflected temperature the emissivity does not matter; at
+  // emissivity 1 nothing changes.
+  EXPECT_NEAR(ObjectCelsiusFromApparent(15., 0.93, 15.), 15., 1e-9);
+  EXPECT_NEAR(ObjectCelsiusFromApparent(31.4, 1., -5.), 31.4, 1e-9);
+  // A reading darker than the reflection alone has no object temperature.
+  EXPECT_TRUE(std::isnan(ObjectCelsiusFromApparent(-270., 0.5, 30.)));
+  // The decoder applies it to centikelvin and float images.
+  proto::ThermalEncodingOptions options = BlackBody();
+  options.set_emissivity(0.93);
+  options.set_reflected_temperature_celsius(15.);
+  cv::Mat raw(1, 1, CV_16UC1, cv::Scalar(29815));  // 25 degC
+  const auto celsius =
+      DecodeThermalImage(MakeImage("16UC1", raw), options, "/lepton");
+  ASSERT_TRUE(celsius.ok()) << celsius.status();
+  EXPECT_NEAR(celsius->at<float>(0, 0), 25.7131f, 1e-3);
+  cv::Mat floats(1, 1, CV_32FC1, cv::Scalar(25.));
+  const auto from_float =
+      DecodeThermalImage(MakeImage("32FC1", floats), options, "/f");
+  ASSERT_TRUE(from_float.ok());
+  EXPECT_NEAR(from_float->at<float>(0, 0), 25.7131f, 1e-3);
+}
+
+TEST(ThermalDecodingTest, EmissivityOutsideItsRangeIsAnError) {
+  proto::ThermalEncodingOptions options = BlackBody();
+  options.set_emissivity(0.);  // a proto left at its default
+  const absl::Status status = CheckThermalEncodingOptions(options);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("emissivity must be in (0, 1]"),
+            std::string::npos)
+      << status;
+  options.set_emissivity(1.2);
+  EXPECT_FALSE(CheckThermalEncodingOptions(options).ok());
+  options.set_emissivity(0.95);
+  options.set_reflected_temperature_celsius(-300.);
+  EXPECT_FALSE(CheckThermalEncodingOptions(options).ok());
 }
 
 }  // namespace
