@@ -52,6 +52,8 @@ THERMAL = {
     min_views = 3,
     -- The laser saw through the spot: not a wall (an extruded floor hit).
     drop_points_in_free_space = true,
+    -- Per-frame offsets from the overlaps (drift, flat-field steps).
+    equalize_frame_offsets = true,
   },
   residuals = {
     -- Final optimisation only: in every periodic one too they cost several

@@ -10,7 +10,8 @@ ThermalMap::ThermalMap(const proto::ThermalMapOptions& options)
     : options_(options) {}
 
 void ThermalMap::AddCloud(const ThermalCloud& cloud,
-                          const common::Rigid3d& map_from_node) {
+                          const common::Rigid3d& map_from_node,
+                          const double offset) {
   const int64_t cloud_index = num_clouds_++;
   const Eigen::Matrix3d rotation = map_from_node.rotation().matrix();
   const Eigen::Vector3d translation = map_from_node.translation();
@@ -32,7 +33,7 @@ void ThermalMap::AddCloud(const ThermalCloud& cloud,
     if (!(w > 0.)) continue;
     // West's weighted incremental mean and variance.
     const double new_weight = voxel.weight + w;
-    const double delta = point.temperature - voxel.mean;
+    const double delta = point.temperature - offset - voxel.mean;
     const double r_delta = delta * w / new_weight;
     voxel.mean += r_delta;
     voxel.m2 += voxel.weight * delta * r_delta;

@@ -40,8 +40,10 @@ class ThermalMap {
  public:
   explicit ThermalMap(const proto::ThermalMapOptions& options);
 
-  void AddCloud(const ThermalCloud& cloud,
-                const common::Rigid3d& map_from_node);
+  // 'offset' (degC) is subtracted from the cloud's temperatures (the frame's
+  // offset, FrameOffsetEstimator).
+  void AddCloud(const ThermalCloud& cloud, const common::Rigid3d& map_from_node,
+                double offset = 0.);
 
   // Voxels with at least min_views views, ordered by voxel index.
   std::vector<ThermalMapPoint> ExtractPoints() const;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <utility>
+
+#include "absl/container/flat_hash_set.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -35,18 +38,75 @@ ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
 
 namespace {
 
+// The placed clouds, in node order (time order within a trajectory).
+template <typename Cloud>
+std::vector<
+    std::pair<mapping::NodeId, std::pair<const Cloud*, const common::Rigid3d*>>>
+Placed(const std::map<mapping::NodeId, std::shared_ptr<const Cloud>>& clouds,
+       const std::map<mapping::NodeId, common::Rigid3d>& map_from_node) {
+  std::vector<std::pair<mapping::NodeId,
+                        std::pair<const Cloud*, const common::Rigid3d*>>>
+      placed;
+  for (const auto& [id, cloud] : clouds) {
+    const auto it = map_from_node.find(id);
+    if (it != map_from_node.end()) {
+      placed.push_back({id, {cloud.get(), &it->second}});
+    }
+  }
+  return placed;
+}
+
 template <typename Cloud, typename Decode>
 ThermalMap Fuse(
     const std::map<mapping::NodeId, std::shared_ptr<const Cloud>>& clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const proto::ThermalMapOptions& options, const Decode& decode) {
+    const proto::ThermalMapOptions& options, const Decode& decode,
+    const FrameOffsets* const offsets) {
   ThermalMap map(options);
-  for (const auto& [id, cloud] : clouds) {
-    const auto it = map_from_node.find(id);
-    if (it == map_from_node.end()) continue;
-    map.AddCloud(decode(*cloud), it->second);
+  for (const auto& [id, cloud_and_pose] : Placed(clouds, map_from_node)) {
+    double offset = 0.;
+    if (offsets != nullptr) {
+      const auto it = offsets->find(id);
+      if (it != offsets->end()) offset = it->second;
+    }
+    map.AddCloud(decode(*cloud_and_pose.first), *cloud_and_pose.second, offset);
   }
   return map;
+}
+
+template <typename Cloud, typename Decode>
+FrameOffsets Estimate(
+    const std::map<mapping::NodeId, std::shared_ptr<const Cloud>>& clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const proto::ThermalMapOptions& options,
+    const std::vector<ThermalMapPoint>& walls, const Decode& decode,
+    FrameOffsetStatistics* const statistics) {
+  const double voxel_size = options.voxel_size();
+  absl::flat_hash_set<std::array<int32_t, 3>> wall_voxels;
+  for (const ThermalMapPoint& point : walls) {
+    // A fused point is the weighted mean of its voxel's samples: inside it.
+    wall_voxels.insert(
+        {static_cast<int32_t>(std::floor(point.position.x() / voxel_size)),
+         static_cast<int32_t>(std::floor(point.position.y() / voxel_size)),
+         static_cast<int32_t>(std::floor(point.position.z() / voxel_size))});
+  }
+  FrameOffsetEstimator estimator(voxel_size, options.reference_range(),
+                                 std::move(wall_voxels));
+  const auto placed = Placed(clouds, map_from_node);
+  for (const auto& [id, cloud_and_pose] : placed) {
+    estimator.AddCloud(decode(*cloud_and_pose.first), *cloud_and_pose.second);
+  }
+  const std::vector<double> solved = estimator.Solve(statistics);
+  FrameOffsets offsets;
+  for (size_t i = 0; i < placed.size(); ++i) {
+    offsets[placed[i].first] = solved[i];
+  }
+  return offsets;
+}
+
+const ThermalCloud& Itself(const ThermalCloud& cloud) { return cloud; }
+ThermalCloud Decoded(const CompactThermalCloud& cloud) {
+  return cloud.Decode();
 }
 
 }  // namespace
@@ -55,19 +115,38 @@ ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const proto::ThermalMapOptions& options) {
-  return Fuse(
-      clouds, map_from_node, options,
-      [](const ThermalCloud& cloud) -> const ThermalCloud& { return cloud; });
+    const proto::ThermalMapOptions& options,
+    const FrameOffsets* const offsets) {
+  return Fuse(clouds, map_from_node, options, Itself, offsets);
 }
 
 ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const proto::ThermalMapOptions& options) {
-  return Fuse(clouds, map_from_node, options,
-              [](const CompactThermalCloud& cloud) { return cloud.Decode(); });
+    const proto::ThermalMapOptions& options,
+    const FrameOffsets* const offsets) {
+  return Fuse(clouds, map_from_node, options, Decoded, offsets);
+}
+
+FrameOffsets EstimateFrameOffsets(
+    const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const proto::ThermalMapOptions& options,
+    const std::vector<ThermalMapPoint>& walls,
+    FrameOffsetStatistics* const statistics) {
+  return Estimate(clouds, map_from_node, options, walls, Itself, statistics);
+}
+
+FrameOffsets EstimateFrameOffsets(
+    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const proto::ThermalMapOptions& options,
+    const std::vector<ThermalMapPoint>& walls,
+    FrameOffsetStatistics* const statistics) {
+  return Estimate(clouds, map_from_node, options, walls, Decoded, statistics);
 }
 
 ThermalMapBuildResult BuildThermalMap(
@@ -76,9 +155,15 @@ ThermalMapBuildResult BuildThermalMap(
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
     const proto::ThermalOptions& options,
     const OccupancyImage* const free_space) {
+  ThermalMapBuildResult built =
+      FinishThermalMap(FuseThermalClouds(clouds, map_from_node, options.map()),
+                       options, free_space);
+  if (!options.map().equalize_frame_offsets()) return built;
+  const FrameOffsets offsets =
+      EstimateFrameOffsets(clouds, map_from_node, options.map(), built.points);
   return FinishThermalMap(
-      FuseThermalClouds(clouds, map_from_node, options.map()), options,
-      free_space);
+      FuseThermalClouds(clouds, map_from_node, options.map(), &offsets),
+      options, free_space);
 }
 
 std::map<mapping::NodeId, common::Rigid3d> NodePosesFromGroundTruth(

@@ -11,6 +11,7 @@
 #include "proto/thermal_options.pb.h"
 #include "thermal_slam/map_rendering.h"
 #include "thermal_slam/thermal/compact_thermal_cloud.h"
+#include "thermal_slam/thermal/frame_offsets.h"
 #include "thermal_slam/thermal/non_wall_filter.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_map.h"
@@ -38,22 +39,44 @@ ThermalMapBuildResult BuildThermalMap(
     const proto::ThermalOptions& options,
     const OccupancyImage* free_space = nullptr);
 
-// BuildThermalMap in two steps, for a caller with work to do in between:
+// BuildThermalMap in steps, for a caller with work to do in between:
 // FuseThermalClouds places the clouds at 'map_from_node' (map frame, as
 // above; nodes without a pose are skipped) and fuses them (the compact clouds
-// decoded one at a time); FinishThermalMap extracts the points,
-// drops those in free pixels of 'free_space' (if given) and applies the
-// non-wall filter if enabled.
+// decoded one at a time), each frame's offset in 'offsets' (if given)
+// removed first; FinishThermalMap extracts the points, drops those in free
+// pixels of 'free_space' (if given) and applies the non-wall filter if
+// enabled. With options.equalize_frame_offsets, BuildThermalMap does so
+// twice: the first map's points ('walls') tell EstimateFrameOffsets which
+// voxels are walls (FrameOffsetEstimator: floor hits extruded into columns
+// and other non-walls would only add disagreement), and the second map is
+// fused with the offsets.
+using FrameOffsets = std::map<mapping::NodeId, double>;  // degC per node
 ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const proto::ThermalMapOptions& options);
+    const proto::ThermalMapOptions& options,
+    const FrameOffsets* offsets = nullptr);
 ThermalMap FuseThermalClouds(
     const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
         clouds,
     const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
-    const proto::ThermalMapOptions& options);
+    const proto::ThermalMapOptions& options,
+    const FrameOffsets* offsets = nullptr);
+FrameOffsets EstimateFrameOffsets(
+    const std::map<mapping::NodeId, std::shared_ptr<const ThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const proto::ThermalMapOptions& options,
+    const std::vector<ThermalMapPoint>& walls,
+    FrameOffsetStatistics* statistics = nullptr);
+FrameOffsets EstimateFrameOffsets(
+    const std::map<mapping::NodeId, std::shared_ptr<const CompactThermalCloud>>&
+        clouds,
+    const std::map<mapping::NodeId, common::Rigid3d>& map_from_node,
+    const proto::ThermalMapOptions& options,
+    const std::vector<ThermalMapPoint>& walls,
+    FrameOffsetStatistics* statistics = nullptr);
 ThermalMapBuildResult FinishThermalMap(const ThermalMap& map,
                                        const proto::ThermalOptions& options,
                                        const OccupancyImage* free_space);

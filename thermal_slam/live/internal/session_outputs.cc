@@ -91,15 +91,29 @@ absl::Status WriteSessionOutputs(
       free_space = state::FreeSpaceForThermalMap(pose_graph.nodes, options);
     });
     new_clouds = thermal_plugin->TakeCompactClouds();
+    const std::map<mapping::NodeId, common::Rigid3d> node_poses =
+        state::NodeGlobalPoses(pose_graph.nodes);
     const thermal::ThermalMap fused = thermal::FuseThermalClouds(
-        new_clouds, state::NodeGlobalPoses(pose_graph.nodes),
-        options.thermal().map());
+        new_clouds, node_poses, options.thermal().map());
     renderer.join();
     if (!free_space.ok()) return free_space.status();
     occupancy = std::move(*free_space);
-    thermal::ThermalMapBuildResult built = thermal::FinishThermalMap(
-        fused, options.thermal(),
-        occupancy.has_value() ? &*occupancy : nullptr);
+    const OccupancyImage* const free_space_or_null =
+        occupancy.has_value() ? &*occupancy : nullptr;
+    thermal::ThermalMapBuildResult built =
+        thermal::FinishThermalMap(fused, options.thermal(), free_space_or_null);
+    // Fused again with the frames' offsets, from the walls of the first map
+    // (thermal_map_builder.h).
+    thermal::FrameOffsetStatistics offsets;
+    if (options.thermal().map().equalize_frame_offsets()) {
+      const thermal::FrameOffsets frame_offsets = thermal::EstimateFrameOffsets(
+          new_clouds, node_poses, options.thermal().map(), built.points,
+          &offsets);
+      built = thermal::FinishThermalMap(
+          thermal::FuseThermalClouds(new_clouds, node_poses,
+                                     options.thermal().map(), &frame_offsets),
+          options.thermal(), free_space_or_null);
+    }
     thermal_map = std::move(built.points);
     const thermal::ThermalPlugin::Statistics stats =
         thermal_plugin->statistics();
@@ -123,6 +137,16 @@ absl::Status WriteSessionOutputs(
               << built.filter.num_dropped_by_consistency +
                      built.filter.num_dropped_by_segment
               << " by the non-wall filter)";
+    if (options.thermal().map().equalize_frame_offsets()) {
+      LOG(INFO) << "thermal map: frame offsets of " << offsets.num_frames
+                << " frames (" << offsets.num_linked_frames
+                << " overlapping others): largest " << offsets.max_abs_offset
+                << " degC, largest step " << offsets.max_step
+                << " degC; the views of a wall cell disagree by "
+                << offsets.rms_before << " degC RMS before, "
+                << offsets.rms_after << " after (" << offsets.num_samples
+                << " samples)";
+    }
   }
   state::SavedState saved =
       state::CollectState(options, session, pose_graph, loaded_clouds,
