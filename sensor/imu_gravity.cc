@@ -3,34 +3,25 @@
 #include <cmath>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
+#include "common/options_checks.h"
 
 namespace thermal_slam {
 namespace sensor {
 
 absl::Status ValidateImuGravityOptions(
     const proto::ImuGravityOptions& options) {
-  const std::pair<const char*, double> non_negative[] = {
-      {"max_imu_time_offset_s", options.max_imu_time_offset_s()},
-      {"orientation_filter_time_constant_s",
-       options.orientation_filter_time_constant_s()},
-      {"floor_margin", options.floor_margin()},
-      {"ceiling_margin", options.ceiling_margin()}};
-  for (const auto& [name, value] : non_negative) {
-    if (!(value >= 0.) || !std::isfinite(value)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("imu_gravity.", name,
-                       ": expected a finite number >= 0, got ", value));
-    }
-  }
-  if (!(options.buffer_duration_s() > 0.) ||
-      !std::isfinite(options.buffer_duration_s())) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "imu_gravity.buffer_duration_s: expected a finite number of seconds "
-        "> 0, got ",
-        options.buffer_duration_s()));
-  }
-  return absl::OkStatus();
+  return common::FirstError(
+      {common::CheckFinite(
+           "imu_gravity.",
+           {{"max_imu_time_offset_s", options.max_imu_time_offset_s()},
+            {"orientation_filter_time_constant_s",
+             options.orientation_filter_time_constant_s()},
+            {"floor_margin", options.floor_margin()},
+            {"ceiling_margin", options.ceiling_margin()}},
+           /*positive=*/false),
+       common::CheckFinite("imu_gravity.",
+                           {{"buffer_duration_s", options.buffer_duration_s()}},
+                           /*positive=*/true)});
 }
 
 GravityEstimator::GravityEstimator(

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/options_checks.h"
 #include "sensor/camera_model.h"
 #include "sensor/thermal_decoding.h"
 
@@ -16,9 +17,7 @@ namespace {
 constexpr double kQuaternionNormTolerance = 1e-3;
 
 absl::Status NonNegativeFinite(const std::string& key, const double value) {
-  if (value >= 0. && std::isfinite(value)) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat(key, ": expected a finite number >= 0, got ", value));
+  return common::CheckFinite(key, {{"", value}}, /*positive=*/false);
 }
 
 }  // namespace

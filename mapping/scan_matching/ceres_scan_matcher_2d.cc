@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "common/options_checks.h"
 #include "glog/logging.h"
 #include "mapping/scan_matching/occupied_space_cost_function_2d.h"
 
@@ -52,16 +53,14 @@ class RotationDeltaCostFunction {
 
 absl::Status ValidateCeresScanMatcherOptions(
     const proto::CeresScanMatcherOptions2D& options) {
-  const std::pair<const char*, double> weights[] = {
-      {"occupied_space_weight", options.occupied_space_weight()},
-      {"translation_weight", options.translation_weight()},
-      {"rotation_weight", options.rotation_weight()}};
-  for (const auto& [name, value] : weights) {
-    if (!(value >= 0.) || !std::isfinite(value)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("ceres_scan_matcher.", name,
-                       ": expected a finite number >= 0, got ", value));
-    }
+  if (absl::Status status = common::CheckFinite(
+          "ceres_scan_matcher.",
+          {{"occupied_space_weight", options.occupied_space_weight()},
+           {"translation_weight", options.translation_weight()},
+           {"rotation_weight", options.rotation_weight()}},
+          /*positive=*/false);
+      !status.ok()) {
+    return status;
   }
   if (options.ceres_solver_options().max_num_iterations() < 1) {
     return absl::InvalidArgumentError(absl::StrCat(

@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "absl/strings/str_cat.h"
 #include "common/math.h"
+#include "common/options_checks.h"
 #include "glog/logging.h"
 #include "mapping/probability_values.h"
 
@@ -39,20 +39,14 @@ const std::vector<float>& ValueToProbabilityTable() {
 
 absl::Status ValidateRealTimeCorrelativeScanMatcherOptions(
     const proto::RealTimeCorrelativeScanMatcherOptions2D& options) {
-  const std::pair<const char*, double> fields[] = {
-      {"linear_search_window", options.linear_search_window()},
-      {"angular_search_window", options.angular_search_window()},
-      {"translation_delta_cost_weight",
-       options.translation_delta_cost_weight()},
-      {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}};
-  for (const auto& [name, value] : fields) {
-    if (!(value >= 0.) || !std::isfinite(value)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("real_time_correlative_scan_matcher.", name,
-                       ": expected a finite number >= 0, got ", value));
-    }
-  }
-  return absl::OkStatus();
+  return common::CheckFinite(
+      "real_time_correlative_scan_matcher.",
+      {{"linear_search_window", options.linear_search_window()},
+       {"angular_search_window", options.angular_search_window()},
+       {"translation_delta_cost_weight",
+        options.translation_delta_cost_weight()},
+       {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}},
+      /*positive=*/false);
 }
 
 RealTimeCorrelativeScanMatcher2D::RealTimeCorrelativeScanMatcher2D(

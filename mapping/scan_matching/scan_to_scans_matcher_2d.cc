@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/math.h"
+#include "common/options_checks.h"
 #include "glog/logging.h"
 
 namespace thermal_slam {
@@ -45,35 +46,32 @@ absl::Status ValidateScanToScansMatcherOptions(
                      options.num_reference_scans()));
   }
   if (options.num_reference_scans() == 0) return absl::OkStatus();
-  const std::pair<const char*, double> positive[] = {
-      {"resolution", options.resolution()},
-      {"likelihood_sigma", options.likelihood_sigma()},
-      {"linear_search_step", options.linear_search_step()},
-      {"angular_search_step", options.angular_search_step()},
-      {"min_refinement_step", options.min_refinement_step()},
-      {"max_range", options.max_range()}};
-  for (const auto& [name, value] : positive) {
-    if (!(value > 0.) || !std::isfinite(value)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          group, name, ": expected a finite number > 0, got ", value));
-    }
-  }
-  const std::pair<const char*, double> non_negative[] = {
-      {"linear_search_window", options.linear_search_window()},
-      {"angular_search_window", options.angular_search_window()},
-      {"trigger_score", options.trigger_score()},
-      {"min_score_gain", options.min_score_gain()},
-      {"max_rematch_score_loss", options.max_rematch_score_loss()},
-      {"min_search_score", options.min_search_score()},
-      {"translation_delta_cost_weight",
-       options.translation_delta_cost_weight()},
-      {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()},
-      {"point_weight_max_range", options.point_weight_max_range()}};
-  for (const auto& [name, value] : non_negative) {
-    if (!(value >= 0.) || !std::isfinite(value)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          group, name, ": expected a finite number >= 0, got ", value));
-    }
+  if (absl::Status status = common::FirstError(
+          {common::CheckFinite(
+               group,
+               {{"resolution", options.resolution()},
+                {"likelihood_sigma", options.likelihood_sigma()},
+                {"linear_search_step", options.linear_search_step()},
+                {"angular_search_step", options.angular_search_step()},
+                {"min_refinement_step", options.min_refinement_step()},
+                {"max_range", options.max_range()}},
+               /*positive=*/true),
+           common::CheckFinite(
+               group,
+               {{"linear_search_window", options.linear_search_window()},
+                {"angular_search_window", options.angular_search_window()},
+                {"trigger_score", options.trigger_score()},
+                {"min_score_gain", options.min_score_gain()},
+                {"max_rematch_score_loss", options.max_rematch_score_loss()},
+                {"min_search_score", options.min_search_score()},
+                {"translation_delta_cost_weight",
+                 options.translation_delta_cost_weight()},
+                {"rotation_delta_cost_weight",
+                 options.rotation_delta_cost_weight()},
+                {"point_weight_max_range", options.point_weight_max_range()}},
+               /*positive=*/false)});
+      !status.ok()) {
+    return status;
   }
   if (options.num_fallback_reference_scans() != 0 &&
       !(options.num_fallback_reference_scans() >
