@@ -7,6 +7,7 @@
 
 #include "Eigen/SparseCholesky"
 #include "Eigen/SparseCore"
+#include "thermal_slam/thermal/thermal_map.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -96,10 +97,7 @@ void FrameOffsetEstimator::AddCloud(const ThermalCloud& cloud,
   for (const ThermalPoint& point : cloud.points) {
     const Eigen::Vector3d p =
         rotation * point.position.cast<double>() + translation;
-    const std::array<int32_t, 3> voxel{
-        static_cast<int32_t>(std::floor(p.x() * inverse_voxel_)),
-        static_cast<int32_t>(std::floor(p.y() * inverse_voxel_)),
-        static_cast<int32_t>(std::floor(p.z() * inverse_voxel_))};
+    const Voxel voxel = VoxelIndex(p, inverse_voxel_);
     if (!IsSampled(voxel) || !wall_voxels_.contains(voxel)) continue;
     // The thermal map's weight (thermal_map.h).
     const double r = point.range / reference_range_;

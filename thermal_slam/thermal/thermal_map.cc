@@ -24,9 +24,7 @@ void ThermalMap::AddCloud(const ThermalCloud& cloud,
   for (const ThermalPoint& point : cloud.points) {
     const Eigen::Vector3d p =
         rotation * point.position.cast<double>() + translation;
-    const Key key{static_cast<int32_t>(std::floor(p.x() * inverse_voxel)),
-                  static_cast<int32_t>(std::floor(p.y() * inverse_voxel)),
-                  static_cast<int32_t>(std::floor(p.z() * inverse_voxel))};
+    const Key key = VoxelIndex(p, inverse_voxel);
     Voxel& voxel = voxels_[key];
     const double r = point.range / reference_range;
     const double w = std::cos(point.incidence) / (1. + r * r);

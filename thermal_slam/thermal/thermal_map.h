@@ -2,6 +2,7 @@
 #define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_H_
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -29,6 +30,16 @@ struct ThermalMapPoint {
   // Diagonal of the box around the camera positions (xy) of its views (m).
   float viewpoint_baseline;
 };
+
+// The index of the voxel holding 'position' (map frame), 'inverse_voxel_size'
+// = 1 / ThermalMapOptions::voxel_size: the one arithmetic for every user of
+// the map's voxels.
+inline std::array<int32_t, 3> VoxelIndex(const Eigen::Vector3d& position,
+                                         const double inverse_voxel_size) {
+  return {static_cast<int32_t>(std::floor(position.x() * inverse_voxel_size)),
+          static_cast<int32_t>(std::floor(position.y() * inverse_voxel_size)),
+          static_cast<int32_t>(std::floor(position.z() * inverse_voxel_size))};
+}
 
 // Fuses the thermal clouds of the nodes, placed with their (optimised) poses,
 // into a voxel grid on the walls: per voxel a weighted mean temperature and

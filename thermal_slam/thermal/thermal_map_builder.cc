@@ -81,17 +81,16 @@ FrameOffsets Estimate(
     const proto::ThermalMapOptions& options,
     const std::vector<ThermalMapPoint>& walls, const Decode& decode,
     FrameOffsetStatistics* const statistics) {
-  const double voxel_size = options.voxel_size();
+  const double inverse_voxel_size = 1. / options.voxel_size();
   absl::flat_hash_set<std::array<int32_t, 3>> wall_voxels;
   for (const ThermalMapPoint& point : walls) {
-    // A fused point is the weighted mean of its voxel's samples: inside it.
+    // A fused point is the weighted mean of its voxel's samples: inside it
+    // (up to the float rounding of its position).
     wall_voxels.insert(
-        {static_cast<int32_t>(std::floor(point.position.x() / voxel_size)),
-         static_cast<int32_t>(std::floor(point.position.y() / voxel_size)),
-         static_cast<int32_t>(std::floor(point.position.z() / voxel_size))});
+        VoxelIndex(point.position.cast<double>(), inverse_voxel_size));
   }
-  FrameOffsetEstimator estimator(voxel_size, options.reference_range(),
-                                 std::move(wall_voxels));
+  FrameOffsetEstimator estimator(
+      options.voxel_size(), options.reference_range(), std::move(wall_voxels));
   const auto placed = Placed(clouds, map_from_node);
   for (const auto& [id, cloud_and_pose] : placed) {
     estimator.AddCloud(decode(*cloud_and_pose.first), *cloud_and_pose.second);
