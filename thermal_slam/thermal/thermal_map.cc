@@ -10,7 +10,8 @@ ThermalMap::ThermalMap(const proto::ThermalMapOptions& options)
     : options_(options) {}
 
 void ThermalMap::AddCloud(const ThermalCloud& cloud,
-                          const common::Rigid3d& map_from_node) {
+                          const common::Rigid3d& map_from_node,
+                          const double offset) {
   const int64_t cloud_index = num_clouds_++;
   const Eigen::Matrix3d rotation = map_from_node.rotation().matrix();
   const Eigen::Vector3d translation = map_from_node.translation();
@@ -23,16 +24,14 @@ void ThermalMap::AddCloud(const ThermalCloud& cloud,
   for (const ThermalPoint& point : cloud.points) {
     const Eigen::Vector3d p =
         rotation * point.position.cast<double>() + translation;
-    const Key key{static_cast<int32_t>(std::floor(p.x() * inverse_voxel)),
-                  static_cast<int32_t>(std::floor(p.y() * inverse_voxel)),
-                  static_cast<int32_t>(std::floor(p.z() * inverse_voxel))};
+    const Key key = VoxelIndex(p, inverse_voxel);
     Voxel& voxel = voxels_[key];
     const double r = point.range / reference_range;
     const double w = std::cos(point.incidence) / (1. + r * r);
     if (!(w > 0.)) continue;
     // West's weighted incremental mean and variance.
     const double new_weight = voxel.weight + w;
-    const double delta = point.temperature - voxel.mean;
+    const double delta = point.temperature - offset - voxel.mean;
     const double r_delta = delta * w / new_weight;
     voxel.mean += r_delta;
     voxel.m2 += voxel.weight * delta * r_delta;

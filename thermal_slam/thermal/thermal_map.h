@@ -2,6 +2,7 @@
 #define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_H_
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -30,6 +31,16 @@ struct ThermalMapPoint {
   float viewpoint_baseline;
 };
 
+// The index of the voxel holding 'position' (map frame), 'inverse_voxel_size'
+// = 1 / ThermalMapOptions::voxel_size: the one arithmetic for every user of
+// the map's voxels.
+inline std::array<int32_t, 3> VoxelIndex(const Eigen::Vector3d& position,
+                                         const double inverse_voxel_size) {
+  return {static_cast<int32_t>(std::floor(position.x() * inverse_voxel_size)),
+          static_cast<int32_t>(std::floor(position.y() * inverse_voxel_size)),
+          static_cast<int32_t>(std::floor(position.z() * inverse_voxel_size))};
+}
+
 // Fuses the thermal clouds of the nodes, placed with their (optimised) poses,
 // into a voxel grid on the walls: per voxel a weighted mean temperature and
 // variance (West 1979, weighted incremental), the number of views, the time
@@ -40,8 +51,10 @@ class ThermalMap {
  public:
   explicit ThermalMap(const proto::ThermalMapOptions& options);
 
-  void AddCloud(const ThermalCloud& cloud,
-                const common::Rigid3d& map_from_node);
+  // 'offset' (degC) is subtracted from the cloud's temperatures (the frame's
+  // offset, FrameOffsetEstimator).
+  void AddCloud(const ThermalCloud& cloud, const common::Rigid3d& map_from_node,
+                double offset = 0.);
 
   // Voxels with at least min_views views, ordered by voxel index.
   std::vector<ThermalMapPoint> ExtractPoints() const;
