@@ -88,8 +88,12 @@ std::vector<ObservedEdge> FindWallEdges(
     const std::vector<std::unique_ptr<ImagePyramid>>& images,
     const CameraCorrection& correction, const double world_blur,
     const EdgeSearchOptions& search, const int max_edges_per_view) {
+  const bool heads_seen =
+      std::any_of(visibility.edges.begin(), visibility.edges.end(),
+                  [](const EdgeView& edge) { return edge.ceiling; });
   std::map<int, std::vector<const EdgeView*>> by_view;
   for (const EdgeView& edge : visibility.edges) {
+    if (heads_seen && !edge.ceiling) continue;
     by_view[edge.view].push_back(&edge);
   }
   std::vector<ObservedEdge> edges;

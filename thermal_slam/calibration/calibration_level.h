@@ -42,7 +42,11 @@ std::vector<ObservedPoint> SelectPoints(const WallVisibility& visibility,
 // at most 'max_edges_per_view' per view spread over its columns: FindEdge
 // with 'search' in the octave nearest 'world_blur' metres at the corner's
 // depth, the window widened by three times that blur. The corners lie on
-// the floor (map z = 0) and at walls.ceiling_height.
+// the floor (map z = 0) and at walls.ceiling_height. Where the walls have a
+// ceiling and some view sees a head, only the heads are used: a slab's
+// soffit is cast flat, while the floor under construction has relief of
+// several centimetres at the walls (notes: floors.md) that would bias the
+// camera's height and pitch.
 std::vector<ObservedEdge> FindWallEdges(
     const WallVisibility& visibility, const WallModel& walls,
     const CalibrationContext& context, const std::vector<ViewPose>& views,

@@ -74,8 +74,9 @@ struct CameraCalibrationResult {
 // 'data' (the trajectory and the walls held fixed), starting from the stated
 // values: the extrinsic and time offset that make every wall point read the
 // same temperature in all the images that see it (cross-view consistency),
-// and that put the laser walls' feet and heads (where they meet the floor at
-// map z = 0 and the ceiling) on the thermal edges there. The images are
+// and that put the laser walls' heads (where they meet the ceiling; the feet
+// at map z = 0 where no head is seen, FindWallEdges) on the thermal edges
+// there. The images are
 // first blurred (by a size on the walls) to reach over the windows of
 // 'options', a coarse grid search takes the largest steps, Ceres refines
 // each finer level. Every few views share a segment correction of the
