@@ -81,7 +81,10 @@ std::string CalibrationSummary(const CameraCalibrationResult& result) {
       result.edge_sigma_stated, result.edge_sigma_calibrated);
   text +=
       "correction of the stated values (+- one standard deviation; "
-      "rotation as roll, pitch, yaw about the laser's axes):\n";
+      "rotation as roll, pitch, yaw about the laser's axes):\n"
+      "  (the deviations are those of noise; a bias the whole recording "
+      "shares, such as floor relief or the IMU's tilt error, is not in them: "
+      "roll, pitch and z are the least sure)\n";
   for (int i = 0; i < kNumParameters; ++i) text += ParameterLine(result, i);
   const common::Rigid3d& t = result.laser_from_camera;
   absl::StrAppendFormat(
@@ -109,7 +112,8 @@ std::string CalibrationLua(const CameraCalibrationResult& result,
       absl::StrJoin(provenance.inputs, ", "),
       ".\n-- Include it at the end of the robot file, after the robot's own\n"
       "-- sensors.thermal_camera settings and before `return options`.\n"
-      "-- Correction of the stated values (+- one standard deviation):\n");
+      "-- Correction of the stated values (+- one standard deviation of\n"
+      "-- noise; floor relief and the IMU's tilt error are not in it):\n");
   for (int i = 0; i < kNumParameters; ++i) {
     lua += "--" + ParameterLine(result, i);
   }
