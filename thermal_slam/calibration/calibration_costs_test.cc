@@ -108,7 +108,11 @@ TEST_F(ConsistencyOnSyntheticData, CostIsLowestAtTheTrueExtrinsic) {
 }
 
 TEST_F(ConsistencyOnSyntheticData, OnlyTheEdgesSeeTheCameraHeight) {
-  ASSERT_GT(edges_.size(), 500u);
+  ASSERT_GT(edges_.size(), 200u);
+  // The room has a ceiling in view: the heads are used, not the feet.
+  for (const ObservedEdge& edge : edges_) {
+    ASSERT_DOUBLE_EQ(edge.corner.z(), data_.walls.ceiling_height);
+  }
   const double consistency = ConsistencyScore(Inputs(), truth_);
   const double edges = RmsEdgeResidual(truth_);
   EXPECT_LT(edges, 0.5);  // pixels
