@@ -76,9 +76,23 @@ CREATE TABLE session_maps (
 );
 )sql";
 
+// Version 3: what version 2 lacks.
+constexpr char kSchemaVersion2To3[] = R"sql(
+CREATE TABLE session_probes (
+  session_id INTEGER NOT NULL REFERENCES sessions (id),
+  csv_line INTEGER NOT NULL,
+  x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+  reference REAL NOT NULL,
+  measured REAL NOT NULL,
+  corrected REAL NOT NULL,
+  num_points INTEGER NOT NULL,
+  PRIMARY KEY (session_id, csv_line)
+);
+)sql";
+
 constexpr const char* kTables[] = {
-    "site",    "sessions",         "walls",       "measurement_points",
-    "samples", "reference_points", "session_maps"};
+    "site",    "sessions",         "walls",        "measurement_points",
+    "samples", "reference_points", "session_maps", "session_probes"};
 
 // Milliseconds a connection waits for another process's lock before failing.
 // In WAL mode readers never wait for a writer; writers wait for each other
@@ -253,15 +267,17 @@ absl::StatusOr<std::unique_ptr<SiteDatabase>> SiteDatabase::Open(
     }
     status = database->Execute(absl::StrCat(
         "BEGIN IMMEDIATE; ", kSchemaVersion1, kSchemaVersion1To2,
+        kSchemaVersion2To3,
         " PRAGMA user_version = ", kSiteDatabaseSchemaVersion, "; COMMIT;"));
     if (!status.ok()) {
       database->Execute("ROLLBACK").IgnoreError();
       return status;
     }
-  } else if (version == 1) {
-    status =
-        database->Execute(absl::StrCat("BEGIN IMMEDIATE; ", kSchemaVersion1To2,
-                                       " PRAGMA user_version = 2; COMMIT;"));
+  } else if (version < kSiteDatabaseSchemaVersion) {
+    status = database->Execute(absl::StrCat(
+        "BEGIN IMMEDIATE; ", version < 2 ? kSchemaVersion1To2 : "",
+        kSchemaVersion2To3,
+        " PRAGMA user_version = ", kSiteDatabaseSchemaVersion, "; COMMIT;"));
     if (!status.ok()) {
       database->Execute("ROLLBACK").IgnoreError();
       return status;
@@ -501,7 +517,46 @@ absl::StatusOr<int64_t> SiteDatabase::AddSessionInTransaction(
     insert.BindBlob(5, record.map->png);
     if (insert.Step() != SQLITE_DONE) return Error("cannot write the map");
   }
+  if (!record.probes.empty()) {
+    Statement insert(db_,
+                     "INSERT INTO session_probes (session_id, csv_line, x, y, "
+                     "z, reference, measured, corrected, num_points) VALUES "
+                     "(?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    if (!insert.ok()) return Error("cannot prepare the probe insert");
+    for (const SiteSessionProbeRow& probe : record.probes) {
+      insert.Reset();
+      insert.Bind(1, session_id);
+      insert.Bind(2, probe.csv_line);
+      insert.Bind(3, probe.x);
+      insert.Bind(4, probe.y);
+      insert.Bind(5, probe.z);
+      insert.Bind(6, probe.reference);
+      insert.Bind(7, probe.measured);
+      insert.Bind(8, probe.corrected);
+      insert.Bind(9, probe.num_points);
+      if (insert.Step() != SQLITE_DONE) return Error("cannot write a probe");
+    }
+  }
   return session_id;
+}
+
+absl::StatusOr<std::vector<SiteSessionProbeRow>> SiteDatabase::SessionProbes()
+    const {
+  Statement s(db_,
+              "SELECT p.session_id, p.csv_line, p.x, p.y, p.z, p.reference, "
+              "p.measured, p.corrected, p.num_points FROM session_probes p "
+              "JOIN sessions ON sessions.id = p.session_id ORDER BY "
+              "sessions.time_ns, sessions.id, p.csv_line");
+  if (!s.ok()) return Error("cannot prepare the probe query");
+  std::vector<SiteSessionProbeRow> rows;
+  int result;
+  while ((result = s.Step()) == SQLITE_ROW) {
+    rows.push_back(SiteSessionProbeRow{s.Int(0), s.Int(1), s.Double(2),
+                                       s.Double(3), s.Double(4), s.Double(5),
+                                       s.Double(6), s.Double(7), s.Int(8)});
+  }
+  if (result != SQLITE_DONE) return Error("cannot read the probes");
+  return rows;
 }
 
 absl::StatusOr<std::vector<SiteSessionMapRow>> SiteDatabase::SessionMaps()

@@ -30,8 +30,9 @@ namespace io {
 // is being added: a read transaction (ReadConsistently) sees the state
 // before or after the add, never a part of it, and never waits for it.
 
-// Version 2 added session_maps; a version 1 file is upgraded when opened.
-inline constexpr int kSiteDatabaseSchemaVersion = 2;
+// Version 2 added session_maps, version 3 session_probes; an older file is
+// upgraded when opened.
+inline constexpr int kSiteDatabaseSchemaVersion = 3;
 
 struct SiteWallRow {
   int64_t id = 0;
@@ -80,6 +81,18 @@ struct SiteReferencePointRow {
   double normal_x = 0., normal_y = 0.;
 };
 
+// A contact probe's reading that anchored a session's temperatures, and the
+// residual left (monitor add --reference_temperatures).
+struct SiteSessionProbeRow {
+  int64_t session_id = 0;
+  int64_t csv_line = 0;           // the reading's line in the probes' CSV
+  double x = 0., y = 0., z = 0.;  // site frame (m)
+  double reference = 0.;          // the probe's degC
+  double measured = 0.;           // the session's map there, as measured
+  double corrected = 0.;          // the same after the fitted correction
+  int64_t num_points = 0;         // map points averaged
+};
+
 // A session's occupancy map (ROS map_server convention: 254 free, 0 occupied,
 // 205 unknown) as a greyscale PNG, in the session's map frame: the site plan
 // places it with the session's site_from_session.
@@ -115,7 +128,8 @@ struct NewSessionRecord {
   // Sessions are never deleted, so the count identifies the state. -1: not
   // checked.
   int64_t based_on_sessions = -1;
-  std::optional<SiteSessionMapRow> map;                 // session_id ignored
+  std::optional<SiteSessionMapRow> map;     // session_id ignored
+  std::vector<SiteSessionProbeRow> probes;  // session_id ignored
 };
 
 class SiteDatabase {
@@ -153,6 +167,8 @@ class SiteDatabase {
   absl::StatusOr<std::vector<SiteReferencePointRow>> ReferencePoints() const;
   // Session order (by time, then id); sessions without a map have no row.
   absl::StatusOr<std::vector<SiteSessionMapRow>> SessionMaps() const;
+  // Every session's probes, in session then CSV line order.
+  absl::StatusOr<std::vector<SiteSessionProbeRow>> SessionProbes() const;
   absl::StatusOr<int64_t> CountSamples() const;
 
   // PRAGMA integrity_check and foreign_key_check: OK or the first problem.

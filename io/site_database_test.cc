@@ -186,6 +186,61 @@ TEST(SiteDatabaseTest, KeepsEachSessionsMap) {
   EXPECT_EQ((*maps)[0].png, std::string("\x89PNG\0x", 6));
 }
 
+TEST(SiteDatabaseTest, KeepsEachSessionsProbes) {
+  const std::string path = TemporaryPath("probes.db");
+  auto db = SiteDatabase::Open(path, true);
+  ASSERT_TRUE(db.ok()) << db.status();
+  NewSessionRecord record = FirstSession("q1", 1, 2);
+  record.probes.push_back(
+      SiteSessionProbeRow{0, 3, 1.5, -2., 0.8, 21.25, 24.5, 21.3, 17});
+  record.probes.push_back(
+      SiteSessionProbeRow{0, 2, 4., 0.5, 1.2, 18., 21.1, 18.05, 9});
+  ASSERT_TRUE((*db)->AddSession(record).ok());
+  ASSERT_TRUE((*db)->AddSession(FirstSession("q2", 0, 0)).ok());  // none
+  const auto probes = (*db)->SessionProbes();
+  ASSERT_TRUE(probes.ok()) << probes.status();
+  ASSERT_EQ(probes->size(), 2u);
+  const SiteSessionProbeRow& first = (*probes)[0];  // CSV line order
+  EXPECT_EQ(first.session_id, (*(*db)->Sessions())[0].id);
+  EXPECT_EQ(first.csv_line, 2);
+  EXPECT_DOUBLE_EQ(first.x, 4.);
+  EXPECT_DOUBLE_EQ(first.z, 1.2);
+  EXPECT_DOUBLE_EQ(first.reference, 18.);
+  EXPECT_DOUBLE_EQ(first.measured, 21.1);
+  EXPECT_DOUBLE_EQ(first.corrected, 18.05);
+  EXPECT_EQ(first.num_points, 9);
+  EXPECT_EQ((*probes)[1].csv_line, 3);
+}
+
+// A file written before session_probes existed (version 2) opens, gains the
+// table and keeps its sessions and maps.
+TEST(SiteDatabaseTest, UpgradesVersion2) {
+  const std::string path = TemporaryPath("version2.db");
+  {
+    auto db = SiteDatabase::Open(path, true);
+    ASSERT_TRUE(db.ok());
+    NewSessionRecord record = FirstSession("v2", 1, 3);
+    record.map = SiteSessionMapRow{0, 0.1, 0., 0., "png"};
+    ASSERT_TRUE((*db)->AddSession(record).ok());
+  }
+  ASSERT_EQ(
+      std::system(("python3 -c \"import sqlite3; c = sqlite3.connect('" + path +
+                   "'); c.execute('DROP TABLE session_probes'); "
+                   "c.execute('PRAGMA user_version = 2'); c.commit()\"")
+                      .c_str()),
+      0);
+  auto db = SiteDatabase::Open(path, false);
+  ASSERT_TRUE(db.ok()) << db.status();
+  EXPECT_EQ((*db)->SessionMaps()->size(), 1u);
+  EXPECT_TRUE((*db)->SessionProbes()->empty());
+  NewSessionRecord record = FirstSession("v2b", 0, 0);
+  record.probes.push_back(
+      SiteSessionProbeRow{0, 2, 0., 0., 1., 20., 23., 20., 5});
+  ASSERT_TRUE((*db)->AddSession(record).ok());
+  EXPECT_EQ((*db)->SessionProbes()->size(), 1u);
+  EXPECT_TRUE((*db)->CheckIntegrity().ok());
+}
+
 // A file written before session_maps existed (version 1) opens, gains the
 // table and keeps its sessions.
 TEST(SiteDatabaseTest, UpgradesVersion1) {
@@ -198,6 +253,7 @@ TEST(SiteDatabaseTest, UpgradesVersion1) {
   ASSERT_EQ(
       std::system(("python3 -c \"import sqlite3; c = sqlite3.connect('" + path +
                    "'); c.execute('DROP TABLE session_maps'); "
+                   "c.execute('DROP TABLE session_probes'); "
                    "c.execute('PRAGMA user_version = 1'); c.commit()\"")
                       .c_str()),
       0);
@@ -205,6 +261,7 @@ TEST(SiteDatabaseTest, UpgradesVersion1) {
   ASSERT_TRUE(db.ok()) << db.status();
   EXPECT_EQ((*db)->Sessions()->size(), 1u);
   EXPECT_TRUE((*db)->SessionMaps()->empty());
+  EXPECT_TRUE((*db)->SessionProbes()->empty());
   NewSessionRecord record = FirstSession("v1b", 0, 0);
   record.map = SiteSessionMapRow{0, 0.1, 0., 0., "png"};
   ASSERT_TRUE((*db)->AddSession(record).ok());
