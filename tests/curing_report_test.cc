@@ -60,6 +60,10 @@ curing::SiteSeries MakeSite() {
     session.state_path = "/data/session" + std::to_string(s + 1) + ".state";
     session.registration_rms_m = 0.02 * s;
     session.registration_fitness = s == 0 ? 1. : 0.93;
+    if (s == 1) {  // anchored to two probes
+      session.probes.push_back({2, {1., 0., 1.2}, 18.4, 21.6, 18.43});
+      session.probes.push_back({3, {7., 2., 0.6}, 16.9, 20.0, 16.85});
+    }
     site.sessions.push_back(session);
   }
   // Session 1's occupancy map (0.05 m pixels from (-1, -1)): free inside the
@@ -156,6 +160,11 @@ TEST(CuringReportTest, WritesCsvAndAReportThatRendersInChromium) {
   const std::string html = testing::ReadFileOrEmpty(dir + "/report.html");
   EXPECT_THAT(html, HasSubstr("below minimum"));
   EXPECT_THAT(html, HasSubstr("core B"));
+  // Session 2's probes and the residual each left.
+  EXPECT_THAT(html, HasSubstr("<h3>Contact probes</h3>"));
+  EXPECT_THAT(html, HasSubstr("<tr><td>2</td><td>3</td><td>(7.00, 2.00, "
+                              "0.60)</td><td>16.90</td><td>20.00</td><td>"
+                              "16.85</td><td>-0.05</td></tr>"));
   // In plain words: the alerts of the latest session and what to do, and
   // what the long gap of point 5 (missing from session 2) means.
   EXPECT_THAT(html, HasSubstr("<section id=\"actions\"><h2>What to do</h2>"));

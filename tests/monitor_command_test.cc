@@ -63,6 +63,16 @@ TEST(MonitorCommandTest, RegistersSessionsAndRefusesADifferentSite) {
   EXPECT_THAT(result.output, HasSubstr("does not register"));
   EXPECT_THAT(result.output, HasSubstr("nothing was changed"));
 
+  // A malformed probe file names its line, and nothing is added.
+  const std::string probes =
+      testing::MakeTemporaryDirectory("monitor_probes") + "/probes.csv";
+  std::ofstream(probes) << "time,x,y,z,temperature_c\n1780387300,1.5,2\n";
+  result = testing::RunThermalSlam(
+      "monitor add --site=" + site + " --state=" + other +
+      " --time=2026-06-04T08:00:00Z --reference_temperatures=" + probes);
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("probes.csv:2"));
+
   EXPECT_EQ(testing::ReadFileOrEmpty(site), bytes_before);
   const auto status_after =
       testing::RunThermalSlam("monitor status --site=" + site);

@@ -12,6 +12,7 @@
 #include "io/site_database_sha256.h"
 #include "opencv2/imgcodecs.hpp"
 #include "thermal_slam/app/configuration_flags.h"
+#include "thermal_slam/app/run_command.h"
 #include "thermal_slam/curing/curing_report.h"
 #include "thermal_slam/curing/pour_time.h"
 #include "thermal_slam/curing/report_pdf.h"
@@ -38,6 +39,9 @@ DEFINE_bool(pdf, false,
 // Shared with other commands: --state (export_command.cc), --output_dir
 // (simulate_command.cc).
 DECLARE_string(state);
+// Shared with run and export (run_command.cc).
+DECLARE_string(reference_temperatures);
+DECLARE_double(reference_max_distance);
 DECLARE_string(output_dir);
 
 namespace thermal_slam {
@@ -79,6 +83,22 @@ int RunAdd() {
       monitor::SurfacePointsFromThermalMap(saved->thermal_map, FLAGS_state);
   if (!points.ok()) return Fail(std::string(points.status().message()));
   input.map_points = std::move(*points);
+  if (!FLAGS_reference_temperatures.empty()) {
+    absl::StatusOr<thermal::ReferenceReadings> probes =
+        ReadReferenceTemperaturesFromFlags();
+    if (!probes.ok()) return Fail(std::string(probes.status().message()));
+    const absl::StatusOr<std::vector<io::TimedPose>> poses =
+        state::NewestScanPosesInMap(*saved);
+    if (!poses.ok()) {
+      return Fail(absl::StrCat(
+          FLAGS_reference_temperatures,
+          ": no time span for the session: ", poses.status().message()));
+    }
+    input.probes = std::move(*probes);
+    input.probe_max_distance = FLAGS_reference_max_distance;
+    input.session_start = poses->front().time;
+    input.session_end = poses->back().time;
+  }
   // The occupancy map as map.png has it, for the report's site plan.
   const absl::StatusOr<OccupancyImage> occupancy =
       state::RenderNodesOccupancy(saved->nodes, saved->options);
@@ -119,6 +139,10 @@ int RunAdd() {
         r.coarse_score, r.fitness, r.rms, r.num_points, r.iterations,
         report->new_walls, report->new_points, report->samples,
         report->site_points);
+  }
+  if (report->temperature_correction.has_value()) {
+    std::cout << thermal::TemperatureCorrectionSummary(
+        *report->temperature_correction);
   }
   // A session whose hours since the pour contradict the others is worth
   // knowing now, not at the next report.

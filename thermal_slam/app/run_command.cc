@@ -28,17 +28,18 @@ DEFINE_bool(allow_missing_thermal, false,
             "exits 1 (its outputs are written).");
 DEFINE_string(
     reference_temperatures, "",
-    "run, export: contact readings (CSV with the header "
+    "run, export, monitor add: contact readings (CSV with the header "
     "time,x,y,z,temperature_c: time in s since the Unix epoch, position in m "
-    "in the session's map frame, degC) that anchor the thermal map: one fixes "
-    "the offset, two or more the gain too, three or more seen at distinct "
-    "times the drift; the corrected map goes into thermal_map.ply/.pcd and "
-    "the pictures (the state keeps the map as measured). Any bad reading is "
-    "an error naming its line, with nothing written.");
+    "in the session's map frame, for monitor add in the site's frame, degC) "
+    "that anchor the thermal map: one fixes the offset, two or more the gain "
+    "too, three or more seen at distinct times the drift; the corrected map "
+    "goes into thermal_map.ply/.pcd and the pictures (the state keeps the map "
+    "as measured), or into the site's samples. Any bad reading is an error "
+    "naming its line, with nothing written.");
 DEFINE_double(reference_max_distance, 0.10,
-              "run, export: a probe's map value is the mean of the thermal "
-              "map points within this distance (m); a probe farther than "
-              "this from every point is an error.");
+              "run, export, monitor add: a probe's map value is the mean of "
+              "the thermal map points within this distance (m); a probe "
+              "farther than this from every point is an error.");
 DEFINE_string(site_name, "",
               "run: site name for the state's session metadata (default: the "
               "loaded state's, else the first input's file name).");

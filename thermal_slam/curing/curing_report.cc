@@ -489,6 +489,33 @@ std::string PourSection(const SitePourTimes& pours) {
   return html;
 }
 
+// The contact probes that anchored sessions' temperatures, with the residual
+// each left; empty when no session had probes.
+std::string ProbesTable(const SiteSeries& site) {
+  std::string rows;
+  for (const Session& session : site.sessions) {
+    for (const Session::Probe& probe : session.probes) {
+      absl::StrAppendFormat(
+          &rows,
+          "<tr><td>%d</td><td>%d</td><td>(%.2f, %.2f, %.2f)</td><td>%.2f</td>"
+          "<td>%.2f</td><td>%.2f</td><td>%+.2f</td></tr>\n",
+          session.id, probe.csv_line, probe.position.x(), probe.position.y(),
+          probe.position.z(), probe.reference, probe.measured, probe.corrected,
+          probe.corrected - probe.reference);
+    }
+  }
+  if (rows.empty()) return "";
+  return absl::StrCat(
+      "<h3>Contact probes</h3><p class=\"note\">Readings that anchored a "
+      "session's temperatures (monitor add --reference_temperatures): the "
+      "map as measured there, after the fitted correction, and the residual "
+      "left (degC).</p><div class=\"scroll\"><table id=\"probes\"><tr>"
+      "<th>session</th><th>CSV line</th><th>site position (m)</th>"
+      "<th>probe</th><th>map measured</th><th>map corrected</th>"
+      "<th>residual</th></tr>\n",
+      rows, "</table></div>");
+}
+
 std::string SessionsSection(const SiteSeries& site,
                             const SiteAnalysis& analysis) {
   std::map<int64_t, int> seen;
@@ -523,7 +550,7 @@ std::string SessionsSection(const SiteSeries& site,
         session.registration_fitness,
         HtmlEscape(std::filesystem::path(session.state_path).filename()));
   }
-  absl::StrAppend(&html, "</table></div></section>\n");
+  absl::StrAppend(&html, "</table></div>", ProbesTable(site), "</section>\n");
   return html;
 }
 

@@ -44,6 +44,16 @@ struct Session {
   double site_from_session_yaw = 0.;  // rad
   double registration_rms_m = 0.;
   double registration_fitness = 0.;
+  // Contact probes that anchored the session's temperatures (monitor add
+  // --reference_temperatures), in CSV line order; empty without.
+  struct Probe {
+    int csv_line = 0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  // site frame
+    double reference = 0.;                               // the probe's degC
+    double measured = 0.;   // the session's map there, as measured
+    double corrected = 0.;  // after the correction the probes fitted
+  };
+  std::vector<Probe> probes;
 };
 
 // A session's occupancy map as the monitor stored it: a greyscale PNG in ROS

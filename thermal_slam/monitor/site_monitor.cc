@@ -47,6 +47,67 @@ registration::WallCloud ToWallCloud(
   return cloud;
 }
 
+thermal::ThermalMapPoint ToThermalMapPoint(const SurfacePoint& point) {
+  thermal::ThermalMapPoint result{};
+  result.position = point.position.cast<float>();
+  result.normal = point.normal.cast<float>();
+  result.temperature = point.temperature;
+  result.standard_deviation = point.standard_deviation;
+  result.num_views = point.num_views;
+  result.first_time = point.first_time;
+  result.last_time = point.last_time;
+  return result;
+}
+
+// Fits the session's points ('points', its map frame) to the probes of
+// 'input' (the site's frame) and corrects them; the residuals keep the
+// probes' site-frame positions.
+absl::StatusOr<thermal::TemperatureCorrection> AnchorToSiteProbes(
+    const SessionInput& input, const common::Rigid2d& site_from_session,
+    std::vector<SurfacePoint>* session_points) {
+  std::vector<thermal::ThermalMapPoint> points;
+  points.reserve(session_points->size());
+  for (const SurfacePoint& point : *session_points) {
+    points.push_back(ToThermalMapPoint(point));
+  }
+  const common::Rigid2d session_from_site = site_from_session.inverse();
+  thermal::ReferenceReadings in_session = *input.probes;
+  for (thermal::ReferenceReading& reading : in_session.readings) {
+    reading.position.head<2>() =
+        session_from_site * Eigen::Vector2d(reading.position.head<2>());
+  }
+  absl::StatusOr<thermal::TemperatureCorrection> correction =
+      thermal::FitReferenceTemperatures(in_session, points, input.session_start,
+                                        input.session_end,
+                                        input.probe_max_distance);
+  if (!correction.ok()) {
+    return absl::Status(
+        correction.status().code(),
+        absl::StrCat(correction.status().message(), "; nothing was changed"));
+  }
+  for (size_t i = 0; i < correction->probes.size(); ++i) {
+    correction->probes[i].position = input.probes->readings[i].position;
+  }
+  thermal::ApplyTemperatureCorrection(*correction, &points);
+  for (size_t i = 0; i < points.size(); ++i) {
+    (*session_points)[i].temperature = points[i].temperature;
+    (*session_points)[i].standard_deviation = points[i].standard_deviation;
+  }
+  return correction;
+}
+
+std::vector<io::SiteSessionProbeRow> ToProbeRows(
+    const thermal::TemperatureCorrection& correction) {
+  std::vector<io::SiteSessionProbeRow> rows;
+  for (const thermal::ProbeResidual& probe : correction.probes) {
+    rows.push_back(io::SiteSessionProbeRow{
+        0, probe.line, probe.position.x(), probe.position.y(),
+        probe.position.z(), probe.reference, probe.map, probe.corrected,
+        probe.num_points});
+  }
+  return rows;
+}
+
 }  // namespace
 
 absl::Status ValidateMonitorOptions(const proto::MonitorOptions& options) {
@@ -134,8 +195,15 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
   }
   const common::Rigid2d& site_from_session =
       report.registration.site_from_session;
+  std::vector<SurfacePoint> session_points = input.map_points;
+  if (input.probes.has_value()) {
+    absl::StatusOr<thermal::TemperatureCorrection> correction =
+        AnchorToSiteProbes(input, site_from_session, &session_points);
+    if (!correction.ok()) return correction.status();
+    report.temperature_correction = std::move(*correction);
+  }
   const std::vector<SurfacePoint> site_points =
-      TransformSurfacePoints(input.map_points, site_from_session);
+      TransformSurfacePoints(session_points, site_from_session);
 
   io::NewSessionRecord record;
   record.based_on_sessions = static_cast<int64_t>(sessions->size());
@@ -153,6 +221,9 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
   record.session.registration_fitness = report.registration.fitness;
   record.session.registration_coarse_score = report.registration.coarse_score;
   record.map = input.map;
+  if (report.temperature_correction.has_value()) {
+    record.probes = ToProbeRows(*report.temperature_correction);
+  }
 
   // New walls on surface that no wall covers yet.
   std::vector<WallFace> walls;
@@ -245,6 +316,7 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
   absl::StatusOr<std::vector<io::SitePointRow>> points;
   absl::StatusOr<std::vector<io::SiteSampleRow>> samples;
   absl::StatusOr<std::vector<io::SiteSessionMapRow>> maps;
+  absl::StatusOr<std::vector<io::SiteSessionProbeRow>> probes;
   const absl::Status status = database.ReadConsistently([&]() -> absl::Status {
     sessions = database.Sessions();
     if (!sessions.ok()) return sessions.status();
@@ -255,7 +327,9 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     samples = database.Samples();
     if (!samples.ok()) return samples.status();
     maps = database.SessionMaps();
-    return maps.status();
+    if (!maps.ok()) return maps.status();
+    probes = database.SessionProbes();
+    return probes.status();
   });
   if (!status.ok()) return status;
   if (!sessions->empty()) series.site_name = (*sessions)[0].site_name;
@@ -272,6 +346,13 @@ absl::StatusOr<curing::SiteSeries> LoadSiteSeries(
     session.site_from_session_yaw = row.site_from_session_yaw;
     session.registration_rms_m = row.registration_rms;
     session.registration_fitness = row.registration_fitness;
+    for (const io::SiteSessionProbeRow& probe : *probes) {
+      if (probe.session_id != row.id) continue;
+      session.probes.push_back(curing::Session::Probe{
+          static_cast<int>(probe.csv_line),
+          Eigen::Vector3d(probe.x, probe.y, probe.z), probe.reference,
+          probe.measured, probe.corrected});
+    }
     series.sessions.push_back(session);
     time_of_session[row.id] = session.time;
   }

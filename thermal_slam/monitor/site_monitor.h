@@ -15,6 +15,7 @@
 #include "thermal_slam/curing/site_series.h"
 #include "thermal_slam/monitor/surface_points.h"
 #include "thermal_slam/registration/session_registration.h"
+#include "thermal_slam/thermal/reference_temperatures.h"
 
 namespace thermal_slam {
 namespace monitor {
@@ -30,6 +31,18 @@ struct SessionInput {
   // The session's occupancy map for the report's site plan (session_id
   // ignored), if there is one.
   std::optional<io::SiteSessionMapRow> map;
+  // Contact readings (embedded loggers, contact thermometers) whose
+  // positions are in the site's frame, or none. Once the session is
+  // registered, its temperatures are anchored to them
+  // (thermal::FitReferenceTemperatures on map_points moved to the session's
+  // frame) before any point is sampled. The first session defines the site
+  // frame: its probes are in its own map frame.
+  std::optional<thermal::ReferenceReadings> probes;
+  double probe_max_distance = 0.10;  // m, as run's --reference_max_distance
+  // The session's time span (its newest trajectory's scans): probes outside
+  // it are an error.
+  common::Time session_start{};
+  common::Time session_end{};
 };
 
 struct AddSessionReport {
@@ -40,6 +53,9 @@ struct AddSessionReport {
   int new_points = 0;
   int samples = 0;      // points of the site that got a value
   int site_points = 0;  // all measurement points after the session
+  // With SessionInput::probes: the correction applied to the session's
+  // temperatures, each probe's residual at its site-frame position.
+  std::optional<thermal::TemperatureCorrection> temperature_correction;
 };
 
 // Every section of the options, with errors naming the key.
@@ -50,7 +66,9 @@ absl::Status ValidateMonitorOptions(const proto::MonitorOptions& options);
 // a later one is registered to the site's reference points (refused with
 // FailedPrecondition and the reason, nothing written, when it does not
 // register), extends the site with walls on surface no wall covers, and
-// samples every measurement point. AlreadyExists when the state file (by
+// samples every measurement point (anchored to the probes first, if there
+// are any; a probe that does not fit is an error naming its CSV line, and
+// nothing is written). AlreadyExists when the state file (by
 // SHA-256) was added before; Aborted, nothing written, when another process
 // added a session between this one's reads and its write.
 absl::StatusOr<AddSessionReport> AddSessionToSite(

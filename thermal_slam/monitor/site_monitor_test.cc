@@ -7,6 +7,7 @@
 #include "common/lua_configuration.h"
 #include "common/math.h"
 #include "common/testing/scratch_directory.h"
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "thermal_slam/monitor/wall_detection.h"
 
@@ -221,6 +222,91 @@ TEST(SiteMonitorTest, RegistersLaterSessionsAndFollowsEachPoint) {
   }
   EXPECT_GT(count, static_cast<int>(1.9 * series->points.size()));
   EXPECT_LT(error_sum / count, 0.1);
+}
+
+// Session 2 seen by a camera off by +3 degC with a gain of 1.02, and two
+// probes in the site's frame on walls of different temperature.
+class SiteProbesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = TemporaryDatabase("probes.db");
+    db_ = *io::SiteDatabase::Open(path_, true);
+    ASSERT_TRUE(AddSessionToSite(MakeInput(SiteMap(0, 1), "p1", 24.),
+                                 TestOptions(), db_.get())
+                    .ok());
+    std::vector<SurfacePoint> points =
+        TransformSurfacePoints(SiteMap(1, 2), site_from_session_.inverse());
+    const common::Time start = common::FromNanoseconds(kStartNs);
+    for (SurfacePoint& p : points) {
+      p.temperature = 1.02f * p.temperature + 3.f;
+      p.first_time = p.last_time = start + common::FromSeconds(100.);
+    }
+    input_ = MakeInput(std::move(points), "p2", 48.);
+    input_.session_start = start;
+    input_.session_end = start + common::FromSeconds(300.);
+    thermal::ReferenceReadings probes;
+    probes.path = "probes.csv";
+    for (const Eigen::Vector3d& at :
+         {Eigen::Vector3d(2., 0., 1.2), Eigen::Vector3d(10., 1.5, 0.6)}) {
+      thermal::ReferenceReading reading;
+      reading.line = static_cast<int>(probes.readings.size()) + 2;
+      reading.time_s = kStartNs * 1e-9 + 150.;
+      reading.position = at;
+      reading.temperature = TrueTemperature(at, 1);
+      probes.readings.push_back(reading);
+    }
+    input_.probes = probes;
+  }
+
+  static constexpr int64_t kStartNs = 48ll * 3600 * 1000000000;
+  const common::Rigid2d site_from_session_{Eigen::Vector2d(3., -1.),
+                                           common::DegToRad(130.)};
+  std::string path_;
+  std::unique_ptr<io::SiteDatabase> db_;
+  SessionInput input_;
+};
+
+TEST_F(SiteProbesTest, AnchorsTheSessionToProbesInTheSiteFrame) {
+  const auto report = AddSessionToSite(input_, TestOptions(), db_.get());
+  ASSERT_TRUE(report.ok()) << report.status();
+  ASSERT_TRUE(report->temperature_correction.has_value());
+  const thermal::TemperatureCorrection& c = *report->temperature_correction;
+  EXPECT_TRUE(c.fitted_gain);
+  EXPECT_NEAR(c.gain, 1.02, 0.01);
+  EXPECT_NEAR(c.offset, 3., 0.2);
+  ASSERT_EQ(c.probes.size(), 2u);
+  // The residuals are reported where the probes are: the site's frame.
+  EXPECT_EQ(c.probes[1].position, Eigen::Vector3d(10., 1.5, 0.6));
+  for (const thermal::ProbeResidual& probe : c.probes) {
+    EXPECT_LT(std::abs(probe.residual()), 0.05) << probe.line;
+  }
+  const auto series = LoadSiteSeries(*db_);
+  ASSERT_TRUE(series.ok()) << series.status();
+  double error_sum = 0.;
+  int count = 0;
+  for (const curing::MeasurementPoint& point : series->points) {
+    for (const auto& sample : point.samples) {
+      if (sample.session_id != report->session_id) continue;
+      error_sum +=
+          std::abs(sample.temperature - TrueTemperature(point.position, 1));
+      ++count;
+    }
+  }
+  ASSERT_GT(count, 1000);
+  EXPECT_LT(error_sum / count, 0.1);
+}
+
+TEST_F(SiteProbesTest, AProbeAwayFromTheWallsChangesNothing) {
+  // Inside the L-shaped room, 2 m from every wall.
+  input_.probes->readings[1].position = Eigen::Vector3d(2.5, 2., 1.);
+  const auto report = AddSessionToSite(input_, TestOptions(), db_.get());
+  ASSERT_FALSE(report.ok());
+  EXPECT_THAT(std::string(report.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("probes.csv:3"),
+                               ::testing::HasSubstr("nothing was changed")));
+  const auto series = LoadSiteSeries(*db_);
+  ASSERT_TRUE(series.ok()) << series.status();
+  EXPECT_EQ(series->sessions.size(), 1u);
 }
 
 TEST(SiteMonitorTest, ExtendsTheSiteWithNewWalls) {

@@ -49,6 +49,10 @@ absl::StatusOr<std::vector<SurfacePoint>> SurfacePointsFromThermalMap(
     p.temperature = map.temperature(i);
     p.standard_deviation = map.standard_deviation(i);
     p.num_views = map.num_views(i);
+    if (map.first_time_ns_size() == n && map.last_time_ns_size() == n) {
+      p.first_time = common::FromNanoseconds(map.first_time_ns(i));
+      p.last_time = common::FromNanoseconds(map.last_time_ns(i));
+    }
     if (!p.position.allFinite() || !std::isfinite(p.temperature) ||
         !std::isfinite(p.standard_deviation) || p.standard_deviation < 0.f) {
       return absl::InvalidArgumentError(absl::StrCat(

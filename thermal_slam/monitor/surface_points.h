@@ -7,6 +7,7 @@
 #include "Eigen/Core"
 #include "absl/status/statusor.h"
 #include "common/rigid_transform.h"
+#include "common/time.h"
 #include "proto/state.pb.h"
 #include "thermal_slam/registration/wall_cloud.h"
 
@@ -21,6 +22,10 @@ struct SurfacePoint {
   float temperature;       // degC
   float standard_deviation;
   int32_t num_views;
+  // Stamps of the first and last view (unset in a state without them): the
+  // time a probe's drift is fitted at.
+  common::Time first_time{};
+  common::Time last_time{};
 };
 
 // The points of a ThermalMapState; InvalidArgument naming 'source_name', the
