@@ -11,7 +11,11 @@ point within 5 cm (a wall the map has), at evenly spaced quantiles of their
 temperature (two probes: the 10th and 90th percentiles), read at the middle
 of the session. Pure Python (no numpy).
 
-Usage: probes_from_wall_truth.py SIM OUT N PROBES.csv
+With FRAME_SIM FRAME_OUT the positions are written in FRAME_OUT's map frame
+instead (tied to the world the same way): the site frame of a site database
+whose first session is FRAME_OUT, for `monitor add --reference_temperatures`.
+
+Usage: probes_from_wall_truth.py SIM OUT N PROBES.csv [FRAME_SIM FRAME_OUT]
 """
 import bisect
 import math
@@ -90,13 +94,18 @@ def main():
         if near:
             candidates.append(t)
     candidates.sort(key=lambda t: (t['temperature'], t['x'], t['y'], t['z']))
+    frame = out
+    if len(sys.argv) > 6:
+        frame = sys.argv[6]
+        angle, tx, ty = world_from_map(sys.argv[5], frame)
+        c, s = math.cos(angle), math.sin(angle)
     stamps = [r[0] for r in read_tum(out + '/trajectory.tum')]
     time = 0.5 * (stamps[0] + stamps[-1])
     quantiles = [0.5] if count == 1 else [
         0.1 + 0.8 * i / (count - 1) for i in range(count)]
     with open(csv_path, 'w') as f:
         f.write('# %d probes from %s/wall_truth.ply in the map frame of %s\n'
-                % (count, sim, out))
+                % (count, sim, frame))
         f.write('time,x,y,z,temperature_c\n')
         for q in quantiles:
             t = candidates[int(q * (len(candidates) - 1))]
