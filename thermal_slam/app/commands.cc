@@ -108,11 +108,14 @@ const std::vector<Command>& AllCommands() {
        "(registered to the site), print the site's status, or write the "
        "curing report.",
        "thermal_slam monitor add --site=SITE_DB --state=FILE "
-       "[--time=ISO8601] | monitor status --site=SITE_DB | monitor report "
+       "[--time=ISO8601] [--reference_temperatures=PROBES.csv "
+       "[--reference_max_distance=M]] | monitor status --site=SITE_DB | "
+       "monitor report "
        "--site=SITE_DB --output_dir=DIR [--pdf] [--forecast_csv=FILE] "
        "[--configuration_directory=DIR] "
        "[--configuration_basename=monitor.lua]",
-       {"site", "state", "time", "output_dir", "pdf", "forecast_csv",
+       {"site", "state", "time", "reference_temperatures",
+        "reference_max_distance", "output_dir", "pdf", "forecast_csv",
         "configuration_directory", "configuration_basename"},
        &RunMonitorCommand},
   };
