@@ -195,15 +195,20 @@ absl::StatusOr<AddSessionReport> AddSessionToSite(
   }
   const common::Rigid2d& site_from_session =
       report.registration.site_from_session;
-  std::vector<SurfacePoint> session_points = input.map_points;
+  // The session's points, anchored to the probes if there are any (a copy
+  // only then).
+  const std::vector<SurfacePoint>* session_points = &input.map_points;
+  std::vector<SurfacePoint> anchored_points;
   if (input.probes.has_value()) {
+    anchored_points = input.map_points;
     absl::StatusOr<thermal::TemperatureCorrection> correction =
-        AnchorToSiteProbes(input, site_from_session, &session_points);
+        AnchorToSiteProbes(input, site_from_session, &anchored_points);
     if (!correction.ok()) return correction.status();
     report.temperature_correction = std::move(*correction);
+    session_points = &anchored_points;
   }
   const std::vector<SurfacePoint> site_points =
-      TransformSurfacePoints(session_points, site_from_session);
+      TransformSurfacePoints(*session_points, site_from_session);
 
   io::NewSessionRecord record;
   record.based_on_sessions = static_cast<int64_t>(sessions->size());
