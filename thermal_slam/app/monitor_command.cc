@@ -87,17 +87,13 @@ int RunAdd() {
     absl::StatusOr<thermal::ReferenceReadings> probes =
         ReadReferenceTemperaturesFromFlags();
     if (!probes.ok()) return Fail(std::string(probes.status().message()));
-    const absl::StatusOr<std::vector<io::TimedPose>> poses =
-        state::NewestScanPosesInMap(*saved);
-    if (!poses.ok()) {
-      return Fail(absl::StrCat(
-          FLAGS_reference_temperatures,
-          ": no time span for the session: ", poses.status().message()));
-    }
+    const absl::StatusOr<std::pair<common::Time, common::Time>> span =
+        state::ProbeTimeSpan(*saved, *probes);
+    if (!span.ok()) return Fail(std::string(span.status().message()));
     input.probes = std::move(*probes);
     input.probe_max_distance = FLAGS_reference_max_distance;
-    input.session_start = poses->front().time;
-    input.session_end = poses->back().time;
+    input.session_start = span->first;
+    input.session_end = span->second;
   }
   // The occupancy map as map.png has it, for the report's site plan.
   const absl::StatusOr<OccupancyImage> occupancy =

@@ -164,6 +164,18 @@ absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
                          options.map_output());
 }
 
+absl::StatusOr<std::pair<common::Time, common::Time>> ProbeTimeSpan(
+    const SavedState& state, const thermal::ReferenceReadings& readings) {
+  const absl::StatusOr<std::vector<io::TimedPose>> poses =
+      NewestScanPosesInMap(state);
+  if (!poses.ok()) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        readings.path,
+        ": no time span for the session: ", poses.status().message()));
+  }
+  return std::make_pair(poses->front().time, poses->back().time);
+}
+
 absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
     const SavedState& state, const thermal::ReferenceReadings& readings,
     const double max_distance) {
@@ -173,18 +185,14 @@ absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
                      ": the session has no thermal map (thermal.enabled is "
                      "false) to anchor to the reference temperatures"));
   }
-  const absl::StatusOr<std::vector<io::TimedPose>> poses =
-      NewestScanPosesInMap(state);
-  if (!poses.ok()) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        readings.path,
-        ": no time span for the session: ", poses.status().message()));
-  }
+  const absl::StatusOr<std::pair<common::Time, common::Time>> span =
+      ProbeTimeSpan(state, readings);
+  if (!span.ok()) return span.status();
   const absl::StatusOr<std::vector<thermal::ThermalMapPoint>> points =
       thermal::ThermalMapFromProto(state.thermal_map);
   if (!points.ok()) return points.status();
-  return thermal::FitReferenceTemperatures(
-      readings, *points, poses->front().time, poses->back().time, max_distance);
+  return thermal::FitReferenceTemperatures(readings, *points, span->first,
+                                           span->second, max_distance);
 }
 
 absl::Status WriteStateOutputs(

@@ -6,10 +6,12 @@
 // the two give the same bytes.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "common/time.h"
 #include "io/tum_trajectory.h"
 #include "thermal_slam/map_rendering.h"
 #include "thermal_slam/state/state_file.h"
@@ -36,6 +38,12 @@ absl::StatusOr<std::vector<io::TimedPose>> NewestScanPosesInMap(
 absl::StatusOr<OccupancyImage> RenderNodesOccupancy(
     const std::vector<proto::NodeState>& nodes,
     const proto::ThermalSlamOptions& options);
+
+// The time span probes must fall in: the first and last stamps of the newest
+// trajectory's scans (trajectory.tum's); an error naming the readings' CSV
+// when there are none.
+absl::StatusOr<std::pair<common::Time, common::Time>> ProbeTimeSpan(
+    const SavedState& state, const thermal::ReferenceReadings& readings);
 
 // Fits the contact readings to the state's thermal map
 // (thermal::FitReferenceTemperatures): the session's time span is that of the
