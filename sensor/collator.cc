@@ -1,11 +1,27 @@
 #include "sensor/collator.h"
 
 #include <utility>
+#include <variant>
 
 #include "absl/strings/str_cat.h"
 
 namespace thermal_slam {
 namespace sensor {
+namespace {
+
+// The dispatch order of equal stamps by kind of data (see collator.h).
+int KindRank(const SensorData& data) {
+  struct Rank {
+    int operator()(const ImuData&) const { return 0; }
+    int operator()(const OdometryData&) const { return 1; }
+    int operator()(const LaserScan&) const { return 2; }
+    int operator()(const CameraCalibration&) const { return 3; }
+    int operator()(const ThermalImage&) const { return 4; }
+  };
+  return std::visit(Rank{}, data);
+}
+
+}  // namespace
 
 absl::StatusOr<std::unique_ptr<Collator>> Collator::Create(
     const proto::CollatorOptions& options,
@@ -54,7 +70,8 @@ void Collator::AddMessage(SensorMessage message) {
   ++counts.added;
   queue.newest = time;
   if (!newest_added_.has_value() || time > *newest_added_) newest_added_ = time;
-  queue.entries.push_back(Entry{time, next_sequence_++, std::move(message)});
+  const int kind_rank = KindRank(message.data);
+  queue.entries.push_back(Entry{time, kind_rank, std::move(message)});
   ++queued_;
   Dispatch(/*force=*/false);
 }
@@ -73,9 +90,11 @@ void Collator::Dispatch(const bool force) {
         oldest = &queue;
         continue;
       }
+      // Strictly less: of equal stamps and kinds the first in the map, the
+      // smallest sensor id, goes first.
       const Entry& other = oldest->entries.front();
       if (head.time < other.time ||
-          (head.time == other.time && head.sequence < other.sequence)) {
+          (head.time == other.time && head.kind_rank < other.kind_rank)) {
         oldest = &queue;
       }
     }

@@ -21,8 +21,8 @@ namespace sensor {
 // Merges the message streams of several sensors into one stream ordered by
 // time, with bounded buffering (the idea of Cartographer's OrderedMultiQueue).
 //
-// Each sensor's messages are queued. The oldest queued message (ties: the one
-// added first) is dispatched when
+// Each sensor's messages are queued. The oldest queued message is dispatched
+// when
 //  - every expected sensor has a message queued or its newest message is at
 //    or after the oldest's stamp (then nothing older can come from any of
 //    them, since each sensor's own messages arrive in order), or
@@ -33,6 +33,13 @@ namespace sensor {
 // and counted (the stream is never reordered silently), as is a message older
 // than the previous one of its own sensor. Sensors that are not expected are
 // merged in the same way but never waited for.
+//
+// Messages of different sensors with equal stamps go out in a fixed order,
+// whatever order they arrived in (so a ROS 1 bag, an MCAP file and a live
+// stream of one recording give the same stream): IMU, odometry, laser scans,
+// camera calibrations, thermal images, and by sensor id within a kind. Motion
+// measured at t is then known when the scan of t is matched, and the node of t
+// exists when the image of t arrives. One sensor's messages keep their order.
 //
 // Not thread-safe; the callback must not call back into the collator.
 class Collator {
@@ -74,7 +81,7 @@ class Collator {
  private:
   struct Entry {
     common::Time time;
-    int64_t sequence;  // order of arrival, breaks ties
+    int kind_rank;  // breaks ties of equal stamps, see the class comment
     SensorMessage message;
   };
   struct Queue {
@@ -96,7 +103,6 @@ class Collator {
   std::map<std::string, SensorCounts> counts_;
   std::optional<common::Time> last_dispatched_;
   std::optional<common::Time> newest_added_;
-  int64_t next_sequence_ = 0;
   int64_t queued_ = 0;
 };
 

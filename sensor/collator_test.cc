@@ -1,5 +1,6 @@
 #include "sensor/collator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -20,6 +21,14 @@ SensorMessage Scan(const std::string& id, const double seconds) {
   LaserScan scan;
   scan.time = common::TimeFromSeconds(seconds);
   return SensorMessage{id, scan};
+}
+
+// A message of any kind of data, stamped 'seconds'.
+template <typename Data>
+SensorMessage Message(const std::string& id, const double seconds) {
+  Data data;
+  data.time = common::TimeFromSeconds(seconds);
+  return SensorMessage{id, data};
 }
 
 proto::CollatorOptions Options(const int max_queue_size,
@@ -78,13 +87,42 @@ TEST_F(CollatorTest, MergesStreamsInTimeOrder) {
   EXPECT_TRUE(std::holds_alternative<OdometryData>(out_[1].data));
 }
 
-TEST_F(CollatorTest, EqualStampsKeepTheOrderOfArrival) {
-  Make(Options(100, 100.), {"a", "b"});
-  collator_->AddMessage(Scan("b", 1.0));
+TEST_F(CollatorTest, OneSensorsEqualStampsKeepTheirOrder) {
+  Make(Options(100, 100.), {"a"});
   collator_->AddMessage(Scan("a", 1.0));
-  collator_->AddMessage(Scan("a", 1.0));  // equal to its predecessor: kept
+  collator_->AddMessage(Odometry("a", 1.0));  // equal to its predecessor: kept
   collator_->Flush();
-  EXPECT_EQ(OutIds(), (std::vector<std::string>{"b", "a", "a"}));
+  ASSERT_EQ(out_.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<LaserScan>(out_[0].data));
+  EXPECT_TRUE(std::holds_alternative<OdometryData>(out_[1].data));
+}
+
+// Equal stamps of different sensors go out by kind (IMU, odometry, scan,
+// calibration, image), then by sensor id, in whatever order they arrived
+// (each sensor waited for, so that the whole group is queued when it goes).
+TEST_F(CollatorTest, EqualStampsOfSensorsGoOutInOneOrderWhateverTheArrival) {
+  const std::vector<SensorMessage> messages = {
+      Message<ThermalImage>("camera", 1.0),
+      Message<CameraCalibration>("camera_info", 1.0),
+      Scan("scan_b", 1.0),
+      Scan("scan_a", 1.0),
+      Odometry("odom", 1.0),
+      Message<ImuData>("imu", 1.0),
+  };
+  const std::vector<std::string> expected = {"imu",    "odom",        "scan_a",
+                                             "scan_b", "camera_info", "camera"};
+  std::vector<int> arrival = {0, 1, 2, 3, 4, 5};
+  int orders = 0;
+  do {
+    out_.clear();
+    Make(Options(100, 100.),
+         {"scan_a", "scan_b", "imu", "odom", "camera", "camera_info"});
+    for (const int i : arrival) collator_->AddMessage(messages[i]);
+    collator_->Flush();
+    ASSERT_EQ(OutIds(), expected) << "arrival order " << orders;
+    ++orders;
+  } while (std::next_permutation(arrival.begin(), arrival.end()));
+  EXPECT_EQ(orders, 720);
 }
 
 TEST_F(CollatorTest, ASensorWhoseNewestMessageIsNotOlderIsNotWaitedFor) {

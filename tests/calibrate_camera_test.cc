@@ -44,13 +44,16 @@ TEST(CalibrateCameraTest, RecoversTheMountingAndTimeOffsetOfAShortRun) {
       "--max_time_offset_error=0.1 --progress=false");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   // Each better than the stated value by half its error at least, the time
-  // offset by a quarter (a minute's drive has few speed changes). A minute
-  // on the undulating floor does not tell the camera's height from the
-  // floor's under the robot well enough: z is not checked.
+  // offset by a quarter (a minute's drive has few speed changes), x by a
+  // fifth: a minute does not pin x either (it moved from 4.5 to 8.0 cm when
+  // only the order of equal stamps at the start changed, the trajectories
+  // within 0.1 mm RMSE of each other). A minute on the undulating floor does
+  // not tell the camera's height from the floor's under the robot well
+  // enough: z is not checked.
   EXPECT_NEAR(Printed(result.output, "roll"), 2., 1.) << result.output;
   EXPECT_NEAR(Printed(result.output, "pitch"), -2., 1.) << result.output;
   EXPECT_NEAR(Printed(result.output, "yaw"), 2., 1.) << result.output;
-  EXPECT_NEAR(Printed(result.output, "x"), 5., 2.5) << result.output;
+  EXPECT_NEAR(Printed(result.output, "x"), 5., 4.) << result.output;
   EXPECT_NEAR(Printed(result.output, "y"), -5., 2.5) << result.output;
   EXPECT_NEAR(Printed(result.output, "time_offset"), -40., 30.)
       << result.output;

@@ -1,17 +1,14 @@
 // The simulator writes the same recording as a ROS 1 bag, an MCAP file and a
-// rosbag2 bag. The MCAP and rosbag2 readers give messages with equal stamps in
-// the order they were written, so the two map to the same bytes. The ROS 1
-// reader (librosbag's View) orders equal stamps by the state of its merge
-// heap (at t = 0: camera_info, image, scan, IMU; later IMU before scan), which
-// is another order: the ROS 1 trajectory has the same stamps and stays within
-// millimetres (0.6 mm RMSE on this run), but is not the same bytes.
+// rosbag2 bag, and all three map to the same bytes. The readers give messages
+// with equal stamps in different orders (librosbag's View by the state of its
+// merge heap: at t = 0 camera_info, image, scan, IMU; MCAP and rosbag2 in the
+// order they were written); the collator puts equal stamps in one order.
 #include <string>
 
 #include "absl/strings/str_cat.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/testing/run_program.h"
-#include "tests/testing/trajectory_comparison.h"
 
 namespace thermal_slam {
 namespace {
@@ -28,7 +25,6 @@ TEST(Ros2FormatsRunTest, EveryFormatMapsToTheSameTrajectory) {
                             {"mcap", "site_floor.mcap"},
                             {"db3", "site_floor"}};
   std::string reference_trajectory, reference_map, reference_truth;
-  std::string ros1_trajectory_path, mcap_trajectory_path;
   for (const Format& format : formats) {
     const std::string folder = data + "/" + format.name;
     auto result = testing::RunThermalSlam(
@@ -52,26 +48,17 @@ TEST(Ros2FormatsRunTest, EveryFormatMapsToTheSameTrajectory) {
     ASSERT_GT(trajectory.size(), 1000u) << format.name;
     ASSERT_GT(map.size(), 1000u) << format.name;
     if (format.name == "ros1") {
-      ros1_trajectory_path = out + "/trajectory.tum";
+      reference_trajectory = trajectory;
+      reference_map = map;
       reference_truth = truth;
       continue;
     }
     EXPECT_TRUE(truth == reference_truth) << format.name;
-    if (format.name == "mcap") {
-      mcap_trajectory_path = out + "/trajectory.tum";
-      reference_trajectory = trajectory;
-      reference_map = map;
-      continue;
-    }
-    // rosbag2 and MCAP: byte for byte.
     EXPECT_TRUE(trajectory == reference_trajectory)
-        << format.name << ": trajectory.tum differs from the MCAP file's";
+        << format.name << ": trajectory.tum differs from the ROS 1 bag's";
     EXPECT_TRUE(map == reference_map)
-        << format.name << ": map.pgm differs from the MCAP file's";
+        << format.name << ": map.pgm differs from the ROS 1 bag's";
   }
-  EXPECT_LT(
-      testing::MaxPositionDistance(ros1_trajectory_path, mcap_trajectory_path),
-      0.01);
 }
 
 TEST(Ros2FormatsRunTest, UnknownFormatIsAnError) {
