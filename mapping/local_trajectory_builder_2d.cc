@@ -281,9 +281,18 @@ void LocalTrajectoryBuilder2D::SetPoseRefiner(LocalPoseRefiner* const refiner,
 std::unique_ptr<LocalTrajectoryBuilder2D::MatchingResult>
 LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   ++statistics_.num_scans;
+  if (!first_scan_time_.has_value()) first_scan_time_ = scan.time;
   std::optional<Eigen::Vector3d> up;
-  if (options_.imu_gravity().use_imu())
+  if (options_.imu_gravity().use_imu()) {
     up = gravity_estimator_.UpDirectionAt(scan.time);
+    if (!up.has_value() && !gravity_estimator_.has_readings() &&
+        scan.time - *first_scan_time_ <=
+            common::FromSeconds(
+                options_.imu_gravity().max_imu_time_offset_s())) {
+      ++statistics_.num_scans_before_imu;
+      return nullptr;
+    }
+  }
   if (!up.has_value()) {
     if (options_.imu_gravity().use_imu()) ++statistics_.num_scans_without_imu;
     up = Eigen::Vector3d::UnitZ();

@@ -64,6 +64,10 @@ class LocalTrajectoryBuilder2D {
   // What happened to the scans, for reports.
   struct Statistics {
     int num_scans = 0;
+    // Skipped: they came before the IMU's first reading, within
+    // imu_gravity.max_imu_time_offset_s of the first scan (a scan's tilt is
+    // not guessed while the IMU is about to tell it).
+    int num_scans_before_imu = 0;
     int num_scans_without_imu = 0;     // taken as level
     int num_scans_too_few_points = 0;  // skipped
     int num_nodes = 0;
@@ -163,6 +167,7 @@ class LocalTrajectoryBuilder2D {
   Statistics statistics_;
   // Stamp of the first scan of the current run of prediction-only scans.
   std::optional<common::Time> prediction_only_since_;
+  std::optional<common::Time> first_scan_time_;
   // The current run of prediction-only scans for
   // PredictionFusionOptions.unconstrained_run_s: its first and last such scan,
   // the direction of the last one, and since when scans are constrained again

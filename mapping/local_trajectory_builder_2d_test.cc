@@ -80,10 +80,36 @@ TEST(FuseWithPredictionTest, SaysWhenThePredictionAloneSetADirection) {
   EXPECT_TRUE(direction.isZero());
 }
 
+// The simulator's kind of scan (1081 beams over 270 degrees, up to 30 m, 1 cm
+// range noise) of 'world' from 'pose' at 'seconds'.
+sensor::LaserScan SimulatedScan(const std::vector<testing::Segment>& world,
+                                const common::Rigid2d& pose,
+                                const double seconds, std::mt19937* random) {
+  constexpr int kNumBeams = 1081;
+  constexpr double kMaxRange = 30.;
+  std::normal_distribution<double> range_noise(0., 0.01);
+  const double angle_min = common::DegToRad(-135.);
+  const double angle_increment = common::DegToRad(270.) / (kNumBeams - 1);
+  sensor::LaserScan scan;
+  scan.time = common::TimeFromSeconds(seconds);
+  scan.frame_id = "laser";
+  for (int b = 0; b < kNumBeams; ++b) {
+    const double angle = angle_min + b * angle_increment;
+    const double range =
+        range_noise(*random) +
+        testing::RayCast(world, pose.translation(),
+                         pose.rotation() *
+                             Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    if (!(range < kMaxRange)) continue;
+    scan.beams.push_back(sensor::LaserBeam{
+        static_cast<float>(angle), static_cast<float>(range), 0.f, 0.f});
+  }
+  return scan;
+}
+
 // Local SLAM as sim_robot.lua sets it up (prediction fusion, static return
-// filter, joined surfaces), without its IMU, fed the simulator's kind of scans
-// (1081 beams over 270 degrees at 20 Hz, up to 30 m, 1 cm range noise) from a
-// robot driving along +x at 0.5 m/s.
+// filter, joined surfaces), without its IMU, fed SimulatedScan at 20 Hz from
+// a robot driving along +x at 0.5 m/s.
 LocalTrajectoryBuilder2D::Statistics DriveThrough(
     const std::vector<testing::Segment>& world, const Eigen::Vector2d& start,
     const double duration_s, LocalPoseRefiner* const refiner = nullptr,
@@ -102,32 +128,56 @@ LocalTrajectoryBuilder2D::Statistics DriveThrough(
   LocalTrajectoryBuilder2D builder(options, sensors);
   builder.SetPoseRefiner(refiner, /*trajectory_id=*/3);
   constexpr double kRate = 20.;
-  constexpr int kNumBeams = 1081;
-  constexpr double kMaxRange = 30.;
   std::mt19937 random(42);
-  std::normal_distribution<double> range_noise(0., 0.01);
-  const double angle_min = common::DegToRad(-135.);
-  const double angle_increment = common::DegToRad(270.) / (kNumBeams - 1);
   for (int i = 0; i < static_cast<int>(duration_s * kRate); ++i) {
     const common::Rigid2d pose(start + Eigen::Vector2d(0.5 * i / kRate, 0.),
                                0.);
-    sensor::LaserScan scan;
-    scan.time = common::TimeFromSeconds(1000. + i / kRate);
-    scan.frame_id = "laser";
-    for (int b = 0; b < kNumBeams; ++b) {
-      const double angle = angle_min + b * angle_increment;
-      const double range =
-          range_noise(random) +
-          testing::RayCast(world, pose.translation(),
-                           pose.rotation() * Eigen::Vector2d(std::cos(angle),
-                                                             std::sin(angle)));
-      if (!(range < kMaxRange)) continue;
-      scan.beams.push_back(sensor::LaserBeam{
-          static_cast<float>(angle), static_cast<float>(range), 0.f, 0.f});
-    }
-    builder.AddLaserScan(scan);
+    builder.AddLaserScan(
+        SimulatedScan(world, pose, 1000. + i / kRate, &random));
   }
   return builder.statistics();
+}
+
+// With the IMU on, scans that come before its first reading are skipped
+// while it may still come (imu_gravity.max_imu_time_offset_s after the first
+// scan), not taken as level; later ones without a reading are taken as level.
+TEST(LocalTrajectoryBuilder2DTest, ScansBeforeTheImusFirstReadingAreSkipped) {
+  proto::TrajectoryBuilderOptions options;
+  testing::LoadShippedTable("sim_robot.lua", "options.trajectory_builder",
+                            &options);
+  options.mutable_pose_extrapolator()->set_use_imu_yaw_rate(false);
+  options.mutable_imu_gravity()->set_max_imu_time_offset_s(0.52);
+  proto::SensorSetupOptions sensors;
+  testing::LoadShippedTable("sim_robot.lua", "options.sensors", &sensors);
+  const common::Rigid2d pose({2., 1.5}, 0.);
+  std::mt19937 random(42);
+  sensor::ImuData level;
+  level.linear_acceleration = Eigen::Vector3d(0., 0., 9.81);
+  level.angular_velocity = Eigen::Vector3d::Zero();
+
+  // The IMU starts 0.12 s after the laser (scans at 0, 0.05 and 0.10 s).
+  LocalTrajectoryBuilder2D late_imu(options, sensors);
+  for (int i = 0; i < 10; ++i) {
+    const double t = 1000. + 0.05 * i;
+    if (t >= 1000.12) {
+      level.time = common::TimeFromSeconds(t);
+      late_imu.AddImuData(level);
+    }
+    const auto result = late_imu.AddLaserScan(
+        SimulatedScan(testing::RoomWithLShapedObstacle(), pose, t, &random));
+    EXPECT_EQ(result == nullptr, i < 3) << i;
+  }
+  EXPECT_EQ(late_imu.statistics().num_scans_before_imu, 3);
+  EXPECT_EQ(late_imu.statistics().num_scans_without_imu, 0);
+
+  // No IMU at all: skipped for the first 0.52 s (11 scans), then level.
+  LocalTrajectoryBuilder2D no_imu(options, sensors);
+  for (int i = 0; i < 20; ++i) {
+    no_imu.AddLaserScan(SimulatedScan(testing::RoomWithLShapedObstacle(), pose,
+                                      1000. + 0.05 * i, &random));
+  }
+  EXPECT_EQ(no_imu.statistics().num_scans_before_imu, 11);
+  EXPECT_EQ(no_imu.statistics().num_scans_without_imu, 9);
 }
 
 // In a room with an obstacle every direction is seen: each scan after the

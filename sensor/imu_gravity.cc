@@ -1,5 +1,6 @@
 #include "sensor/imu_gravity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -53,9 +54,16 @@ void GravityEstimator::AddImuData(const ImuData& imu_data) {
                                      rotation_vector.normalized()) *
                    propagated;
     }
-    const double alpha = 1. - std::exp(-dt / time_constant);
+    // While fewer than tau / dt readings are in, a weight of 1 / n makes the
+    // estimate the (gyro-propagated) mean of all readings so far, instead of
+    // one raw reading decaying over tau: the filter's start is as good as the
+    // readings allow, not one sample's noise for seconds.
+    const double alpha =
+        std::max(1. - std::exp(-dt / time_constant),
+                 1. / static_cast<double>(num_filtered_readings_ + 1));
     up = ((1. - alpha) * propagated + alpha * up).normalized();
   }
+  ++num_filtered_readings_;
   entries_.push_back(Entry{imu_data.time, up});
   const common::Duration keep =
       common::FromSeconds(options_.buffer_duration_s());

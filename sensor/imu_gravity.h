@@ -1,6 +1,7 @@
 #ifndef THERMAL_SLAM_SENSOR_IMU_GRAVITY_H_
 #define THERMAL_SLAM_SENSOR_IMU_GRAVITY_H_
 
+#include <cstdint>
 #include <deque>
 #include <optional>
 
@@ -36,6 +37,8 @@ class GravityEstimator {
   std::optional<Eigen::Vector3d> UpDirectionAt(common::Time time) const;
 
   int num_out_of_order_readings() const { return num_out_of_order_readings_; }
+  // Whether any reading has been accepted yet.
+  bool has_readings() const { return num_filtered_readings_ > 0; }
 
  private:
   struct Entry {
@@ -46,6 +49,7 @@ class GravityEstimator {
   const proto::ImuGravityOptions options_;
   const Eigen::Quaterniond laser_from_imu_rotation_;
   std::deque<Entry> entries_;
+  int64_t num_filtered_readings_ = 0;  // accepted readings, for the filter
   int num_out_of_order_readings_ = 0;
 };
 

@@ -68,6 +68,22 @@ TEST(GravityEstimatorTest, FilterSmoothsNoise) {
   EXPECT_LT(std::abs(filtered.UpDirectionAt(t)->x()), 0.01);
 }
 
+// A filter with a long time constant must not start from one raw reading: the
+// first reading's error (0.5 m/s^2 on x, ~3 degrees) is averaged away by the
+// following level ones, as fast as a mean of all readings would.
+TEST(GravityEstimatorTest, FilterStartsFromTheMeanOfItsFirstReadings) {
+  GravityEstimator filtered(Options(3.), Eigen::Quaterniond::Identity());
+  filtered.AddImuData(Reading(0., {0.5, 0., 9.81}));
+  for (int i = 1; i < 50; ++i) {
+    filtered.AddImuData(Reading(0.005 * i, {0., 0., 9.81}));
+  }
+  // The mean of 50 readings: 0.5 / 50 / 9.81 = 0.001. Starting from the
+  // first reading alone, exp(-0.25 / 3) of its 0.05 would be left.
+  const Eigen::Vector3d up =
+      *filtered.UpDirectionAt(common::TimeFromSeconds(0.245));
+  EXPECT_NEAR(up.x(), 0.5 / 50. / 9.81, 2e-4);
+}
+
 TEST(ProjectOntoHorizontalPlaneTest, TiltedScanLandsOnTheLevelPlane) {
   // Laser pitched by 5 degrees: its x axis points 5 degrees up. A point
   // 4 m ahead along the laser's x is 4*cos(5deg) ahead horizontally.

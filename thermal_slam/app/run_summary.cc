@@ -167,6 +167,12 @@ std::string LocalSlamSummary(
     const mapping::LocalTrajectoryBuilder2D::Statistics& statistics) {
   std::string out = absl::StrCat("local SLAM: ", statistics.num_scans,
                                  " scans, ", statistics.num_nodes, " nodes\n");
+  if (statistics.num_scans_before_imu > 0) {
+    absl::StrAppend(
+        &out, "  scans before the IMU's first reading (skipped): ",
+        CountAndPercent(statistics.num_scans_before_imu, statistics.num_scans),
+        "\n");
+  }
   absl::StrAppend(
       &out, "  scans without an IMU reading (taken as level): ",
       CountAndPercent(statistics.num_scans_without_imu, statistics.num_scans),
