@@ -96,7 +96,7 @@ absl::StatusOr<OfflineRunResult> RunOffline(
   live_options.hours_since_pour = run_options.hours_since_pour;
   live_options.inputs = run_options.inputs;
   live_options.reference_temperatures = run_options.reference_temperatures;
-  live_options.reference_max_distance = run_options.reference_max_distance;
+  live_options.reference_fit = run_options.reference_fit;
   absl::StatusOr<std::unique_ptr<LiveSlam>> slam =
       LiveSlam::Create(options, std::move(live_options));
   if (!slam.ok()) return slam.status();

@@ -32,9 +32,9 @@ struct OfflineRunOptions {
   // from the first input's file name without its extension.
   std::string site_name;
   std::optional<double> hours_since_pour;
-  // LiveSlamOptions::reference_temperatures and reference_max_distance.
+  // LiveSlamOptions::reference_temperatures and reference_fit.
   std::optional<thermal::ReferenceReadings> reference_temperatures;
-  double reference_max_distance = 0.10;
+  thermal::ProbeFitOptions reference_fit;
 };
 
 // What the run did and wrote (the report and input_status are the source's).

@@ -48,21 +48,23 @@ const std::vector<Command>& AllCommands() {
        "--configuration_basename=ROBOT.lua --input=FILE [--input=FILE2 ...] "
        "--output_dir=OUT [--load_state=FILE [--localize_only]] "
        "[--site_name=NAME] [--hours_since_pour=H] [--allow_missing_thermal] "
-       "[--reference_temperatures=FILE.csv [--reference_max_distance=M]]",
+       "[--reference_temperatures=FILE.csv [--reference_max_distance=M] "
+       "[--reference_stddev=C]]",
        {"configuration_directory", "configuration_basename", "input",
         "output_dir", "progress", "load_state", "localize_only", "site_name",
         "hours_since_pour", "allow_missing_thermal", "reference_temperatures",
-        "reference_max_distance"},
+        "reference_max_distance", "reference_stddev"},
        &RunRunCommand},
       {"export",
        "Write the outputs `run` wrote (trajectory, maps, thermal map) from a "
        "state file, byte for byte.",
        "thermal_slam export --state=FILE --output_dir=DIR [--format=mcap] "
-       "[--reference_temperatures=FILE.csv [--reference_max_distance=M]] "
+       "[--reference_temperatures=FILE.csv [--reference_max_distance=M] "
+       "[--reference_stddev=C]] "
        "(mcap: also DIR/outputs.mcap with /trajectory, /map, /thermal_map as "
        "ROS 2 messages)",
        {"state", "output_dir", "format", "reference_temperatures",
-        "reference_max_distance"},
+        "reference_max_distance", "reference_stddev"},
        &RunExportCommand},
       {"info",
        "Summarise a state file: versions, session, trajectories, "
@@ -109,14 +111,15 @@ const std::vector<Command>& AllCommands() {
        "curing report.",
        "thermal_slam monitor add --site=SITE_DB --state=FILE "
        "[--time=ISO8601] [--reference_temperatures=PROBES.csv "
-       "[--reference_max_distance=M]] | monitor status --site=SITE_DB | "
+       "[--reference_max_distance=M] [--reference_stddev=C]] | monitor status "
+       "--site=SITE_DB | "
        "monitor report "
        "--site=SITE_DB --output_dir=DIR [--pdf] [--forecast_csv=FILE] "
        "[--configuration_directory=DIR] "
        "[--configuration_basename=monitor.lua]",
        {"site", "state", "time", "reference_temperatures",
-        "reference_max_distance", "output_dir", "pdf", "forecast_csv",
-        "configuration_directory", "configuration_basename"},
+        "reference_max_distance", "reference_stddev", "output_dir", "pdf",
+        "forecast_csv", "configuration_directory", "configuration_basename"},
        &RunMonitorCommand},
   };
   return *commands;

@@ -13,7 +13,6 @@
 DECLARE_string(output_dir);
 DECLARE_string(format);
 DECLARE_string(reference_temperatures);
-DECLARE_double(reference_max_distance);
 DEFINE_string(state, "",
               "export, info: the state file (OUT/state.pbstream); "
               "calibrate_camera: a state of `run` on the same --input to "
@@ -56,8 +55,7 @@ int RunExportCommand(const std::vector<std::string>& arguments) {
       return 1;
     }
     absl::StatusOr<thermal::TemperatureCorrection> fitted =
-        state::AnchorThermalMap(*saved, *readings,
-                                FLAGS_reference_max_distance);
+        state::AnchorThermalMap(*saved, *readings, ProbeFitOptionsFromFlags());
     if (!fitted.ok()) {
       std::cerr << "export: " << fitted.status().message() << "\n";
       return 1;

@@ -41,7 +41,6 @@ DEFINE_bool(pdf, false,
 DECLARE_string(state);
 // Shared with run and export (run_command.cc).
 DECLARE_string(reference_temperatures);
-DECLARE_double(reference_max_distance);
 DECLARE_string(output_dir);
 
 namespace thermal_slam {
@@ -91,7 +90,7 @@ int RunAdd() {
         state::ProbeTimeSpan(*saved, *probes);
     if (!span.ok()) return Fail(std::string(span.status().message()));
     input.probes = std::move(*probes);
-    input.probe_max_distance = FLAGS_reference_max_distance;
+    input.probe_fit = ProbeFitOptionsFromFlags();
     input.session_start = span->first;
     input.session_end = span->second;
   }

@@ -31,8 +31,9 @@ DEFINE_string(
     "run, export, monitor add: contact readings (CSV with the header "
     "time,x,y,z,temperature_c: time in s since the Unix epoch, position in m "
     "in the session's map frame, for monitor add in the site's frame, degC) "
-    "that anchor the thermal map: one fixes the offset, two or more the gain "
-    "too, three or more seen at distinct times the drift; the corrected map "
+    "that anchor the thermal map: a fit of the camera's offset, gain and "
+    "drift against its priors (the gain and drift only where the probes "
+    "determine them, see --reference_stddev); the corrected map "
     "goes into thermal_map.ply/.pcd and the pictures (the state keeps the map "
     "as measured), or into the site's samples. Any bad reading is an error "
     "naming its line, with nothing written.");
@@ -40,6 +41,11 @@ DEFINE_double(reference_max_distance, 0.10,
               "run, export, monitor add: a probe's map value is the mean of "
               "the thermal map points within this distance (m); a probe "
               "farther than this from every point is an error.");
+DEFINE_double(reference_stddev, 0.5,
+              "run, export, monitor add: a probe's reading against the map's "
+              "value at its spot, one standard deviation (degC): the probes' "
+              "accuracy. The smaller it is, the less the probes need to "
+              "determine the camera's gain and drift.");
 DEFINE_string(site_name, "",
               "run: site name for the state's session metadata (default: the "
               "loaded state's, else the first input's file name).");
@@ -55,7 +61,20 @@ ReadReferenceTemperaturesFromFlags() {
         absl::StrCat("--reference_max_distance must be > 0 m (got ",
                      FLAGS_reference_max_distance, ")"));
   }
+  if (!(FLAGS_reference_stddev > 0.) ||
+      !std::isfinite(FLAGS_reference_stddev)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--reference_stddev must be > 0 degC (got ",
+                     FLAGS_reference_stddev, ")"));
+  }
   return thermal::ReadReferenceTemperatures(FLAGS_reference_temperatures);
+}
+
+thermal::ProbeFitOptions ProbeFitOptionsFromFlags() {
+  thermal::ProbeFitOptions options;
+  options.max_distance = FLAGS_reference_max_distance;
+  options.reading_stddev = FLAGS_reference_stddev;
+  return options;
 }
 
 int RunRunCommand(const std::vector<std::string>& arguments) {
@@ -101,7 +120,7 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
       return 1;
     }
     run_options.reference_temperatures = std::move(*readings);
-    run_options.reference_max_distance = FLAGS_reference_max_distance;
+    run_options.reference_fit = ProbeFitOptionsFromFlags();
   }
   const absl::StatusOr<OfflineRunResult> result =
       RunOffline(*options, run_options);

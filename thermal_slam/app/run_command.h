@@ -16,9 +16,13 @@ namespace app {
 // localises in it without keeping new submaps).
 int RunRunCommand(const std::vector<std::string>& arguments);
 
-// The readings of --reference_temperatures (shared by `run` and `export`),
-// after checking --reference_max_distance.
+// The readings of --reference_temperatures (shared by `run`, `export` and
+// `monitor add`), after checking --reference_max_distance and
+// --reference_stddev.
 absl::StatusOr<thermal::ReferenceReadings> ReadReferenceTemperaturesFromFlags();
+// --reference_max_distance and --reference_stddev, once checked by
+// ReadReferenceTemperaturesFromFlags.
+thermal::ProbeFitOptions ProbeFitOptionsFromFlags();
 
 }  // namespace app
 }  // namespace thermal_slam

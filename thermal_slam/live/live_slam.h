@@ -86,8 +86,8 @@ struct LiveSlamOptions {
   // walls or outside the session fails Finish() with nothing written; the
   // correction goes into the thermal outputs (not the state) and the result.
   std::optional<thermal::ReferenceReadings> reference_temperatures;
-  // A probe's map value is the mean of the map points within this (m).
-  double reference_max_distance = 0.10;
+  // How the probes are matched to the map and weighed.
+  thermal::ProbeFitOptions reference_fit;
 };
 
 // SLAM on messages pushed as they arrive, with the same results as the

@@ -78,8 +78,7 @@ absl::StatusOr<thermal::TemperatureCorrection> AnchorToSiteProbes(
   }
   absl::StatusOr<thermal::TemperatureCorrection> correction =
       thermal::FitReferenceTemperatures(in_session, points, input.session_start,
-                                        input.session_end,
-                                        input.probe_max_distance);
+                                        input.session_end, input.probe_fit);
   if (!correction.ok()) {
     return absl::Status(
         correction.status().code(),

@@ -38,7 +38,7 @@ struct SessionInput {
   // frame) before any point is sampled. The first session defines the site
   // frame: its probes are in its own map frame.
   std::optional<thermal::ReferenceReadings> probes;
-  double probe_max_distance = 0.10;  // m, as run's --reference_max_distance
+  thermal::ProbeFitOptions probe_fit;  // as run's --reference_* flags
   // The session's time span (its newest trajectory's scans): probes outside
   // it are an error.
   common::Time session_start{};

@@ -225,7 +225,7 @@ TEST(SiteMonitorTest, RegistersLaterSessionsAndFollowsEachPoint) {
 }
 
 // Session 2 seen by a camera off by +3 degC with a gain of 1.02, and two
-// probes in the site's frame on walls of different temperature.
+// precise probes in the site's frame on walls of different temperature.
 class SiteProbesTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -256,6 +256,9 @@ class SiteProbesTest : public ::testing::Test {
       probes.readings.push_back(reading);
     }
     input_.probes = probes;
+    // Thermocouple-grade probes (the readings are the truth): they determine
+    // the gain, which a logger's +-0.5 degC would leave at its prior.
+    input_.probe_fit.reading_stddev = 0.01;
   }
 
   static constexpr int64_t kStartNs = 48ll * 3600 * 1000000000;

@@ -178,7 +178,7 @@ absl::StatusOr<std::pair<common::Time, common::Time>> ProbeTimeSpan(
 
 absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
     const SavedState& state, const thermal::ReferenceReadings& readings,
-    const double max_distance) {
+    const thermal::ProbeFitOptions& fit_options) {
   if (!state.options.thermal().enabled()) {
     return absl::FailedPreconditionError(
         absl::StrCat(readings.path,
@@ -192,7 +192,7 @@ absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
       thermal::ThermalMapFromProto(state.thermal_map);
   if (!points.ok()) return points.status();
   return thermal::FitReferenceTemperatures(readings, *points, span->first,
-                                           span->second, max_distance);
+                                           span->second, fit_options);
 }
 
 absl::Status WriteStateOutputs(

@@ -52,7 +52,7 @@ absl::StatusOr<std::pair<common::Time, common::Time>> ProbeTimeSpan(
 // is an error too.
 absl::StatusOr<thermal::TemperatureCorrection> AnchorThermalMap(
     const SavedState& state, const thermal::ReferenceReadings& readings,
-    double max_distance);
+    const thermal::ProbeFitOptions& fit_options);
 
 // Writes into 'output_dir' (which must exist), everything in the one map
 // frame (the floor at z = 0; no offset between the files):

@@ -10,6 +10,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "absl/strings/strip.h"
@@ -29,6 +30,89 @@ double Seconds(const common::Time time) {
 // The view time of a map point: the middle of its first and last view.
 double ViewTime(const ThermalMapPoint& point) {
   return 0.5 * (Seconds(point.first_time) + Seconds(point.last_time));
+}
+
+// The MAP estimate of (offset, gain, drift) from the probes' map values and
+// the priors (reference_temperatures.h), by the normal equations of the
+// whitened residuals: a probe's
+//   (offset_c + gain (T - T_c) + drift (t - t_c) - M) / s_p
+// and the priors' (gain - 1) / s_g and drift / s_d. The model is centred on
+// the probes' mean temperature T_c and mean view time t_c, so that the priors
+// hold the slopes there and the offset is free (at least one probe fixes it).
+void SolveCorrection(const double reading_stddev,
+                     TemperatureCorrection* correction) {
+  const double drift_prior = kDriftPriorStddevCelsiusPer10Min / 600.;
+  double mean_temperature = 0., mean_time = 0.;
+  for (const ProbeResidual& probe : correction->probes) {
+    mean_temperature += probe.reference / correction->probes.size();
+    mean_time += (probe.view_time_s - correction->reference_time_s) /
+                 correction->probes.size();
+  }
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  information(1, 1) = 1. / (kGainPriorStddev * kGainPriorStddev);
+  weighted[1] = information(1, 1);  // the prior's gain of 1
+  information(2, 2) = 1. / (drift_prior * drift_prior);
+  const double w = 1. / (reading_stddev * reading_stddev);
+  for (const ProbeResidual& probe : correction->probes) {
+    const Eigen::Vector3d row(
+        1., probe.reference - mean_temperature,
+        probe.view_time_s - correction->reference_time_s - mean_time);
+    information += w * row * row.transpose();
+    weighted += w * probe.map * row;
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> solver(information);
+  const Eigen::Vector3d x = solver.solve(weighted);
+  const Eigen::Matrix3d covariance = solver.solve(Eigen::Matrix3d::Identity());
+  correction->gain = x[1];
+  correction->drift_per_s = x[2];
+  // M = gain T + offset + drift (t - t0) with the offset at T = 0, t = t0.
+  correction->offset = x[0] - x[1] * mean_temperature - x[2] * mean_time;
+  correction->offset_stddev = std::sqrt(covariance(0, 0));
+  correction->gain_stddev = std::sqrt(covariance(1, 1));
+  correction->drift_stddev_per_s = std::sqrt(covariance(2, 2));
+  correction->fitted_gain =
+      correction->gain_stddev <= kDeterminedFraction * kGainPriorStddev;
+  correction->fitted_drift =
+      correction->drift_stddev_per_s <= kDeterminedFraction * drift_prior;
+  if (correction->probes.size() < 2) return;
+  std::vector<std::string> held;
+  if (!correction->fitted_gain) {
+    held.push_back(absl::StrFormat("gain (prior 1 +- %.3f)", kGainPriorStddev));
+  }
+  if (!correction->fitted_drift) {
+    held.push_back(absl::StrFormat("drift (prior 0 +- %.1f degC per 10 min)",
+                                   kDriftPriorStddevCelsiusPer10Min));
+  }
+  if (held.empty()) return;
+  correction->note = absl::StrCat(
+      "not determined by the probes, so leaning on the camera's prior: ",
+      absl::StrJoin(held, " and "),
+      " (the probes' temperatures or the times the camera saw their spots "
+      "vary too little to tell it from the offset)");
+}
+
+// Residuals (in map degC) far beyond the stated reading error mean that the
+// probes, or the map at their spots, are worse than stated, and the fit has
+// followed them: say so. With fewer than three probes the residuals are
+// nearly zero by construction and tell nothing.
+void NoteProbesWorseThanStated(const double reading_stddev,
+                               TemperatureCorrection* correction) {
+  if (correction->probes.size() < 3) return;
+  double sum = 0.;
+  for (const ProbeResidual& probe : correction->probes) {
+    const double in_map = probe.residual() * correction->gain;
+    sum += in_map * in_map;
+  }
+  const double rms = std::sqrt(sum / correction->probes.size());
+  if (rms <= kMaxResidualInStddevs * reading_stddev) return;
+  if (!correction->note.empty()) correction->note += "; ";
+  correction->note += absl::StrFormat(
+      "the probes disagree with the corrected map by %.3f degC RMS, more "
+      "than %.0f times --reference_stddev (%.3f degC): the probes or the map "
+      "at their spots are worse than stated, and the gain and drift may "
+      "follow them",
+      rms, kMaxResidualInStddevs, reading_stddev);
 }
 
 }  // namespace
@@ -103,8 +187,9 @@ absl::StatusOr<ReferenceReadings> ReadReferenceTemperatures(
 }
 
 std::string TemperatureCorrection::ModelName() const {
-  if (fitted_drift) return "offset, gain and drift";
+  if (fitted_gain && fitted_drift) return "offset, gain and drift";
   if (fitted_gain) return "offset and gain";
+  if (fitted_drift) return "offset and drift";
   return "offset";
 }
 
@@ -128,7 +213,7 @@ absl::StatusOr<TemperatureCorrection> FitReferenceTemperatures(
     const ReferenceReadings& readings,
     const std::vector<ThermalMapPoint>& points,
     const common::Time session_start, const common::Time session_end,
-    const double max_distance) {
+    const ProbeFitOptions& options) {
   if (points.empty()) {
     return absl::FailedPreconditionError(absl::StrCat(
         readings.path, ": the session has no thermal map to anchor"));
@@ -137,7 +222,7 @@ absl::StatusOr<TemperatureCorrection> FitReferenceTemperatures(
   correction.path = readings.path;
   correction.reference_time_s = Seconds(session_start);
   const double start = Seconds(session_start), end = Seconds(session_end);
-  const double max_squared = max_distance * max_distance;
+  const double max_squared = options.max_distance * options.max_distance;
   for (const ReferenceReading& reading : readings.readings) {
     const std::string where = absl::StrCat(readings.path, ":", reading.line);
     if (!(reading.time_s >= start && reading.time_s <= end)) {
@@ -167,65 +252,14 @@ absl::StatusOr<TemperatureCorrection> FitReferenceTemperatures(
           "wall point of the thermal map; expected within %.3f m "
           "(--reference_max_distance)",
           where, reading.position.x(), reading.position.y(),
-          reading.position.z(), std::sqrt(nearest), max_distance));
+          reading.position.z(), std::sqrt(nearest), options.max_distance));
     }
     probe.map = sum / probe.num_points;
     probe.view_time_s = time_sum / probe.num_points;
     correction.probes.push_back(probe);
   }
 
-  // What the probes can tell apart.
-  const int n = static_cast<int>(correction.probes.size());
-  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-  std::vector<double> view_times;
-  for (const ProbeResidual& probe : correction.probes) {
-    t_min = std::min(t_min, probe.reference);
-    t_max = std::max(t_max, probe.reference);
-    view_times.push_back(probe.view_time_s);
-  }
-  std::sort(view_times.begin(), view_times.end());
-  int distinct_times = 1;
-  for (size_t i = 1; i < view_times.size(); ++i) {
-    if (view_times[i] - view_times[i - 1] >= kMinViewTimeSeparationS) {
-      ++distinct_times;
-    }
-  }
-  correction.fitted_gain = n >= 2 && t_max - t_min >= kMinGainSpanCelsius;
-  correction.fitted_drift = correction.fitted_gain && n >= 3 &&
-                            distinct_times >= kMinDistinctViewTimes;
-  if (n >= 2 && !correction.fitted_gain) {
-    correction.note = absl::StrFormat(
-        "gain not fitted: the probes' temperatures span %.2f degC (< %.2f)",
-        t_max - t_min, kMinGainSpanCelsius);
-  } else if (n >= 3 && !correction.fitted_drift) {
-    correction.note = absl::StrFormat(
-        "drift not fitted: the camera saw the probes' spots at %d distinct "
-        "times (%d s apart; needs %d)",
-        distinct_times, static_cast<int>(kMinViewTimeSeparationS),
-        kMinDistinctViewTimes);
-  }
-
-  // Least squares M = gain * T + offset + drift * (t - t0), in the columns
-  // the probes determine.
-  const int columns =
-      1 + (correction.fitted_gain ? 1 : 0) + (correction.fitted_drift ? 1 : 0);
-  Eigen::MatrixXd a(n, columns);
-  Eigen::VectorXd b(n);
-  for (int i = 0; i < n; ++i) {
-    const ProbeResidual& probe = correction.probes[i];
-    int c = 0;
-    a(i, c++) = 1.;
-    if (correction.fitted_gain) a(i, c++) = probe.reference;
-    if (correction.fitted_drift) {
-      a(i, c++) = probe.view_time_s - correction.reference_time_s;
-    }
-    // Without a gain column, M - T = offset (+ drift).
-    b(i) = correction.fitted_gain ? probe.map : probe.map - probe.reference;
-  }
-  const Eigen::VectorXd x = a.colPivHouseholderQr().solve(b);
-  correction.offset = x(0);
-  if (correction.fitted_gain) correction.gain = x(1);
-  if (correction.fitted_drift) correction.drift_per_s = x(2);
+  SolveCorrection(options.reading_stddev, &correction);
   if (!std::isfinite(correction.gain) || !std::isfinite(correction.offset) ||
       !std::isfinite(correction.drift_per_s) ||
       correction.gain < kMinPlausibleGain ||
@@ -238,6 +272,7 @@ absl::StatusOr<TemperatureCorrection> FitReferenceTemperatures(
   for (ProbeResidual& probe : correction.probes) {
     probe.corrected = correction.Correct(probe.map, probe.view_time_s);
   }
+  NoteProbesWorseThanStated(options.reading_stddev, &correction);
   return correction;
 }
 
@@ -255,9 +290,9 @@ std::string TemperatureCorrectionComment(
     const TemperatureCorrection& correction) {
   std::string text = absl::StrFormat(
       "temperatures anchored to %d contact probe(s) of %s: fitted %s; map "
-      "read = gain * true + offset + drift * (view time - t0) with offset "
-      "%.4f degC, gain %.5f, drift %.5f degC per 10 min, t0 %.3f s; rms "
-      "residual %.3f degC",
+      "read = gain * true + offset + drift * (view time - t0), a MAP fit "
+      "with the camera's priors, with offset %.4f degC, gain %.5f, drift "
+      "%.5f degC per 10 min, t0 %.3f s; rms residual %.3f degC",
       correction.probes.size(), correction.path, correction.ModelName(),
       correction.offset, correction.gain, 600. * correction.drift_per_s,
       correction.reference_time_s, correction.RmsResidual());
@@ -276,10 +311,13 @@ std::string TemperatureCorrectionComment(
 std::string TemperatureCorrectionSummary(
     const TemperatureCorrection& correction) {
   std::string text = absl::StrFormat(
-      "reference temperatures (%s, %d probes): fitted %s: offset %+.3f degC, "
-      "gain %.4f, drift %+.3f degC per 10 min; applied to the thermal map\n",
+      "reference temperatures (%s, %d probes): fitted %s: offset %+.3f +- "
+      "%.3f degC, gain %.4f +- %.4f, drift %+.3f +- %.3f degC per 10 min; "
+      "applied to the thermal map\n",
       correction.path, correction.probes.size(), correction.ModelName(),
-      correction.offset, correction.gain, 600. * correction.drift_per_s);
+      correction.offset, correction.offset_stddev, correction.gain,
+      correction.gain_stddev, 600. * correction.drift_per_s,
+      600. * correction.drift_stddev_per_s);
   if (!correction.note.empty()) {
     absl::StrAppend(&text, "  ", correction.note, "\n");
   }

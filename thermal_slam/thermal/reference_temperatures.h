@@ -57,51 +57,81 @@ struct ProbeResidual {
   double residual() const { return corrected - reference; }
 };
 
+// How probes are matched to the map and weighed (`run`, `export` and `monitor
+// add` --reference_max_distance, --reference_stddev).
+struct ProbeFitOptions {
+  // A probe's map value is the mean of the map points within this (m).
+  double max_distance = 0.10;
+  // A probe's reading against the map's value at its spot (degC, one
+  // standard deviation): a typical embedded logger's +-0.5 degC.
+  double reading_stddev = 0.5;
+};
+
 // The camera error the probes determine, as a model of what the map reads
 // (M) for a true temperature T at a spot the camera saw at time t:
 //   M = gain * T + offset + drift_per_s * (t - reference_time_s)
-// One probe: the offset (gain 1, no drift). Two or more whose temperatures
-// span at least kMinGainSpanCelsius: the gain too, by least squares. Three or
-// more whose spots the camera saw at kMinDistinctViewTimes distinct times
-// (kMinViewTimeSeparationS apart): the drift too. 't' is the view time of the
-// spot, not the probe's time: the drift is the camera's, and acts when the
-// camera looked; the probe's time only has to fall within the session (the
-// wall's temperature changes over hours, the session lasts minutes).
+// fitted as a maximum a posteriori estimate: each probe is one reading of M
+// with the error ProbeFitOptions::reading_stddev, gain and drift have priors
+// around 1 and 0 (kGainPriorStddev, kDriftPriorStddevCelsiusPer10Min), and the
+// offset is free (one probe fixes it). Any number of probes gives one answer:
+// what they cannot tell apart (a gain from probes of one temperature, or a
+// drift from spots the camera saw at one time, or the two when warm walls
+// were seen at particular times) stays at its prior instead of trading
+// against the others. 't' is the view time of the spot, not the probe's time:
+// the drift is the camera's, and acts when the camera looked; the probe's time
+// only has to fall within the session (the wall's temperature changes over
+// hours, the session lasts minutes).
 struct TemperatureCorrection {
   double offset = 0.;
   double gain = 1.;
   double drift_per_s = 0.;
   double reference_time_s = 0.;  // the session's start
+  // Posterior standard deviations (degC, 1, degC/s); the offset's at the
+  // probes' mean temperature and view time, where the probes fix it.
+  double offset_stddev = 0.;
+  double gain_stddev = 0.;
+  double drift_stddev_per_s = 0.;
+  // Whether the probes determine the gain (the drift): its posterior standard
+  // deviation is at most kDeterminedFraction of its prior's.
   bool fitted_gain = false;
   bool fitted_drift = false;
   std::string path;  // the CSV
-  // Why the gain or the drift was not fitted (empty when they were, or when
-  // there were too few probes to try).
+  // Which of gain and drift the probes left at their priors, and why (empty
+  // when they determine both, or when there is one probe).
   std::string note;
   std::vector<ProbeResidual> probes;
 
-  // "offset", "offset and gain" or "offset, gain and drift".
+  // "offset", "offset and gain", "offset and drift" or "offset, gain and
+  // drift": what the probes determine.
   std::string ModelName() const;
   // The temperature (degC) of a map value seen at 'view_time_s'.
   double Correct(double map_celsius, double view_time_s) const;
   double RmsResidual() const;
 };
 
-inline constexpr double kMinGainSpanCelsius = 0.5;
-inline constexpr int kMinDistinctViewTimes = 3;
-inline constexpr double kMinViewTimeSeparationS = 10.;
+// Priors of a Lepton-class radiometric camera (FLIR Lepton 3.5 datasheet:
+// +-5 degC or 5 % absolute in high gain), its drift between flat-field
+// corrections within 1 degC per 10 min.
+inline constexpr double kGainPriorStddev = 0.05;
+inline constexpr double kDriftPriorStddevCelsiusPer10Min = 1.;
+// A parameter whose posterior deviation is at most this fraction of its
+// prior's is reported as determined by the probes.
+inline constexpr double kDeterminedFraction = 0.5;
+// Probe residuals of more RMS than this many reading_stddev are noted in
+// TemperatureCorrection::note (with three or more probes).
+inline constexpr double kMaxResidualInStddevs = 2.;
 // Fitted gains outside this range mean wrong probes (or positions).
 inline constexpr double kMinPlausibleGain = 0.5;
 inline constexpr double kMaxPlausibleGain = 2.;
 
 // The map's value at a probe: the mean temperature of the map points within
-// 'max_distance' (m) of it. Errors, naming the CSV line: a probe outside
-// [session_start, session_end], a probe farther than 'max_distance' from
+// options.max_distance (m) of it. Errors, naming the CSV line: a probe
+// outside [session_start, session_end], a probe farther than max_distance from
 // every map point, an empty map, an implausible gain.
 absl::StatusOr<TemperatureCorrection> FitReferenceTemperatures(
     const ReferenceReadings& readings,
     const std::vector<ThermalMapPoint>& points, common::Time session_start,
-    common::Time session_end, double max_distance);
+    common::Time session_end, const ProbeFitOptions& options);
 
 // Corrects every point's temperature (and divides its std by the gain).
 void ApplyTemperatureCorrection(const TemperatureCorrection& correction,

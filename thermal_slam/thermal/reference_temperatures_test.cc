@@ -14,6 +14,7 @@ namespace thermal {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 constexpr double kStart = 1780387200.;  // the session's first scan (s)
 constexpr double kEnd = kStart + 360.;
@@ -67,25 +68,33 @@ std::vector<ThermalMapPoint> Map(const CameraError& error) {
 }
 
 // A CSV of probes at (x, 0, z), read at 'time' (default: mid-session), with
-// the true temperature.
+// the true temperature plus the probe's 'errors' (degC, none by default).
 std::string Csv(const std::vector<std::pair<double, double>>& spots,
-                double time = kStart + 100.) {
+                double time = kStart + 100.,
+                const std::vector<double>& errors = {}) {
   std::string text = "# contact thermometer, site frame = map frame\n";
   absl::StrAppend(&text, kReferenceTemperaturesHeader, "\n");
-  for (const auto& [x, z] : spots) {
+  for (size_t i = 0; i < spots.size(); ++i) {
+    const auto& [x, z] = spots[i];
     absl::StrAppendFormat(&text, "%.3f,%.3f,0.02,%.3f,%.4f\n", time, x, z,
-                          Truth(x, z));
+                          Truth(x, z) + (errors.empty() ? 0. : errors[i]));
   }
   return text;
 }
 
+// The fit with probes of the given accuracy (degC, the default's 0.5 unless
+// given).
 absl::StatusOr<TemperatureCorrection> Fit(
-    const std::string& csv, const std::vector<ThermalMapPoint>& map) {
+    const std::string& csv, const std::vector<ThermalMapPoint>& map,
+    double reading_stddev = ProbeFitOptions().reading_stddev) {
   absl::StatusOr<ReferenceReadings> readings =
       ParseReferenceTemperatures("probes.csv", csv);
   if (!readings.ok()) return readings.status();
+  ProbeFitOptions options;
+  options.max_distance = kRadius;
+  options.reading_stddev = reading_stddev;
   return FitReferenceTemperatures(*readings, map, At(kStart), At(kEnd),
-                                  kRadius);
+                                  options);
 }
 
 // The largest error of the corrected map against the truth.
@@ -108,8 +117,11 @@ TEST(ReferenceTemperaturesTest, OneProbeFixesTheOffset) {
   EXPECT_FALSE(correction->fitted_gain);
   EXPECT_FALSE(correction->fitted_drift);
   EXPECT_EQ(correction->ModelName(), "offset");
+  EXPECT_TRUE(correction->note.empty());
   EXPECT_NEAR(correction->offset, 3., 1e-4);
-  EXPECT_EQ(correction->gain, 1.);
+  EXPECT_NEAR(correction->gain, 1., 1e-12);
+  EXPECT_NEAR(correction->drift_per_s, 0., 1e-12);
+  EXPECT_NEAR(correction->offset_stddev, 0.5, 1e-9);  // the probe's
   ASSERT_EQ(correction->probes.size(), 1u);
   EXPECT_EQ(correction->probes[0].line, 3);
   EXPECT_NEAR(correction->probes[0].residual(), 0., 1e-4);
@@ -126,57 +138,85 @@ TEST(ReferenceTemperaturesTest, OneProbeLeavesAGainErrorAwayFromIt) {
   EXPECT_NEAR(MaxErrorAfter(*correction, map), 0.02 * (6. + 0.3), 1e-3);
 }
 
-TEST(ReferenceTemperaturesTest, TwoProbesFixOffsetAndGain) {
+// Two probes seen at one time (x = 5 m), 0.4 degC apart (away from the wall's
+// edges, where the map's mean around a probe is not centred on it): to
+// +-0.001 degC they fix the gain, not the drift; to a logger's +-0.5 degC
+// they cannot fix the gain (from them alone it would be +-1.8), and it stays
+// at the prior's 1.
+TEST(ReferenceTemperaturesTest, TheGainIsFittedWhereTheProbesDetermineIt) {
   const std::vector<ThermalMapPoint> map = Map(Error(3., 1.02));
-  const auto correction = Fit(Csv({{1., 1.}, {9., 2.}}), map);
-  ASSERT_TRUE(correction.ok()) << correction.status();
-  EXPECT_TRUE(correction->fitted_gain);
-  EXPECT_FALSE(correction->fitted_drift);
-  EXPECT_TRUE(correction->note.empty());
-  EXPECT_NEAR(correction->gain, 1.02, 1e-5);
-  EXPECT_NEAR(correction->offset, 3., 1e-4);
-  for (const ProbeResidual& probe : correction->probes) {
-    EXPECT_NEAR(probe.residual(), 0., 1e-4);
-  }
-  EXPECT_LT(MaxErrorAfter(*correction, map), 1e-4);
+  const std::string csv = Csv({{5., 0.5}, {5., 2.5}});
+  const auto precise = Fit(csv, map, 0.001);
+  ASSERT_TRUE(precise.ok()) << precise.status();
+  EXPECT_TRUE(precise->fitted_gain);
+  EXPECT_FALSE(precise->fitted_drift);
+  EXPECT_EQ(precise->ModelName(), "offset and gain");
+  EXPECT_THAT(precise->note,
+              HasSubstr("drift (prior 0 +- 1.0 degC per 10 min)"));
+  EXPECT_LT(precise->gain_stddev, 0.01);
+  EXPECT_NEAR(precise->gain, 1.02, 3. * precise->gain_stddev);
+  EXPECT_LT(MaxErrorAfter(*precise, map), 0.01);
+
+  const auto logger = Fit(csv, map);
+  ASSERT_TRUE(logger.ok()) << logger.status();
+  EXPECT_FALSE(logger->fitted_gain);
+  EXPECT_EQ(logger->ModelName(), "offset");
+  EXPECT_THAT(logger->note, HasSubstr("gain (prior 1 +- 0.050)"));
+  EXPECT_NEAR(logger->gain, 1., 0.001);
+  EXPECT_GT(logger->gain_stddev, 0.045);
+  // What a gain of 1 leaves, 2 % of the largest distance from the probes'
+  // mean temperature (25.3 degC) on the wall (20 to 30.6 degC).
+  EXPECT_LT(MaxErrorAfter(*logger, map), 0.02 * 5.4);
 }
 
-TEST(ReferenceTemperaturesTest, TwoProbesOfOneTemperatureFixTheOffsetOnly) {
+// On this wall the camera saw warm spots late (view time and temperature
+// both grow with x), so gain and drift trade against each other. Probes
+// within their +-0.3 degC then once gave a drift of 36 degC per 10 min and a
+// gain of -0.8 by least squares; the priors keep both where the camera's
+// spec puts them, and the map stays right.
+TEST(ReferenceTemperaturesTest, GainAndDriftThatTradeStayNearTheirPriors) {
   const std::vector<ThermalMapPoint> map = Map(Error(3.));
-  // x + 0.2 z equal: the same true temperature.
-  const auto correction = Fit(Csv({{2., 0.5}, {1.9, 1.}}), map);
+  const auto correction =
+      Fit(Csv({{1., 0.5}, {3., 2.}, {5., 1.}, {7., 2.5}, {9., 0.5}},
+              kStart + 100., {0.3, -0.3, 0.3, -0.3, 0.3}),
+          map, 0.3);
   ASSERT_TRUE(correction.ok()) << correction.status();
-  EXPECT_FALSE(correction->fitted_gain);
-  EXPECT_THAT(correction->note, HasSubstr("gain not fitted"));
-  EXPECT_NEAR(correction->offset, 3., 1e-4);
+  EXPECT_THAT(correction->note, Not(HasSubstr("worse than stated")));
+  EXPECT_FALSE(correction->fitted_drift);
+  EXPECT_NEAR(correction->gain, 1., 2. * kGainPriorStddev);
+  EXPECT_LT(std::abs(600. * correction->drift_per_s),
+            2. * kDriftPriorStddevCelsiusPer10Min);
+  EXPECT_LT(MaxErrorAfter(*correction, map), 0.5);
+  // The same probes stated as +-0.05 degC: their residuals say otherwise.
+  const auto overstated =
+      Fit(Csv({{1., 0.5}, {3., 2.}, {5., 1.}, {7., 2.5}, {9., 0.5}},
+              kStart + 100., {0.3, -0.3, 0.3, -0.3, 0.3}),
+          map, 0.05);
+  ASSERT_TRUE(overstated.ok()) << overstated.status();
+  EXPECT_THAT(overstated->note, HasSubstr("worse than stated"));
 }
 
+// Precise probes at three temperatures, seen 30, 150 and 270 s after the
+// start, separate gain and drift (the middle one is 0.4 degC off the line
+// through the others).
 TEST(ReferenceTemperaturesTest, ThreeProbesSeenAtDistinctTimesFitTheDrift) {
   const std::vector<ThermalMapPoint> map = Map(Error(3., 1.02, 0.5));
-  // Seen at 30, 150 and 270 s after the start.
-  const auto correction = Fit(Csv({{1., 0.5}, {5., 2.5}, {9., 0.5}}), map);
-  ASSERT_TRUE(correction.ok()) << correction.status();
-  EXPECT_TRUE(correction->fitted_drift);
-  EXPECT_EQ(correction->ModelName(), "offset, gain and drift");
-  EXPECT_NEAR(correction->gain, 1.02, 1e-4);
-  EXPECT_NEAR(correction->offset, 3., 1e-3);
-  EXPECT_NEAR(600. * correction->drift_per_s, 0.5, 1e-3);
-  EXPECT_LT(MaxErrorAfter(*correction, map), 1e-3);
-  // More probes than parameters: least squares, residuals still small.
-  const auto four = Fit(Csv({{1., 0.5}, {5., 2.5}, {9., 0.5}, {7., 1.5}}), map);
-  ASSERT_TRUE(four.ok());
-  EXPECT_LT(four->RmsResidual(), 1e-3);
-}
-
-TEST(ReferenceTemperaturesTest, ThreeProbesSeenAtOneTimeDoNotFitTheDrift) {
-  const std::vector<ThermalMapPoint> map = Map(Error(3., 1.02));
-  // Seen within 9 s of each other (x 4.9 to 5.2 m), temperatures 0.6 degC
-  // apart.
-  const auto correction = Fit(Csv({{5., 0.5}, {5.2, 2.5}, {4.9, 1.5}}), map);
+  const auto correction =
+      Fit(Csv({{1., 0.5}, {5., 2.5}, {9., 0.5}}), map, 0.001);
   ASSERT_TRUE(correction.ok()) << correction.status();
   EXPECT_TRUE(correction->fitted_gain);
-  EXPECT_FALSE(correction->fitted_drift);
-  EXPECT_THAT(correction->note, HasSubstr("drift not fitted"));
+  EXPECT_TRUE(correction->fitted_drift);
+  EXPECT_EQ(correction->ModelName(), "offset, gain and drift");
+  EXPECT_TRUE(correction->note.empty());
+  EXPECT_NEAR(correction->gain, 1.02, 3. * correction->gain_stddev);
+  EXPECT_NEAR(correction->drift_per_s, 0.5 / 600.,
+              3. * correction->drift_stddev_per_s);
+  EXPECT_LT(MaxErrorAfter(*correction, map), 0.01);
+  // A fourth probe: more readings than parameters, residuals still small.
+  const auto four =
+      Fit(Csv({{1., 0.5}, {5., 2.5}, {9., 0.5}, {7., 1.5}}), map, 0.001);
+  ASSERT_TRUE(four.ok());
+  EXPECT_LT(four->RmsResidual(), 0.005);
 }
 
 TEST(ReferenceTemperaturesTest, AProbeFarFromTheWallsNamesItsLine) {
@@ -246,14 +286,16 @@ TEST(ReferenceTemperaturesTest, CommentAndSummaryShowEveryResidual) {
   const auto correction = Fit(Csv({{1., 1.}, {9., 2.}}), map);
   ASSERT_TRUE(correction.ok());
   const std::string comment = TemperatureCorrectionComment(*correction);
-  EXPECT_THAT(comment, HasSubstr("fitted offset and gain"));
-  EXPECT_THAT(comment, HasSubstr("offset 3.0000 degC, gain 1.02000"));
+  EXPECT_THAT(comment, HasSubstr("fitted offset; "));
+  EXPECT_THAT(comment, HasSubstr("a MAP fit with the camera's priors"));
   EXPECT_THAT(comment, HasSubstr("probe line 3 at (1.000, 0.020, 1.000)"));
   EXPECT_THAT(comment, HasSubstr("probe line 4 at (9.000, 0.020, 2.000)"));
   EXPECT_THAT(comment, HasSubstr("after the correction, residual "));
   const std::string summary = TemperatureCorrectionSummary(*correction);
   EXPECT_THAT(summary, HasSubstr("line 3 (1.00, 0.02, 1.00): probe 21.20 degC, "
-                                 "map 24.62 -> 21.20 degC"));
+                                 "map 24.62 -> "));
+  EXPECT_THAT(summary, HasSubstr("gain 1.0"));
+  EXPECT_THAT(summary, HasSubstr(" +- "));
   EXPECT_THAT(summary, HasSubstr("line 4"));
 }
 

@@ -238,7 +238,7 @@ absl::StatusOr<SessionResult> LiveSlamImpl::Finish(
       live_options_.reference_temperatures.has_value()
           ? &*live_options_.reference_temperatures
           : nullptr,
-      live_options_.reference_max_distance, &result);
+      live_options_.reference_fit, &result);
   if (!status.ok()) return status;
   return result;
 }

@@ -41,7 +41,8 @@ absl::Status WriteSessionOutputs(
     std::unique_ptr<mapping::MapBuilder> map_builder,
     thermal::ThermalPlugin* thermal_plugin, const std::string& output_dir,
     const thermal::ReferenceReadings* references,
-    const double reference_max_distance, SessionResult* result_pointer) {
+    const thermal::ProbeFitOptions& reference_fit,
+    SessionResult* result_pointer) {
   SessionResult& result = *result_pointer;
   result.trajectory_id = trajectory_id;
   std::error_code error;
@@ -214,7 +215,7 @@ absl::Status WriteSessionOutputs(
   // The probes before any file: a bad one leaves the output folder as it was.
   if (references != nullptr) {
     absl::StatusOr<thermal::TemperatureCorrection> correction =
-        state::AnchorThermalMap(saved, *references, reference_max_distance);
+        state::AnchorThermalMap(saved, *references, reference_fit);
     if (!correction.ok()) return correction.status();
     result.temperature_correction = std::move(*correction);
   }

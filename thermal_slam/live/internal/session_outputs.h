@@ -31,8 +31,8 @@ absl::Status WriteSessionOutputs(
     const std::vector<proto::ThermalCloudState>& loaded_clouds,
     std::unique_ptr<mapping::MapBuilder> map_builder,
     thermal::ThermalPlugin* thermal_plugin, const std::string& output_dir,
-    const thermal::ReferenceReadings* references, double reference_max_distance,
-    SessionResult* result);
+    const thermal::ReferenceReadings* references,
+    const thermal::ProbeFitOptions& reference_fit, SessionResult* result);
 
 }  // namespace live
 }  // namespace thermal_slam
