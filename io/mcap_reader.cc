@@ -51,6 +51,12 @@ std::string OpName(uint8_t op) {
   }
 }
 
+// The spec's record ops, from the header (0x01) to the data end (0x0f), and
+// those it reserves for applications (0x80 and up).
+bool IsRecordOp(const uint8_t op) {
+  return (op >= mcap::kHeader && op <= mcap::kDataEnd) || op >= 0x80;
+}
+
 }  // namespace
 
 McapReader::McapReader(const std::string& path, uint64_t file_size)
@@ -334,11 +340,73 @@ bool McapReader::ReadChunkHeader(Chunk* chunk) {
   return true;
 }
 
+bool McapReader::IsChunkAt(const uint64_t position, const uint8_t* const head,
+                           const uint64_t available) {
+  if (available < mcap::kRecordPrefixSize + kChunkFieldsSize) return false;
+  uint64_t length = 0;
+  std::memcpy(&length, head + 1, 8);
+  const uint64_t content_position = position + mcap::kRecordPrefixSize;
+  if (length < kChunkFieldsSize || length > file_size_ - content_position) {
+    return false;
+  }
+  FieldParser fields(head + mcap::kRecordPrefixSize,
+                     std::min(available - mcap::kRecordPrefixSize, length));
+  Chunk chunk;
+  uint64_t records_size = 0;
+  if (!fields.Read("message_start_time", &chunk.start_time) ||
+      !fields.Read("message_end_time", &chunk.end_time) ||
+      !fields.Read("uncompressed_size", &chunk.uncompressed_size) ||
+      !fields.Read("uncompressed_crc", &chunk.crc) ||
+      !fields.String("compression", &chunk.compression) ||
+      !fields.Read("records", &records_size)) {
+    return false;
+  }
+  if ((chunk.compression != "" && chunk.compression != "zstd" &&
+       chunk.compression != "lz4") ||
+      chunk.start_time > chunk.end_time ||
+      chunk.uncompressed_size > kMaxChunkSize ||
+      records_size != length - fields.position()) {
+    return false;
+  }
+  const uint64_t next = content_position + length;
+  if (next == file_size_) return true;
+  std::vector<uint8_t> op;
+  return ReadBytes(next, 1, &op).ok() && IsRecordOp(op[0]);
+}
+
+std::optional<uint64_t> McapReader::FindNextChunk(const uint64_t damaged_at) {
+  // Windows of 1 MiB, each with the head of a chunk starting at its end.
+  constexpr uint64_t kWindow = uint64_t{1} << 20;
+  constexpr uint64_t kHead =
+      mcap::kRecordPrefixSize + kChunkFieldsSize + kMaxCompressionNameSize;
+  for (uint64_t base = damaged_at + 1; base < file_size_; base += kWindow) {
+    std::vector<uint8_t> window;
+    const uint64_t size = std::min(kWindow + kHead, file_size_ - base);
+    if (!ReadBytes(base, size, &window).ok()) return std::nullopt;
+    for (uint64_t i = 0; i < std::min(kWindow, size); ++i) {
+      if (window[i] == mcap::kChunk &&
+          IsChunkAt(base + i, window.data() + i, size - i)) {
+        return base + i;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 void McapReader::LinearScan() {
   used_summary_ = false;
   uint64_t position = mcap::kMagicSize;
   bool data_end = false;
   int64_t records = 0;
+  // After damage at 'position': on to the next chunk, if there is one.
+  const auto resync = [this, &position]() {
+    const std::optional<uint64_t> next = FindNextChunk(position);
+    if (!next.has_value()) return false;
+    AddDamage(absl::StrCat("skipped bytes ", position, " to ", *next,
+                           " (damaged) up to the next chunk record"));
+    position = *next;
+    return true;
+  };
   while (position < file_size_ && !data_end) {
     std::vector<uint8_t> prefix;
     if (file_size_ - position < mcap::kRecordPrefixSize) {
@@ -356,6 +424,13 @@ void McapReader::LinearScan() {
       AddDamage(absl::StrCat("truncated or damaged: the ", OpName(op),
                              " record at byte ", position, " needs ", length,
                              " bytes but the file ends at byte ", file_size_));
+      if (resync()) continue;
+      return;
+    }
+    if (!IsRecordOp(op)) {
+      AddDamage(absl::StrCat("damaged record at byte ", position, ": op 0x",
+                             absl::Hex(op), " is not an MCAP record"));
+      if (resync()) continue;
       return;
     }
     std::vector<uint8_t> content;
@@ -373,6 +448,7 @@ void McapReader::LinearScan() {
           AddDamage(absl::StrCat("damaged message record at byte ", position,
                                  ": ", length, " bytes, expected at least ",
                                  kMessageHeaderSize));
+          if (resync()) continue;
           return;
         }
         ReadBytes(content_position + 6, 8, &content).IgnoreError();
@@ -404,6 +480,7 @@ void McapReader::LinearScan() {
             .IgnoreError();
         if (!ParseChunkFields(content.data(), content.size(), content_position,
                               &chunk)) {
+          if (resync()) continue;
           return;
         }
         if (chunk.records_size >
@@ -411,6 +488,7 @@ void McapReader::LinearScan() {
           AddDamage(absl::StrCat("damaged chunk at byte ", position,
                                  ": its records (", chunk.records_size,
                                  " bytes) overrun the record's ", length));
+          if (resync()) continue;
           return;
         }
         chunks_.push_back(chunk);

@@ -35,7 +35,10 @@ struct McapMessage {
 // the file is scanned record by record, and messages outside chunks are read
 // too. Every length is checked against the file and the chunk. A damaged
 // chunk (bad CRC, data that does not decompress, a record that overruns) is
-// skipped whole and the others are read; after the last intact message Next()
+// skipped whole and the others are read; in the scan, a record whose framing
+// is damaged is skipped up to the next byte where a chunk record plausibly
+// starts (IsChunkAt), so the chunks after it are read too. After the last
+// intact message Next()
 // returns a DataLoss error naming the file, the byte offset of each damaged
 // part and what was expected there, and keeps returning it.
 class McapReader {
@@ -103,6 +106,13 @@ class McapReader {
   // The summary, if usable; false sends Open() to the linear scan.
   bool ReadSummary();
   void LinearScan();
+  // The first position after 'damaged_at' where IsChunkAt holds, if any.
+  std::optional<uint64_t> FindNextChunk(uint64_t damaged_at);
+  // Whether a chunk record plausibly starts at 'position', whose first
+  // 'available' bytes are at 'head': its fields parse, its compression is
+  // known, its records fit in it, it fits in the file, and a record (or the
+  // end of the file) follows it. Its CRC is checked when it is loaded.
+  bool IsChunkAt(uint64_t position, const uint8_t* head, uint64_t available);
   // Fills in a chunk from its record's header (summary mode).
   bool ReadChunkHeader(Chunk* chunk);
   bool ParseChunkFields(const uint8_t* content, uint64_t size,

@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
@@ -266,24 +267,28 @@ TEST(McapTest, TruncatedFilesKeepTheCompleteChunks) {
   EXPECT_EQ(previous, written.size());  // cut in the summary: all read
 }
 
+// The byte positions of the chunk records of an intact file, in file order.
+std::vector<size_t> ChunkPositions(const std::string& bytes) {
+  std::vector<size_t> chunks;
+  size_t position = mcap::kMagicSize;
+  while (position + 9 <= bytes.size()) {
+    uint64_t length;
+    std::memcpy(&length, bytes.data() + position + 1, 8);
+    if (bytes[position] == mcap::kChunk) chunks.push_back(position);
+    if (bytes[position] == mcap::kDataEnd) break;
+    position += 9 + length;
+  }
+  return chunks;
+}
+
 TEST(McapTest, FlippedChunkIsSkippedAndNamed) {
   const std::vector<Written> written = Messages(100);
   const std::string path = Write("flipped.mcap", written, SmallChunks("zstd"));
   std::string bytes = Slurp(path);
-  // The third chunk record.
-  size_t chunk = std::string::npos, position = mcap::kMagicSize;
-  int chunks = 0;
-  while (position < bytes.size()) {
-    uint64_t length;
-    std::memcpy(&length, bytes.data() + position + 1, 8);
-    if (bytes[position] == mcap::kChunk && ++chunks == 3) {
-      chunk = position;
-      break;
-    }
-    position += 9 + length;
-  }
-  ASSERT_NE(chunk, std::string::npos);
-  bytes[chunk + 80] ^= 0x10;  // in its compressed records
+  const std::vector<size_t> chunks = ChunkPositions(bytes);
+  ASSERT_GE(chunks.size(), 3u);
+  const size_t chunk = chunks[2];  // the third chunk record
+  bytes[chunk + 80] ^= 0x10;       // in its compressed records
   Spit(path, bytes);
   const ReadResult read = ReadAll(path);
   EXPECT_TRUE(read.used_summary);
@@ -295,6 +300,55 @@ TEST(McapTest, FlippedChunkIsSkippedAndNamed) {
   EXPECT_LT(read.messages.size(), written.size());
   EXPECT_GT(read.messages.size(), written.size() - 15);
   EXPECT_EQ(read.messages.back().data, written.back().data);
+}
+
+// Without a summary the reader scans record by record. Chunk records
+// overwritten whole with noise (their framing too) are skipped up to the next
+// chunk: every message of every other chunk is read, in order.
+TEST(McapTest, DamagedChunksWithoutSummaryLoseOnlyTheirMessages) {
+  const std::vector<Written> written = Messages(200);
+  McapWriter::Options options = SmallChunks("zstd");
+  options.write_summary = false;
+  const std::string original =
+      Slurp(Write("no_summary.mcap", written, options));
+  const std::vector<size_t> chunks = ChunkPositions(original);
+  ASSERT_GE(chunks.size(), 20u);
+  const std::string path = TempDir() + "noise.mcap";
+  for (const std::vector<size_t>& damaged :
+       std::vector<std::vector<size_t>>{{10}, {3, 10, 17}}) {
+    std::string bytes = original;
+    std::mt19937 random(7);
+    std::vector<std::pair<uint64_t, uint64_t>> lost_times;
+    for (const size_t index : damaged) {
+      const size_t at = chunks[index];
+      uint64_t length, start_time, end_time;
+      std::memcpy(&length, original.data() + at + 1, 8);
+      std::memcpy(&start_time, original.data() + at + 9, 8);
+      std::memcpy(&end_time, original.data() + at + 17, 8);
+      lost_times.emplace_back(start_time, end_time);
+      for (uint64_t i = 0; i < 9 + length; ++i) {
+        bytes[at + i] = static_cast<char>(random());
+      }
+    }
+    Spit(path, bytes);
+    const ReadResult read = ReadAll(path);
+    EXPECT_FALSE(read.used_summary);
+    EXPECT_TRUE(absl::IsDataLoss(read.status)) << read.status;
+    EXPECT_THAT(read.status.message(), HasSubstr("up to the next chunk"));
+    std::vector<std::vector<uint8_t>> expected, got;
+    for (const Written& message : written) {
+      bool lost = false;
+      for (const auto& [start, end] : lost_times) {
+        lost = lost || (message.time >= start && message.time <= end);
+      }
+      if (!lost) expected.push_back(message.data);
+    }
+    for (const McapMessage& message : read.messages) {
+      got.push_back(message.data);
+    }
+    EXPECT_LT(expected.size(), written.size());
+    EXPECT_EQ(got, expected) << damaged.size() << " damaged chunks";
+  }
 }
 
 TEST(McapTest, DamagedSummaryFallsBackToTheScan) {
