@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "absl/strings/ascii.h"
@@ -120,43 +121,167 @@ absl::Status Db3Reader::Prepare() {
   return absl::OkStatus();
 }
 
+absl::StatusOr<Db3Message> Db3Reader::MessageFromRow(
+    sqlite3_stmt* const statement) {
+  Db3Message message;
+  message.row_id = sqlite3_column_int64(statement, id_column_);
+  message.timestamp = sqlite3_column_int64(statement, timestamp_column_);
+  const int64_t topic_id = sqlite3_column_int64(statement, topic_column_);
+  const auto topic = topics_.find(topic_id);
+  if (topic == topics_.end()) {
+    return absl::DataLossError(
+        absl::StrCat(path_, ": damaged: message row ", message.row_id,
+                     " (timestamp ", message.timestamp, " ns) is on topic id ",
+                     topic_id, ", which the topics table does not hold"));
+  }
+  message.topic = topic->second.name;
+  message.type = topic->second.type;
+  message.serialization_format = topic->second.serialization_format;
+  const auto* blob =
+      static_cast<const uint8_t*>(sqlite3_column_blob(statement, data_column_));
+  const int size = sqlite3_column_bytes(statement, data_column_);
+  if (blob != nullptr && size > 0) message.data.assign(blob, blob + size);
+  return message;
+}
+
 absl::StatusOr<std::optional<Db3Message>> Db3Reader::Next() {
   if (!error_.ok()) return error_;
   if (done_) return std::nullopt;
+  if (recovering_) {
+    std::optional<Db3Message> message = NextRecovered();
+    if (message.has_value()) return message;
+    const std::string unreadable =
+        num_unreadable_recovered_ > 1
+            ? absl::StrCat("; ", num_unreadable_recovered_, " such rows in all")
+            : "";
+    error_ = absl::DataLossError(absl::StrCat(
+        path_, ": damaged: ", absl::StrJoin(damage_, "; "), unreadable, "; ",
+        num_recovered_,
+        " messages after the damage were recovered by row id and delivered"));
+    return error_;
+  }
   const int step = sqlite3_step(messages_);
   if (step == SQLITE_DONE) {
     done_ = true;
     return std::nullopt;
   }
   if (step != SQLITE_ROW) {
-    error_ = absl::DataLossError(
-        absl::StrCat(path_, ": damaged: SQLite fails after ", read_,
-                     " messages (the last at timestamp ", last_timestamp_,
-                     " ns): ", sqlite3_errmsg(db_)));
+    damage_.push_back(absl::StrCat(
+        "SQLite fails after ", read_, " messages in timestamp order (the last ",
+        "at timestamp ", last_timestamp_, " ns): ", sqlite3_errmsg(db_)));
+    StartRecovery();
+    return Next();
+  }
+  absl::StatusOr<Db3Message> message = MessageFromRow(messages_);
+  if (!message.ok()) {
+    error_ = message.status();
     return error_;
   }
-  Db3Message message;
-  message.row_id = sqlite3_column_int64(messages_, id_column_);
-  message.timestamp = sqlite3_column_int64(messages_, timestamp_column_);
-  const int64_t topic_id = sqlite3_column_int64(messages_, topic_column_);
-  const auto topic = topics_.find(topic_id);
-  if (topic == topics_.end()) {
-    error_ = absl::DataLossError(
-        absl::StrCat(path_, ": damaged: message row ", message.row_id,
-                     " (timestamp ", message.timestamp, " ns) is on topic id ",
-                     topic_id, ", which the topics table does not hold"));
-    return error_;
-  }
-  message.topic = topic->second.name;
-  message.type = topic->second.type;
-  message.serialization_format = topic->second.serialization_format;
-  const auto* blob =
-      static_cast<const uint8_t*>(sqlite3_column_blob(messages_, data_column_));
-  const int size = sqlite3_column_bytes(messages_, data_column_);
-  if (blob != nullptr && size > 0) message.data.assign(blob, blob + size);
   ++read_;
-  last_timestamp_ = message.timestamp;
-  return message;
+  last_timestamp_ = message->timestamp;
+  last_row_id_ = message->row_id;
+  return *std::move(message);
+}
+
+bool Db3Reader::RowIdReadable(const int64_t id) {
+  sqlite3_stmt* probe = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT id FROM messages WHERE id >= ? ORDER BY id "
+                         "LIMIT 1",
+                         -1, &probe, nullptr) != SQLITE_OK) {
+    return false;
+  }
+  sqlite3_bind_int64(probe, 1, id);
+  const int step = sqlite3_step(probe);
+  sqlite3_finalize(probe);
+  return step == SQLITE_ROW || step == SQLITE_DONE;
+}
+
+void Db3Reader::StartRecovery() {
+  recovering_ = true;
+  sqlite3_finalize(messages_);
+  messages_ = nullptr;
+  sqlite3_stmt* keys = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT id, timestamp FROM messages WHERE id >= ? "
+                         "ORDER BY id",
+                         -1, &keys, nullptr) != SQLITE_OK) {
+    damage_.push_back(
+        absl::StrCat("no row can be read by id: ", sqlite3_errmsg(db_)));
+    return;
+  }
+  // Ids beyond this are not probed for (rosbag2 numbers rows from 1).
+  constexpr int64_t kLastId = std::numeric_limits<int64_t>::max() / 2;
+  int64_t from = std::numeric_limits<int64_t>::min();
+  for (;;) {
+    sqlite3_reset(keys);
+    sqlite3_bind_int64(keys, 1, from);
+    int step;
+    int64_t first_unread = from;
+    while ((step = sqlite3_step(keys)) == SQLITE_ROW) {
+      const int64_t id = sqlite3_column_int64(keys, 0);
+      const std::pair<int64_t, int64_t> key(sqlite3_column_int64(keys, 1), id);
+      if (key > std::make_pair(last_timestamp_, last_row_id_)) {
+        recovery_.push_back(key);
+      }
+      first_unread = id < kLastId ? id + 1 : kLastId;
+    }
+    if (step == SQLITE_DONE) break;
+    // Unreadable from first_unread on: find the first readable id after it
+    // (steps doubling, then bisection between the last bad and first good).
+    int64_t bad = first_unread, good = bad, jump = 1;
+    while (good < kLastId && !RowIdReadable(good)) {
+      bad = good;
+      good = bad + jump;
+      jump = std::min(2 * jump, kLastId);
+    }
+    if (good >= kLastId) {
+      damage_.push_back(
+          absl::StrCat("rows from id ", first_unread, " on are unreadable"));
+      break;
+    }
+    while (good - bad > 1) {
+      const int64_t middle = bad + (good - bad) / 2;
+      (RowIdReadable(middle) ? good : bad) = middle;
+    }
+    // Progress even where a seek reads what the scan could not.
+    good = std::max(good, first_unread + 1);
+    damage_.push_back(absl::StrCat("rows of ids ", first_unread, " to ",
+                                   good - 1, " are unreadable"));
+    from = good;
+  }
+  sqlite3_finalize(keys);
+  std::sort(recovery_.begin(), recovery_.end());
+}
+
+std::optional<Db3Message> Db3Reader::NextRecovered() {
+  sqlite3_stmt* row = nullptr;
+  if (sqlite3_prepare_v2(db_, "SELECT * FROM messages WHERE id = ?", -1, &row,
+                         nullptr) != SQLITE_OK) {
+    return std::nullopt;
+  }
+  std::optional<Db3Message> result;
+  while (!result.has_value() && next_recovered_ < recovery_.size()) {
+    const int64_t id = recovery_[next_recovered_++].second;
+    sqlite3_reset(row);
+    sqlite3_bind_int64(row, 1, id);
+    absl::StatusOr<Db3Message> message =
+        sqlite3_step(row) == SQLITE_ROW
+            ? MessageFromRow(row)
+            : absl::DataLossError(sqlite3_errmsg(db_));
+    if (!message.ok()) {
+      if (num_unreadable_recovered_++ == 0) {
+        damage_.push_back(absl::StrCat("row ", id, " (found by id) cannot be ",
+                                       "read: ", message.status().message()));
+      }
+      continue;
+    }
+    ++read_;
+    ++num_recovered_;
+    result = *std::move(message);
+  }
+  sqlite3_finalize(row);
+  return result;
 }
 
 Db3Writer::~Db3Writer() {

@@ -30,9 +30,11 @@ struct Db3Message {
 // Reads a rosbag2 SQLite file (.db3) in timestamp order (ties in row order).
 // Columns are read by name, so the schema versions of Foxy to Jazzy (with or
 // without the schema table, offered_qos_profiles, type_description_hash) all
-// work. An error from SQLite (a damaged or truncated file) ends the reader with
-// a DataLoss error naming the file, the number of messages read and the last
-// timestamp; the messages before it were delivered.
+// work. When SQLite fails on a damaged page, the reader goes on through the
+// messages table's own B-tree by row id: it skips the id ranges it cannot
+// read, sorts the rows after the last delivered by (timestamp, id) and
+// delivers them too. Then Next() returns a DataLoss error naming the file,
+// where SQLite failed, the id ranges lost and how many rows were recovered.
 class Db3Reader {
  public:
   // InvalidArgument for a file that is not SQLite or has no topics/messages
@@ -51,6 +53,16 @@ class Db3Reader {
   };
   explicit Db3Reader(std::string path) : path_(std::move(path)) {}
   absl::Status Prepare();
+  // After SQLite failed in the timestamp-ordered query: collects the keys of
+  // the rows after the last delivered by row id (recovery_), noting damage_.
+  void StartRecovery();
+  // Whether SELECT of the first row id >= 'id' steps without an error.
+  bool RowIdReadable(int64_t id);
+  // The next recovered row, or nullopt at their end.
+  std::optional<Db3Message> NextRecovered();
+  // A message from a row of a "SELECT * FROM messages" statement, or an
+  // error when its topic id is unknown.
+  absl::StatusOr<Db3Message> MessageFromRow(sqlite3_stmt* statement);
 
   std::string path_;
   sqlite3* db_ = nullptr;
@@ -61,8 +73,17 @@ class Db3Reader {
   int64_t total_ = 0;
   int64_t read_ = 0;
   int64_t last_timestamp_ = 0;
+  int64_t last_row_id_ = 0;
   absl::Status error_;
   bool done_ = false;
+  // Recovery after damage: what went wrong, and the (timestamp, id) of the
+  // rows still to deliver, in order.
+  bool recovering_ = false;
+  std::vector<std::string> damage_;
+  std::vector<std::pair<int64_t, int64_t>> recovery_;
+  size_t next_recovered_ = 0;
+  int64_t num_recovered_ = 0;
+  int64_t num_unreadable_recovered_ = 0;  // keys found, row then unreadable
 };
 
 // Writes a rosbag2 SQLite file with Humble's schema (version 3: tables schema,
