@@ -21,6 +21,9 @@ namespace io {
 namespace {
 
 constexpr char kActiveSuffix[] = ".active";
+// Recovery gives up after this many unreadable id ranges (a file so damaged
+// is mostly noise, and each range costs up to ~120 B-tree seeks).
+constexpr size_t kMaxDamagedRanges = 100;
 constexpr char kSqliteMagic[] = "SQLite format 3";  // and a NUL: 16 bytes
 
 // Column indexes of a statement by name.
@@ -58,6 +61,8 @@ absl::StatusOr<std::unique_ptr<Db3Reader>> Db3Reader::Open(
         path, ": not a rosbag2 SQLite file (no \"SQLite format 3\" header)"));
   }
   auto reader = std::unique_ptr<Db3Reader>(new Db3Reader(path));
+  std::error_code ignored;
+  reader->file_size_ = std::filesystem::file_size(path, ignored);
   if (absl::Status s = reader->Prepare(); !s.ok()) return s;
   return reader;
 }
@@ -183,6 +188,21 @@ absl::StatusOr<std::optional<Db3Message>> Db3Reader::Next() {
   return *std::move(message);
 }
 
+std::optional<int64_t> Db3Reader::FirstRowIdFrom(const int64_t id) {
+  sqlite3_stmt* probe = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "SELECT id FROM messages WHERE id >= ? ORDER BY id "
+                         "LIMIT 1",
+                         -1, &probe, nullptr) != SQLITE_OK) {
+    return std::nullopt;
+  }
+  sqlite3_bind_int64(probe, 1, id);
+  std::optional<int64_t> found;
+  if (sqlite3_step(probe) == SQLITE_ROW) found = sqlite3_column_int64(probe, 0);
+  sqlite3_finalize(probe);
+  return found;
+}
+
 bool Db3Reader::RowIdReadable(const int64_t id) {
   sqlite3_stmt* probe = nullptr;
   if (sqlite3_prepare_v2(db_,
@@ -210,6 +230,8 @@ void Db3Reader::StartRecovery() {
         absl::StrCat("no row can be read by id: ", sqlite3_errmsg(db_)));
     return;
   }
+  // A row takes at least a few bytes of its page.
+  const size_t max_rows = static_cast<size_t>(file_size_ / 4);
   // Ids beyond this are not probed for (rosbag2 numbers rows from 1).
   constexpr int64_t kLastId = std::numeric_limits<int64_t>::max() / 2;
   int64_t from = std::numeric_limits<int64_t>::min();
@@ -220,6 +242,12 @@ void Db3Reader::StartRecovery() {
     int64_t first_unread = from;
     while ((step = sqlite3_step(keys)) == SQLITE_ROW) {
       const int64_t id = sqlite3_column_int64(keys, 0);
+      // A damaged B-tree can lead back to rows already seen (a cycle) or
+      // claim more rows than the file can hold: both are damage, not rows.
+      if (id < first_unread || recovery_.size() >= max_rows) {
+        step = SQLITE_CORRUPT;
+        break;
+      }
       const std::pair<int64_t, int64_t> key(sqlite3_column_int64(keys, 1), id);
       if (key > std::make_pair(last_timestamp_, last_row_id_)) {
         recovery_.push_back(key);
@@ -227,6 +255,11 @@ void Db3Reader::StartRecovery() {
       first_unread = id < kLastId ? id + 1 : kLastId;
     }
     if (step == SQLITE_DONE) break;
+    if (recovery_.size() >= max_rows) {
+      damage_.push_back(absl::StrCat("the table claims more rows than its ",
+                                     file_size_, " bytes hold"));
+      break;
+    }
     // Unreadable from first_unread on: find the first readable id after it
     // (steps doubling, then bisection between the last bad and first good).
     int64_t bad = first_unread, good = bad, jump = 1;
@@ -244,10 +277,20 @@ void Db3Reader::StartRecovery() {
       const int64_t middle = bad + (good - bad) / 2;
       (RowIdReadable(middle) ? good : bad) = middle;
     }
-    // Progress even where a seek reads what the scan could not.
-    good = std::max(good, first_unread + 1);
+    // Progress even where a seek reads what the scan could not: the scan
+    // failed at the first row from first_unread, so that row is skipped.
+    if (good == first_unread) {
+      const std::optional<int64_t> row = FirstRowIdFrom(first_unread);
+      if (!row.has_value() || *row >= kLastId) break;
+      good = *row + 1;
+    }
     damage_.push_back(absl::StrCat("rows of ids ", first_unread, " to ",
                                    good - 1, " are unreadable"));
+    if (damage_.size() > kMaxDamagedRanges) {
+      damage_.push_back(absl::StrCat("recovery stopped after ",
+                                     kMaxDamagedRanges, " unreadable ranges"));
+      break;
+    }
     from = good;
   }
   sqlite3_finalize(keys);

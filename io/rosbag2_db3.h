@@ -58,6 +58,8 @@ class Db3Reader {
   void StartRecovery();
   // Whether SELECT of the first row id >= 'id' steps without an error.
   bool RowIdReadable(int64_t id);
+  // The first row id >= 'id' a seek reads, if any.
+  std::optional<int64_t> FirstRowIdFrom(int64_t id);
   // The next recovered row, or nullopt at their end.
   std::optional<Db3Message> NextRecovered();
   // A message from a row of a "SELECT * FROM messages" statement, or an
@@ -74,6 +76,7 @@ class Db3Reader {
   int64_t read_ = 0;
   int64_t last_timestamp_ = 0;
   int64_t last_row_id_ = 0;
+  uint64_t file_size_ = 0;  // bounds the rows recovery may collect
   absl::Status error_;
   bool done_ = false;
   // Recovery after damage: what went wrong, and the (timestamp, id) of the
