@@ -274,8 +274,9 @@ bool McapReader::ReadSummary() {
   return true;
 }
 
-bool McapReader::ParseChunkFields(const uint8_t* content, uint64_t size,
-                                  uint64_t content_position, Chunk* chunk) {
+std::string McapReader::ReadChunkFields(const uint8_t* content, uint64_t size,
+                                        uint64_t content_position,
+                                        Chunk* chunk) {
   FieldParser fields(content, size);
   uint64_t records_size = 0;
   if (!fields.Read("message_start_time", &chunk->start_time) ||
@@ -284,14 +285,21 @@ bool McapReader::ParseChunkFields(const uint8_t* content, uint64_t size,
       !fields.Read("uncompressed_crc", &chunk->crc) ||
       !fields.String("compression", &chunk->compression) ||
       !fields.Read("records", &records_size)) {
-    AddDamage(absl::StrCat("damaged chunk at byte ", chunk->position,
-                           ": its field '", fields.failed_field(),
-                           "' is cut short"));
-    return false;
+    return fields.failed_field();
   }
   chunk->records_position = content_position + fields.position();
   chunk->records_size = records_size;
-  return true;
+  return "";
+}
+
+bool McapReader::ParseChunkFields(const uint8_t* content, uint64_t size,
+                                  uint64_t content_position, Chunk* chunk) {
+  const std::string failed =
+      ReadChunkFields(content, size, content_position, chunk);
+  if (failed.empty()) return true;
+  AddDamage(absl::StrCat("damaged chunk at byte ", chunk->position,
+                         ": its field '", failed, "' is cut short"));
+  return false;
 }
 
 // Reads the chunk record's own header at chunk->position and checks it
@@ -349,23 +357,19 @@ bool McapReader::IsChunkAt(const uint64_t position, const uint8_t* const head,
   if (length < kChunkFieldsSize || length > file_size_ - content_position) {
     return false;
   }
-  FieldParser fields(head + mcap::kRecordPrefixSize,
-                     std::min(available - mcap::kRecordPrefixSize, length));
   Chunk chunk;
-  uint64_t records_size = 0;
-  if (!fields.Read("message_start_time", &chunk.start_time) ||
-      !fields.Read("message_end_time", &chunk.end_time) ||
-      !fields.Read("uncompressed_size", &chunk.uncompressed_size) ||
-      !fields.Read("uncompressed_crc", &chunk.crc) ||
-      !fields.String("compression", &chunk.compression) ||
-      !fields.Read("records", &records_size)) {
+  if (!ReadChunkFields(head + mcap::kRecordPrefixSize,
+                       std::min(available - mcap::kRecordPrefixSize, length),
+                       content_position, &chunk)
+           .empty()) {
     return false;
   }
   if ((chunk.compression != "" && chunk.compression != "zstd" &&
        chunk.compression != "lz4") ||
       chunk.start_time > chunk.end_time ||
       chunk.uncompressed_size > kMaxChunkSize ||
-      records_size != length - fields.position()) {
+      chunk.records_size !=
+          length - (chunk.records_position - content_position)) {
     return false;
   }
   const uint64_t next = content_position + length;

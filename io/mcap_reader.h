@@ -115,6 +115,11 @@ class McapReader {
   bool IsChunkAt(uint64_t position, const uint8_t* head, uint64_t available);
   // Fills in a chunk from its record's header (summary mode).
   bool ReadChunkHeader(Chunk* chunk);
+  // Reads a chunk record's fields (content: after its prefix) into 'chunk';
+  // the name of the field that is cut short, or "" when all are there.
+  static std::string ReadChunkFields(const uint8_t* content, uint64_t size,
+                                     uint64_t content_position, Chunk* chunk);
+  // ReadChunkFields, noting damage when a field is cut short.
   bool ParseChunkFields(const uint8_t* content, uint64_t size,
                         uint64_t content_position, Chunk* chunk);
   // Decompresses and checks chunk 'index' and queues its messages.

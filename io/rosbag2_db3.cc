@@ -188,33 +188,21 @@ absl::StatusOr<std::optional<Db3Message>> Db3Reader::Next() {
   return *std::move(message);
 }
 
-std::optional<int64_t> Db3Reader::FirstRowIdFrom(const int64_t id) {
+Db3Reader::RowSeek Db3Reader::SeekRowId(const int64_t id) {
+  RowSeek seek;
   sqlite3_stmt* probe = nullptr;
   if (sqlite3_prepare_v2(db_,
                          "SELECT id FROM messages WHERE id >= ? ORDER BY id "
                          "LIMIT 1",
                          -1, &probe, nullptr) != SQLITE_OK) {
-    return std::nullopt;
-  }
-  sqlite3_bind_int64(probe, 1, id);
-  std::optional<int64_t> found;
-  if (sqlite3_step(probe) == SQLITE_ROW) found = sqlite3_column_int64(probe, 0);
-  sqlite3_finalize(probe);
-  return found;
-}
-
-bool Db3Reader::RowIdReadable(const int64_t id) {
-  sqlite3_stmt* probe = nullptr;
-  if (sqlite3_prepare_v2(db_,
-                         "SELECT id FROM messages WHERE id >= ? ORDER BY id "
-                         "LIMIT 1",
-                         -1, &probe, nullptr) != SQLITE_OK) {
-    return false;
+    return seek;
   }
   sqlite3_bind_int64(probe, 1, id);
   const int step = sqlite3_step(probe);
+  seek.readable = step == SQLITE_ROW || step == SQLITE_DONE;
+  if (step == SQLITE_ROW) seek.row = sqlite3_column_int64(probe, 0);
   sqlite3_finalize(probe);
-  return step == SQLITE_ROW || step == SQLITE_DONE;
+  return seek;
 }
 
 void Db3Reader::StartRecovery() {
@@ -263,7 +251,7 @@ void Db3Reader::StartRecovery() {
     // Unreadable from first_unread on: find the first readable id after it
     // (steps doubling, then bisection between the last bad and first good).
     int64_t bad = first_unread, good = bad, jump = 1;
-    while (good < kLastId && !RowIdReadable(good)) {
+    while (good < kLastId && !SeekRowId(good).readable) {
       bad = good;
       good = bad + jump;
       jump = std::min(2 * jump, kLastId);
@@ -275,12 +263,12 @@ void Db3Reader::StartRecovery() {
     }
     while (good - bad > 1) {
       const int64_t middle = bad + (good - bad) / 2;
-      (RowIdReadable(middle) ? good : bad) = middle;
+      (SeekRowId(middle).readable ? good : bad) = middle;
     }
     // Progress even where a seek reads what the scan could not: the scan
     // failed at the first row from first_unread, so that row is skipped.
     if (good == first_unread) {
-      const std::optional<int64_t> row = FirstRowIdFrom(first_unread);
+      const std::optional<int64_t> row = SeekRowId(first_unread).row;
       if (!row.has_value() || *row >= kLastId) break;
       good = *row + 1;
     }

@@ -56,10 +56,13 @@ class Db3Reader {
   // After SQLite failed in the timestamp-ordered query: collects the keys of
   // the rows after the last delivered by row id (recovery_), noting damage_.
   void StartRecovery();
-  // Whether SELECT of the first row id >= 'id' steps without an error.
-  bool RowIdReadable(int64_t id);
-  // The first row id >= 'id' a seek reads, if any.
-  std::optional<int64_t> FirstRowIdFrom(int64_t id);
+  // A seek for the first row id >= 'id': 'readable' is false when SQLite
+  // fails on the way (a damaged page), 'row' is empty when there is none.
+  struct RowSeek {
+    bool readable = false;
+    std::optional<int64_t> row;
+  };
+  RowSeek SeekRowId(int64_t id);
   // The next recovered row, or nullopt at their end.
   std::optional<Db3Message> NextRecovered();
   // A message from a row of a "SELECT * FROM messages" statement, or an
