@@ -76,6 +76,12 @@ options.trajectory_builder.scan_to_scans_matcher.max_rematch_score_loss = 0.1
 -- the search runs again against the last 8 scans.
 options.trajectory_builder.scan_to_scans_matcher.min_search_score = 0.2
 options.trajectory_builder.scan_to_scans_matcher.num_fallback_reference_scans = 8
+-- Without an IMU or odometry, over scans up to 1 m and 80 degrees apart, the
+-- constant-velocity guess is no measurement to keep where a scan is degenerate.
+options.trajectory_builder.prediction_fusion.enabled = false
+-- 1-degree beams: at 10 m consecutive returns are 0.17 m apart, so a 0.3 m gap
+-- is as often between two objects as along one surface; no joining.
+options.trajectory_builder.submaps.range_data_inserter.max_surface_gap = 0.
 -- Submaps of at most 30 m of path: with scans ~1 m apart, 90 scans put 90 m
 -- of path into the newer half of a submap before the older one finished, and
 -- loop closure found almost nothing to close against.

@@ -15,8 +15,9 @@ SUBMAPS_2D = {
     insert_free_space = true,
     -- 0: a beam is free space all along (a level laser).
     free_space_max_height_offset = 0.,
-    -- 0: each return marks its own cell only (Cartographer).
-    max_surface_gap = 0.,
+    -- Consecutive returns on one surface up to this far apart (m) mark the cells
+    -- between them: a young submap's dotted far walls then hold no scan back.
+    max_surface_gap = 0.3,
   },
 }
 
@@ -36,13 +37,20 @@ CERES_SCAN_MATCHER_2D = {
 REAL_TIME_CORRELATIVE_SCAN_MATCHER_2D = {
   linear_search_window = 0.1,
   angular_search_window = math.rad(20.),
+  -- A gyro or odometry predicts the heading between scans to well under a
+  -- degree: search only this far around it.
+  sensed_heading_angular_search_window = math.rad(2.),
   translation_delta_cost_weight = 1e-1,
   rotation_delta_cost_weight = 1e-1,
 }
 
 -- proto thermal_slam.proto.FastCorrelativeScanMatcherOptions2D
+-- Loop closures search 1 m and 5 degrees around the estimate: local SLAM drifts
+-- by centimetres between revisits, and wider windows find the wrong bay of a
+-- building whose bays, columns or windows repeat. Global relocalisation
+-- searches whole submaps and does not use the window.
 FAST_CORRELATIVE_SCAN_MATCHER_2D = {
-  linear_search_window = 7.,
-  angular_search_window = math.rad(30.),
+  linear_search_window = 1.,
+  angular_search_window = math.rad(5.),
   branch_and_bound_depth = 7,
 }

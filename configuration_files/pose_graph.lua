@@ -18,7 +18,9 @@ POSE_GRAPH = {
   constraint_builder = {
     sampling_ratio = 0.3,
     max_constraint_distance = 15.,
-    min_score = 0.55,
+    -- Only good matches: on a repetitive building a mediocre one is often
+    -- the neighbouring bay.
+    min_score = 0.7,
     global_localization_min_score = 0.6,
     -- Loop closure residuals count quadratically up to 5 cm and 0.5 degrees
     -- (optimization.huber_scale / translation weight, rotation_huber_scale /
@@ -30,8 +32,9 @@ POSE_GRAPH = {
     fast_correlative_scan_matcher = copy_table(FAST_CORRELATIVE_SCAN_MATCHER_2D),
     ceres_scan_matcher = copy_table(CERES_SCAN_MATCHER_2D),
     log_matches = false,
-    -- Off: every match the search accepts becomes a constraint.
-    min_translation_curvature = 0.,
+    -- Drop matches whose cost has no curvature along some direction (two
+    -- parallel walls): they could slide along it.
+    min_translation_curvature = 10.,
     curvature_step = 0.025,
   },
   optimization = {

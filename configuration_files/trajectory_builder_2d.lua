@@ -8,7 +8,10 @@ TRAJECTORY_BUILDER_2D = {
   imu_gravity = {
     use_imu = true,
     max_imu_time_offset_s = 0.05,
-    orientation_filter_time_constant_s = 0.,
+    -- A consumer MEMS accelerometer tilts "up" by up to ~2 degrees while the
+    -- robot accelerates or turns; fusing the gyro over this time (s) keeps the
+    -- gravity direction to a fraction of a degree.
+    orientation_filter_time_constant_s = 2.,
     floor_margin = 0.10,
     ceiling_margin = 0.10,
     buffer_duration_s = 1.,
@@ -17,7 +20,10 @@ TRAJECTORY_BUILDER_2D = {
   voxel_filter_size = 0.025,
   adaptive_voxel_filter = {
     max_length = 0.5,
+    -- At least 200 points, and 0.555 per beam of the scanner (Cartographer's
+    -- 200 of a 361-beam SICK): a denser scanner keeps a denser matching cloud.
     min_num_points = 200,
+    min_num_points_per_beam = 0.555,
     max_range = 50.,
   },
   min_num_points = 20,
@@ -34,13 +40,14 @@ TRAJECTORY_BUILDER_2D = {
     rotation_weight = 0.1,
     ceres_solver_options = CERES_SCAN_MATCHER_2D.ceres_solver_options,
   },
-  -- Keep the prediction along directions the scan does not constrain (off:
-  -- see docs/method.md, "Uneven floors").
+  -- Keep the constant-velocity prediction along directions the scan does not
+  -- constrain: a corridor or a lone facade says nothing along itself
+  -- (docs/method.md, "Uneven floors").
   prediction_fusion = {
-    enabled = false,
+    enabled = true,
     prediction_information = 1.,
     hessian_step = 0.025,
-    degenerate_curvature = 0.,
+    degenerate_curvature = 8.,
     -- Off: nodes are never marked unconstrained (superseded by thermal
     -- odometry; docs/design_notes.md, "Options that are off and why").
     unconstrained_run_s = 0.,
@@ -76,11 +83,12 @@ TRAJECTORY_BUILDER_2D = {
   },
   -- Ignore returns that move with the robot (a tilted laser plane meeting the
   -- floor ahead, or a low rail up to where the plane leaves it): a point
-  -- counts where a node at least min_baseline away hit the same cell.
+  -- counts where a node at least min_baseline away hit the same cell. Only
+  -- with a known sensors.laser_height_above_floor; matched, all inserted.
   static_return_filter = {
-    enabled = false,
+    enabled = true,
     use_for_matching = true,
-    use_for_insertion = true,
+    use_for_insertion = false,
     match_radius = 0.10,
     min_baseline = 0.5,
     min_confirming_nodes = 1,

@@ -309,6 +309,7 @@ void CarmenLogSource::ProcessLaserLine(
   scan.time = *time;
   scan.frame_id = line.message;
   scan.has_intensities = !line.remissions.empty();
+  scan.num_beams = static_cast<int>(line.ranges.size());
   scan.beams.reserve(line.ranges.size());
   int64_t non_finite = 0, not_positive = 0, too_close = 0, too_far = 0,
           no_return = 0;

@@ -102,6 +102,7 @@ absl::StatusOr<sensor::LaserScan> ConvertScan(
   scan.time = *time;
   scan.frame_id = message.header.frame_id;
   scan.has_intensities = has_intensities;
+  scan.num_beams = static_cast<int>(message.ranges.size());
   scan.beams.reserve(message.ranges.size());
   std::map<std::string, int64_t> dropped;
   for (size_t i = 0; i < message.ranges.size(); ++i) {

@@ -11,6 +11,20 @@
 
 namespace thermal_slam {
 namespace mapping {
+namespace {
+
+// The correlative search's options for a heading the IMU or odometry
+// predicted: the narrower angular window, if one is set.
+proto::RealTimeCorrelativeScanMatcherOptions2D SensedHeadingSearchOptions(
+    proto::RealTimeCorrelativeScanMatcherOptions2D options) {
+  if (options.sensed_heading_angular_search_window() > 0.) {
+    options.set_angular_search_window(
+        options.sensed_heading_angular_search_window());
+  }
+  return options;
+}
+
+}  // namespace
 
 LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
     const proto::TrajectoryBuilderOptions& options,
@@ -23,6 +37,8 @@ LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
       extrapolator_(options.pose_extrapolator()),
       gravity_estimator_(options.imu_gravity(), laser_from_imu_rotation_),
       real_time_matcher_(options.real_time_correlative_scan_matcher()),
+      sensed_heading_real_time_matcher_(SensedHeadingSearchOptions(
+          options.real_time_correlative_scan_matcher())),
       ceres_matcher_(options.ceres_scan_matcher()),
       // Heights relative to the laser; unknown heights (0) give no limit.
       min_vertical_offset_(sensors.laser_height_above_floor() > 0.
@@ -34,7 +50,10 @@ LocalTrajectoryBuilder2D::LocalTrajectoryBuilder2D(
                                      sensors.laser_height_above_floor() -
                                      options.imu_gravity().ceiling_margin()
                                : std::numeric_limits<double>::infinity()) {
-  if (options_.static_return_filter().enabled()) {
+  // The filter is for returns where a tilted laser plane meets the floor: it
+  // needs a floor, which a robot without a laser height does not declare.
+  if (options_.static_return_filter().enabled() &&
+      sensors.laser_height_above_floor() > 0.) {
     static_return_filter_.emplace(options_.static_return_filter());
   }
   if (options_.scan_to_scans_matcher().num_reference_scans() > 0) {
@@ -144,6 +163,7 @@ common::Rigid2d FuseWithPrediction(
 
 common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
     const common::Rigid2d& predicted, const sensor::PointCloud& point_cloud,
+    const bool heading_sensed,
     Eigen::Vector2d* const unconstrained_direction) const {
   unconstrained_direction->setZero();
   const std::vector<std::shared_ptr<const Submap2D>> submaps =
@@ -152,7 +172,8 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
   const ProbabilityGrid& grid = submaps.front()->grid();
   common::Rigid2d initial = predicted;
   if (options_.use_online_correlative_scan_matching()) {
-    real_time_matcher_.Match(predicted, point_cloud, grid, &initial);
+    (heading_sensed ? sensed_heading_real_time_matcher_ : real_time_matcher_)
+        .Match(predicted, point_cloud, grid, &initial);
   }
   common::Rigid2d matched;
   ceres::Solver::Summary summary;
@@ -211,8 +232,8 @@ common::Rigid2d LocalTrajectoryBuilder2D::SearchRecentScans(
     return matched;
   }
   ++statistics_.num_scan_to_scans_corrections;
-  const common::Rigid2d rematched =
-      ScanMatch(found, point_cloud, unconstrained_direction);
+  const common::Rigid2d rematched = ScanMatch(
+      found, point_cloud, /*heading_sensed=*/false, unconstrained_direction);
   const double rematched_score =
       scan_to_scans_matcher_->Score(rematched, point_cloud) *
       scan_to_scans_matcher_->MotionWeight(rematched);
@@ -331,14 +352,23 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
       points_to_match = &confirmed_points;
     }
   }
-  const sensor::PointCloud matching_cloud = sensor::AdaptiveVoxelFilter(
-      *points_to_match, options_.adaptive_voxel_filter());
+  proto::AdaptiveVoxelFilterOptions matching_filter =
+      options_.adaptive_voxel_filter();
+  matching_filter.set_min_num_points(sensor::AdaptiveVoxelFilterMinNumPoints(
+      matching_filter, scan.num_beams > 0
+                           ? scan.num_beams
+                           : static_cast<int>(scan.beams.size())));
+  const sensor::PointCloud matching_cloud =
+      sensor::AdaptiveVoxelFilter(*points_to_match, matching_filter);
 
+  const bool heading_sensed =
+      extrapolator_.HasPose() && extrapolator_.HeadingFromSensors(scan.time);
   Eigen::Vector2d unconstrained_direction = Eigen::Vector2d::Zero();
-  common::Rigid2d local_pose = SearchRecentScans(
-      matching_cloud,
-      ScanMatch(predicted, matching_cloud, &unconstrained_direction),
-      &unconstrained_direction);
+  common::Rigid2d local_pose =
+      SearchRecentScans(matching_cloud,
+                        ScanMatch(predicted, matching_cloud, heading_sensed,
+                                  &unconstrained_direction),
+                        &unconstrained_direction);
   const Eigen::Quaterniond gravity_alignment = sensor::GravityAlignment(*up);
   LocalPoseRefiner::Scan refiner_scan;
   if (pose_refiner_ != nullptr) {

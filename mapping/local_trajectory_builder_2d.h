@@ -129,9 +129,11 @@ class LocalTrajectoryBuilder2D {
                                           const Eigen::Vector3d& up,
                                           std::vector<float>* heights) const;
   // '*unconstrained_direction': as FuseWithPrediction's (local frame); zero
-  // without fusion.
+  // without fusion. 'heading_sensed': the IMU's yaw rate or odometry predicted
+  // the heading (the correlative search then uses the narrower window).
   common::Rigid2d ScanMatch(const common::Rigid2d& predicted,
                             const sensor::PointCloud& point_cloud,
+                            bool heading_sensed,
                             Eigen::Vector2d* unconstrained_direction) const;
   // When the scan-to-scans matcher is on: 'matched' (ScanMatch's pose) if it
   // fits the last scans well enough, else the wide search's pose if that
@@ -154,9 +156,14 @@ class LocalTrajectoryBuilder2D {
   MotionFilter motion_filter_;
   PoseExtrapolator2D extrapolator_;
   sensor::GravityEstimator gravity_estimator_;
-  // Set if options.static_return_filter().enabled().
+  // Set if options.static_return_filter().enabled() and the laser's height
+  // above the floor is known.
   std::optional<StaticReturnFilter2D> static_return_filter_;
   const scan_matching::RealTimeCorrelativeScanMatcher2D real_time_matcher_;
+  // The same search with sensed_heading_angular_search_window (if set), for
+  // scans whose heading a sensor predicted.
+  const scan_matching::RealTimeCorrelativeScanMatcher2D
+      sensed_heading_real_time_matcher_;
   const scan_matching::CeresScanMatcher2D ceres_matcher_;
   // Set if options.scan_to_scans_matcher().num_reference_scans() > 0.
   std::optional<scan_matching::ScanToScansMatcher2D> scan_to_scans_matcher_;

@@ -180,6 +180,31 @@ TEST(LocalTrajectoryBuilder2DTest, ScansBeforeTheImusFirstReadingAreSkipped) {
   EXPECT_EQ(no_imu.statistics().num_scans_without_imu, 9);
 }
 
+// The static return filter is about a tilted laser plane meeting the floor:
+// on by default, it acts only where the robot file gives the laser's height.
+TEST(LocalTrajectoryBuilder2DTest, TheStaticReturnFilterNeedsTheLaserHeight) {
+  proto::TrajectoryBuilderOptions options;
+  testing::LoadShippedTable("sim_robot.lua", "options.trajectory_builder",
+                            &options);
+  ASSERT_TRUE(options.static_return_filter().enabled());
+  options.mutable_imu_gravity()->set_use_imu(false);
+  options.mutable_pose_extrapolator()->set_use_imu_yaw_rate(false);
+  proto::SensorSetupOptions sensors;
+  testing::LoadShippedTable("sim_robot.lua", "options.sensors", &sensors);
+  for (const double height : {0.4, 0.}) {
+    sensors.set_laser_height_above_floor(height);
+    LocalTrajectoryBuilder2D builder(options, sensors);
+    std::mt19937 random(42);
+    for (int i = 0; i < 5; ++i) {
+      builder.AddLaserScan(SimulatedScan(testing::RoomWithLShapedObstacle(),
+                                         common::Rigid2d({2., 1.5}, 0.),
+                                         1000. + 0.05 * i, &random));
+    }
+    EXPECT_EQ(builder.statistics().num_matching_points > 0, height > 0.)
+        << height;
+  }
+}
+
 // In a room with an obstacle every direction is seen: each scan after the
 // first is fused, none is counted as set by the prediction alone. (The
 // corridor's side is checked on the simulator's noisy scans, in

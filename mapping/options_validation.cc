@@ -35,6 +35,10 @@ absl::Status ValidateAdaptiveVoxelFilterOptions(
                                  {{"max_length", options.max_length()},
                                   {"max_range", options.max_range()}},
                                  /*positive=*/true),
+                     CheckFinite("adaptive_voxel_filter.",
+                                 {{"min_num_points_per_beam",
+                                   options.min_num_points_per_beam()}},
+                                 /*positive=*/false),
                      CheckAtLeast("adaptive_voxel_filter.min_num_points",
                                   options.min_num_points(), 1)});
 }

@@ -156,6 +156,12 @@ TEST(OptionsValidationTest, AdaptiveVoxelFilter) {
              ->mutable_adaptive_voxel_filter()
              ->set_min_num_points(-5);
        }},
+      {"trajectory_builder.adaptive_voxel_filter.min_num_points_per_beam",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_adaptive_voxel_filter()
+             ->set_min_num_points_per_beam(-0.5);
+       }},
       {"trajectory_builder.adaptive_voxel_filter.max_range",
        [](auto* o) {
          o->mutable_trajectory_builder()
@@ -173,6 +179,13 @@ TEST(OptionsValidationTest, LocalScanMatchers) {
          o->mutable_trajectory_builder()
              ->mutable_real_time_correlative_scan_matcher()
              ->set_linear_search_window(-0.1);
+       }},
+      {"trajectory_builder.real_time_correlative_scan_matcher."
+       "sensed_heading_angular_search_window",
+       [](auto* o) {
+         o->mutable_trajectory_builder()
+             ->mutable_real_time_correlative_scan_matcher()
+             ->set_sensed_heading_angular_search_window(kNaN);
        }},
       {"trajectory_builder.ceres_scan_matcher.occupied_space_weight",
        [](auto* o) {

@@ -173,6 +173,17 @@ std::optional<common::Rigid2d> PoseExtrapolator2D::OdometryMotion(
   return odometry_at(from).inverse() * odometry_at(to);
 }
 
+bool PoseExtrapolator2D::HeadingFromSensors(const common::Time time) const {
+  CHECK(!poses_.empty());
+  const common::Time last_pose_time = poses_.back().time;
+  if (options_.use_imu_yaw_rate() && !yaw_rates_.empty() &&
+      yaw_rates_.back().time > last_pose_time) {
+    return true;
+  }
+  return OdometryMotion(last_pose_time, std::max(time, last_pose_time))
+      .has_value();
+}
+
 common::Rigid2d PoseExtrapolator2D::ExtrapolatePose(
     const common::Time time) const {
   CHECK(!poses_.empty());

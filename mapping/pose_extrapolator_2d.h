@@ -34,6 +34,10 @@ class PoseExtrapolator2D {
 
   bool HasPose() const { return !poses_.empty(); }
   common::Time last_pose_time() const { return poses_.back().time; }
+  // True if a sensor measured the heading change from the last pose to 'time':
+  // yaw rates (with use_imu_yaw_rate) measured after the last pose, or
+  // odometry covering the interval. Requires HasPose().
+  bool HeadingFromSensors(common::Time time) const;
   // The extrapolated pose at 'time' (not before the last added pose).
   common::Rigid2d ExtrapolatePose(common::Time time) const;
 

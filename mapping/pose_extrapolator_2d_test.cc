@@ -77,6 +77,31 @@ TEST(PoseExtrapolator2DTest, ImuYawRateOverridesPoseRotation) {
   EXPECT_NEAR(predicted.rotation().angle(), 0.5 * 0.05 + 1.0 * 0.1, 1e-9);
 }
 
+// The heading counts as sensed only while the gyro measures after the last
+// pose, or odometry covers the interval.
+TEST(PoseExtrapolator2DTest, SaysWhetherASensorPredictedTheHeading) {
+  PoseExtrapolator2D gyro(Options(true, false));
+  gyro.AddYawRate(T(0.), 0.5);
+  gyro.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  EXPECT_FALSE(gyro.HeadingFromSensors(T(0.1)));  // no reading since the pose
+  gyro.AddYawRate(T(0.05), 0.5);
+  EXPECT_TRUE(gyro.HeadingFromSensors(T(0.1)));
+  gyro.AddPose(T(0.1), common::Rigid2d({0., 0.}, 0.05));
+  EXPECT_FALSE(gyro.HeadingFromSensors(T(0.2)));  // the IMU stopped
+
+  PoseExtrapolator2D ignored(Options(false, false));
+  ignored.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  ignored.AddYawRate(T(0.05), 0.5);
+  EXPECT_FALSE(ignored.HeadingFromSensors(T(0.1)));  // use_imu_yaw_rate off
+
+  PoseExtrapolator2D odometry(Options(false, true));
+  odometry.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));
+  EXPECT_FALSE(odometry.HeadingFromSensors(T(0.1)));
+  odometry.AddOdometry(T(-0.1), common::Rigid2d({1., 1.}, 0.));
+  odometry.AddOdometry(T(0.05), common::Rigid2d({1.05, 1.}, 0.1));
+  EXPECT_TRUE(odometry.HeadingFromSensors(T(0.1)));
+}
+
 TEST(PoseExtrapolator2DTest, StaleOdometryIsIgnored) {
   PoseExtrapolator2D extrapolator(Options(false, true));
   extrapolator.AddPose(T(0.), common::Rigid2d({0., 0.}, 0.));

@@ -25,6 +25,9 @@ struct LaserScan {
   common::Time time;  // time of the first beam
   std::string frame_id;
   std::vector<LaserBeam> beams;
+  // Beams the scanner measured, valid or not (a ROS message's ranges.size());
+  // 0: unknown, beams.size() stands in.
+  int num_beams = 0;
   bool has_intensities = false;
 };
 

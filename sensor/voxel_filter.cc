@@ -1,5 +1,6 @@
 #include "sensor/voxel_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -45,6 +46,13 @@ std::vector<int> VoxelFilterIndices(const PointCloud& point_cloud,
       indices.push_back(static_cast<int>(i));
   }
   return indices;
+}
+
+int AdaptiveVoxelFilterMinNumPoints(
+    const proto::AdaptiveVoxelFilterOptions& options, const int num_beams) {
+  const long per_beam = std::lround(options.min_num_points_per_beam() *
+                                    static_cast<double>(num_beams));
+  return static_cast<int>(std::max<long>(options.min_num_points(), per_beam));
 }
 
 PointCloud AdaptiveVoxelFilter(

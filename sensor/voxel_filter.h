@@ -18,6 +18,12 @@ PointCloud VoxelFilter(const PointCloud& point_cloud, float resolution);
 std::vector<int> VoxelFilterIndices(const PointCloud& point_cloud,
                                     float resolution);
 
+// The number of points AdaptiveVoxelFilter keeps at least for a scan of
+// 'num_beams' beams: max(min_num_points, round(min_num_points_per_beam *
+// num_beams)).
+int AdaptiveVoxelFilterMinNumPoints(
+    const proto::AdaptiveVoxelFilterOptions& options, int num_beams);
+
 // Drops points beyond options.max_range(), then voxel-filters with the largest
 // voxel size (at most options.max_length()) that still leaves at least
 // options.min_num_points() points, found by bisection.

@@ -31,6 +31,19 @@ TEST(AdaptiveVoxelFilterTest, KeepsAtLeastMinNumPoints) {
   EXPECT_LT(filtered.size(), 400u);  // it did thin the cloud
 }
 
+// Cartographer's 200 points of a 361-beam scan as a fraction per beam: a
+// 1081-beam scanner keeps 600, a 180-beam one the floor of 200.
+TEST(AdaptiveVoxelFilterTest, MinNumPointsGrowsWithTheBeamCount) {
+  proto::AdaptiveVoxelFilterOptions options;
+  options.set_min_num_points(200);
+  options.set_min_num_points_per_beam(0.555);
+  EXPECT_EQ(AdaptiveVoxelFilterMinNumPoints(options, 361), 200);
+  EXPECT_EQ(AdaptiveVoxelFilterMinNumPoints(options, 1081), 600);
+  EXPECT_EQ(AdaptiveVoxelFilterMinNumPoints(options, 180), 200);
+  options.set_min_num_points_per_beam(0.);
+  EXPECT_EQ(AdaptiveVoxelFilterMinNumPoints(options, 1081), 200);
+}
+
 TEST(AdaptiveVoxelFilterTest, DropsFarPoints) {
   const PointCloud cloud = {{1.f, 0.f, 0.f}, {100.f, 0.f, 0.f}};
   proto::AdaptiveVoxelFilterOptions options;

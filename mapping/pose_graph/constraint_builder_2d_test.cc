@@ -70,8 +70,8 @@ TEST_F(ConstraintBuilder2DTest, LocalSearchFindsKnownOffset) {
   ConstraintBuilder2D builder(options_, &pool);
   // A viewpoint the submap was not built from.
   const Rigid2d truth = drive_[8] * Rigid2d({0.2, 0.4}, common::DegToRad(25.));
-  const Rigid2d estimate =
-      truth * Rigid2d({0.5, -0.3}, common::DegToRad(6.));  // the guess is off
+  // The guess is off, inside the shipped 1 m, 5 degree window.
+  const Rigid2d estimate = truth * Rigid2d({0.5, -0.3}, common::DegToRad(4.));
   builder.MaybeAddConstraint(
       {0, 0}, finished_[0], {0, 7},
       MakeNode(testing::SimulateScan(walls_, truth, 1000)),
@@ -102,8 +102,9 @@ TEST_F(ConstraintBuilder2DTest, GlobalSearchFindsThePoseWithoutAGuess) {
       MakeNode(testing::SimulateScan(walls_, truth, 1000)));
   const std::vector<Constraint> constraints = builder.WaitForAllComputations();
   ASSERT_EQ(constraints.size(), 1u);
+  // Within half a cell (0.05 m) and 0.3 degrees.
   ExpectNear(constraints[0].pose.zbar_ij.ToRigid2(),
-             InSubmap(*finished_[1], truth), 0.02, 0.3);
+             InSubmap(*finished_[1], truth), 0.025, 0.3);
   EXPECT_EQ(builder.statistics().global_matches, 1);
 }
 

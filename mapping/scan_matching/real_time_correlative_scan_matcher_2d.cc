@@ -43,6 +43,8 @@ absl::Status ValidateRealTimeCorrelativeScanMatcherOptions(
       "real_time_correlative_scan_matcher.",
       {{"linear_search_window", options.linear_search_window()},
        {"angular_search_window", options.angular_search_window()},
+       {"sensed_heading_angular_search_window",
+        options.sensed_heading_angular_search_window()},
        {"translation_delta_cost_weight",
         options.translation_delta_cost_weight()},
        {"rotation_delta_cost_weight", options.rotation_delta_cost_weight()}},

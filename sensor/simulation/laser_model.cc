@@ -14,6 +14,7 @@ LaserScan ToLaserScan(const SimulatedLaserScan& scan) {
   LaserScan result;
   result.time = scan.time;
   result.frame_id = scan.frame_id;
+  result.num_beams = static_cast<int>(scan.ranges.size());
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const float range = scan.ranges[i];
     if (!std::isfinite(range) || range < scan.range_min ||
