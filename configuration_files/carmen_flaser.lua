@@ -38,8 +38,6 @@ options.sensors.imu.topic = ""
 options.sensors.odometry.topic = ""
 options.trajectory_builder.imu_gravity.use_imu = false
 options.trajectory_builder.pose_extrapolator.use_imu_yaw_rate = false
--- No per-beam timing in CARMEN logs.
-options.trajectory_builder.use_per_beam_motion_compensation = false
 -- No thermal camera.
 options.thermal.enabled = false
 
