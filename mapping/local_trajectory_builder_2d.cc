@@ -330,6 +330,7 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
     returns_in_tracking.returns.push_back(points[i]);
     returns_in_tracking.return_heights.push_back(heights[i]);
   }
+  returns_in_tracking.beam_angle_step = sensor::BeamAngleStep(scan);
   const sensor::PointCloud& returns = returns_in_tracking.returns;
   const common::Rigid2d predicted =
       extrapolator_.HasPose() ? extrapolator_.ExtrapolatePose(scan.time)
@@ -424,6 +425,7 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
       options_.static_return_filter().use_for_insertion()) {
     sensor::RangeData confirmed;
     confirmed.origin = result->range_data_in_local.origin;
+    confirmed.beam_angle_step = result->range_data_in_local.beam_angle_step;
     for (const int i :
          static_return_filter_->ConfirmedIndices(local_pose, returns)) {
       confirmed.returns.push_back(result->range_data_in_local.returns[i]);

@@ -36,6 +36,29 @@ bool ComputeRangeDataBox(const sensor::RangeData& range_data,
 
 }  // namespace
 
+bool ContinuesOneLine(const Eigen::Vector3f& before, const Eigen::Vector2f& a,
+                      const Eigen::Vector2f& b, const Eigen::Vector3f& after,
+                      const Eigen::Vector2f& origin,
+                      const float beam_angle_step, const float tolerance) {
+  if (!(beam_angle_step > 0.f) || !IsFinite(before) || !IsFinite(after)) {
+    return false;
+  }
+  // Neighbouring beams: nothing was measured between 'a' and 'b' (1.5 steps
+  // leave room for the gravity alignment of a tilted scan).
+  const Eigen::Vector2f to_a = a - origin;
+  const Eigen::Vector2f to_b = b - origin;
+  const float angle = std::atan2(
+      std::abs(to_a.x() * to_b.y() - to_a.y() * to_b.x()), to_a.dot(to_b));
+  if (!(angle <= 1.5f * beam_angle_step)) return false;
+  const Eigen::Vector2f along = (b - a).normalized();
+  const Eigen::Vector2f across(-along.y(), along.x());
+  const Eigen::Vector2f p = before.head<2>();
+  const Eigen::Vector2f q = after.head<2>();
+  return std::abs(across.dot(p - a)) <= tolerance &&
+         std::abs(across.dot(q - b)) <= tolerance && along.dot(a - p) > 0.f &&
+         along.dot(q - b) > 0.f;
+}
+
 void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
                    const bool include_end, const std::vector<uint16_t>& table,
                    ProbabilityGrid* grid) {
@@ -127,12 +150,17 @@ bool ProbabilityGridRangeDataInserter2D::Insert(
   if (options_.max_surface_gap() > 0.) {
     const float max_gap_squared = static_cast<float>(
         options_.max_surface_gap() * options_.max_surface_gap());
-    for (size_t i = 1; i < range_data.returns.size(); ++i) {
-      const Eigen::Vector2f a = range_data.returns[i - 1].head<2>();
-      const Eigen::Vector2f b = range_data.returns[i].head<2>();
-      if (!IsFinite(range_data.returns[i - 1]) ||
-          !IsFinite(range_data.returns[i]) ||
-          (b - a).squaredNorm() > max_gap_squared) {
+    const sensor::PointCloud& returns = range_data.returns;
+    for (size_t i = 1; i < returns.size(); ++i) {
+      if (!IsFinite(returns[i - 1]) || !IsFinite(returns[i])) continue;
+      const Eigen::Vector2f a = returns[i - 1].head<2>();
+      const Eigen::Vector2f b = returns[i].head<2>();
+      if ((b - a).squaredNorm() > max_gap_squared &&
+          !(i >= 2 && i + 1 < returns.size() &&
+            ContinuesOneLine(returns[i - 2], a, b, returns[i + 1],
+                             range_data.origin.head<2>(),
+                             range_data.beam_angle_step,
+                             static_cast<float>(limits.resolution())))) {
         continue;
       }
       ApplyAlongRay(a, b, /*include_end=*/false, hit_table_, grid);

@@ -40,6 +40,18 @@ void ApplyAlongRay(const Eigen::Vector2f& begin, const Eigen::Vector2f& end,
                    bool include_end, const std::vector<uint16_t>& table,
                    ProbabilityGrid* grid);
 
+// Whether consecutive returns 'a' and 'b' (x, y) of a scan taken at 'origin'
+// lie on one straight surface although they are far apart: they came from
+// neighbouring beams ('beam_angle_step', rad; 0: unknown, false), and the
+// returns before and after them lie on the line through them, within
+// 'tolerance' (m) across it, beyond 'a' and 'b' along it. A wall seen at a
+// grazing angle passes the test; the edge of a near object in front of a far
+// wall does not.
+bool ContinuesOneLine(const Eigen::Vector3f& before, const Eigen::Vector2f& a,
+                      const Eigen::Vector2f& b, const Eigen::Vector3f& after,
+                      const Eigen::Vector2f& origin, float beam_angle_step,
+                      float tolerance);
+
 class ProbabilityGridRangeDataInserter2D {
  public:
   explicit ProbabilityGridRangeDataInserter2D(
@@ -47,8 +59,8 @@ class ProbabilityGridRangeDataInserter2D {
 
   // Dies on invalid options (see ValidateRangeDataInserterOptions).
   // 'range_data' in the grid's frame (x, y used), its returns in scan order
-  // when options.max_surface_gap() > 0. Grows 'grid' as needed; non-finite
-  // points are skipped.
+  // when options.max_surface_gap() > 0 (see RangeDataInserterOptions2D). Grows
+  // 'grid' as needed; non-finite points are skipped.
   void Insert(const sensor::RangeData& range_data, ProbabilityGrid* grid) const;
   // The same, unless the grid would have to grow to more than
   // 'max_side_in_cells' cells in x or y: then 'grid' is left unchanged and

@@ -271,6 +271,56 @@ TEST(RangeDataInserter2DTest, SurfaceGapJoinsConsecutiveReturnsOnly) {
   }
 }
 
+// A wall along y = 0.55 seen from the origin at a grazing angle by beams
+// 0.02 rad apart: consecutive returns 1-3 m apart.
+sensor::RangeData GrazingWall(const float beam_angle_step) {
+  sensor::RangeData range_data;
+  range_data.beam_angle_step = beam_angle_step;
+  for (const float angle : {0.05f, 0.07f, 0.09f, 0.11f}) {
+    range_data.returns.emplace_back(0.55f / std::tan(angle), 0.55f, 0.f);
+  }
+  return range_data;
+}
+
+bool IsHitAt(const ProbabilityGrid& grid, const float x) {
+  const Eigen::Array2i cell =
+      grid.limits().GetCellIndex(Eigen::Vector2f(x, 0.55f));
+  return grid.IsKnown(cell) && grid.GetProbability(cell) > 0.5f;
+}
+
+ProbabilityGrid InsertWithSurfaceGap(const sensor::RangeData& range_data) {
+  proto::RangeDataInserterOptions2D options = Options();
+  options.set_insert_free_space(false);
+  options.set_max_surface_gap(0.35);
+  ProbabilityGrid grid = MakeGrid();
+  ProbabilityGridRangeDataInserter2D(options).Insert(range_data, &grid);
+  return grid;
+}
+
+TEST(RangeDataInserter2DTest, StraightWallIsFilledBetweenNeighbouringBeams) {
+  const sensor::RangeData wall = GrazingWall(0.02f);
+  // Returns 0 to 3 at x = 10.99, 7.84, 6.10, 4.98.
+  const ProbabilityGrid grid = InsertWithSurfaceGap(wall);
+  // Between returns 1 and 2, which have a neighbour on the line either side.
+  for (const float x : {6.35f, 6.95f, 7.55f})
+    EXPECT_TRUE(IsHitAt(grid, x)) << x;
+  // The end pairs have a neighbour on one side only.
+  for (const float x : {5.45f, 9.05f}) EXPECT_FALSE(IsHitAt(grid, x)) << x;
+  // Without the beams' step the test cannot tell the beams were neighbours.
+  EXPECT_FALSE(IsHitAt(InsertWithSurfaceGap(GrazingWall(0.f)), 6.95f));
+  // With a step of 0.01 rad a beam between returns 1 and 2 saw nothing on
+  // the wall (a doorway).
+  EXPECT_FALSE(IsHitAt(InsertWithSurfaceGap(GrazingWall(0.01f)), 6.95f));
+}
+
+TEST(RangeDataInserter2DTest, EdgeInFrontOfAWallIsNotFilled) {
+  sensor::RangeData range_data = GrazingWall(0.02f);
+  // The last beam ends on a post 0.3 m in front of the wall.
+  range_data.returns.back() =
+      Eigen::Vector3f(0.25f / std::tan(0.11f), 0.25f, 0.f);
+  EXPECT_FALSE(IsHitAt(InsertWithSurfaceGap(range_data), 6.95f));
+}
+
 }  // namespace
 }  // namespace mapping
 }  // namespace thermal_slam

@@ -31,6 +31,11 @@ struct LaserScan {
   bool has_intensities = false;
 };
 
+// The smallest angle (rad) between two beams adjacent in 'scan.beams': the
+// scanner's angular step, since the sources keep the beams in order and drop
+// only invalid ones. 0 for fewer than two beams.
+float BeamAngleStep(const LaserScan& scan);
+
 }  // namespace sensor
 }  // namespace thermal_slam
 

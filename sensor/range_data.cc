@@ -17,7 +17,7 @@ RangeData TransformRangeData(const RangeData& range_data,
   return RangeData{transform * range_data.origin,
                    TransformPointCloud(range_data.returns, transform),
                    TransformPointCloud(range_data.misses, transform),
-                   range_data.return_heights};
+                   range_data.return_heights, range_data.beam_angle_step};
 }
 
 }  // namespace sensor

@@ -25,6 +25,10 @@ struct RangeData {
   // laser). A beam that ends far above or below the plane has passed over or
   // under whatever stands at the laser's height there.
   std::vector<float> return_heights;
+  // Angle between adjacent beams of the scan (rad), with the returns in scan
+  // order; 0 if unknown. Two consecutive returns this close in angle came
+  // from neighbouring beams, with nothing measured between them.
+  float beam_angle_step = 0.f;
 };
 
 PointCloud TransformPointCloud(const PointCloud& point_cloud,

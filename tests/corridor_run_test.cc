@@ -100,9 +100,9 @@ TEST(CorridorRunTest, SummaryCountsFewOnSiteFloor) {
 }
 
 // Issue 26's corridor criterion on the full 240 s run: thermal odometry
-// (thermal.odometry) places the robot along the corridor within a metre,
-// several times better than the laser and the motion prediction alone (no
-// thermal odometry, no thermal residuals). Seed 2: 0.17 vs 16.8 m.
+// (thermal.odometry) places the robot along the corridor to centimetres,
+// where the laser and the motion prediction alone (no thermal odometry, no
+// thermal residuals) drift by metres. Seed 2: 0.032 vs 19.0 m.
 TEST(CorridorRunTest, ThermalOdometryPlacesTheRobotAlongTheCorridor) {
   const SimulatedRun thermal =
       SimulateAndRun("corridor", "corridor_thermal", "240", "");
@@ -118,7 +118,7 @@ TEST(CorridorRunTest, ThermalOdometryPlacesTheRobotAlongTheCorridor) {
   const double with_thermal = AteRmse(thermal);
   const double geometry_only = AteRmse(geometry);
   ASSERT_GT(with_thermal, 0.);
-  EXPECT_LT(with_thermal, 1.);
+  EXPECT_LT(with_thermal, 0.15);
   EXPECT_GT(geometry_only, 5. * with_thermal)
       << "with " << with_thermal << " m, without " << geometry_only << " m";
 }

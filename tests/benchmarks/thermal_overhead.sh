@@ -8,7 +8,8 @@
 # error, coverage and off-surface share of the thermal map (last run).
 #
 # Variants: off (plugin off), no_residuals (no thermal residuals in the
-# optimisation), on (sim_robot.lua as shipped), no_nonwall_filter
+# optimisation), on (sim_robot.lua as shipped), no_odometry (no thermal
+# odometry in local SLAM; VARIANTS="no_odometry on" gives its cost), no_nonwall_filter
 # (non_wall_filter off), no_free_space_test (map.drop_points_in_free_space
 # off), no_filters (non_wall_filter, the free-space test and the column
 # continuity cut off). VARIANTS="off on" picks some of them.
@@ -57,6 +58,7 @@ options.thermal.residuals.use_in_periodic_optimization = false
 options.thermal.residuals.use_in_final_optimization = false
 LUA
 write_robot on </dev/null
+write_robot no_odometry <<<'options.thermal.odometry.enabled = false'
 write_robot no_nonwall_filter <<<'options.thermal.non_wall_filter.enabled = false'
 write_robot no_free_space_test <<<'options.thermal.map.drop_points_in_free_space = false'
 write_robot no_filters <<'LUA'

@@ -130,6 +130,9 @@ int RunRunCommand(const std::vector<std::string>& arguments) {
   }
   std::cout << sensor::ToString(result->report);
   std::cout << LocalSlamSummary(result->local_slam);
+  if (result->thermal.has_value()) {
+    std::cout << ThermalOdometrySummary(*result->thermal);
+  }
   std::cout << GlobalSlamSummary(result->global_slam);
   std::cout << absl::StrFormat(
       "%d scans, %d nodes, %d constraints (%d loop closures); %.1f s of data "

@@ -146,6 +146,26 @@ std::string DamagedInputSummary(const sensor::SourceReport& report) {
   return out;
 }
 
+std::string ThermalOdometrySummary(
+    const thermal::ThermalPlugin::Statistics& statistics) {
+  const int asked = statistics.num_odometry_requests;
+  if (asked == 0) return "";
+  std::string out = absl::StrCat(
+      "  thermal odometry: asked along ", asked,
+      " scans' unfixed direction: ", statistics.num_odometry_fixed, " fixed, ",
+      statistics.num_odometry_flat,
+      " on thermally flat walls (too little texture along the direction), ",
+      statistics.num_odometry_without_frame, " without a new frame\n");
+  const int with_frame = asked - statistics.num_odometry_without_frame;
+  if (with_frame > 0 && 2 * statistics.num_odometry_flat > with_frame) {
+    absl::StrAppend(&out,
+                    "  the walls were thermally flat where the laser fixed "
+                    "one direction only: the motion prediction placed most of "
+                    "those scans\n");
+  }
+  return out;
+}
+
 std::string MissingThermalCameraWarning(
     const proto::ThermalSlamOptions& options,
     const sensor::SourceReport& report,

@@ -33,6 +33,16 @@ std::string LocalSlamSummary(
 std::string GlobalSlamSummary(
     const mapping::PoseGraph2D::Statistics& statistics);
 
+// Thermal odometry's line (thermal.odometry), "" when local SLAM never asked
+// it (no direction the laser left unfixed, or odometry off), e.g.
+//   thermal odometry: asked along 3145 scans' unfixed direction: 1282 fixed,
+//   1500 on thermally flat walls (too little texture along the direction),
+//   363 without a new frame
+// and, when most frames saw flat walls, a line saying so: there the motion
+// prediction alone placed the scans.
+std::string ThermalOdometrySummary(
+    const thermal::ThermalPlugin::Statistics& statistics);
+
 // The damaged parts of the input the source skipped (SourceReport::
 // damaged_parts), "" when there are none, e.g.
 //   damaged input: 1 part skipped, 788533 bytes, 278 messages lost:

@@ -91,6 +91,28 @@ TEST(RunSummaryTest, SaysHowManyScansThermalOdometryFixed) {
                   "399 fused\n"));
 }
 
+TEST(RunSummaryTest, ThermalOdometrySaysWhenTheWallsWereFlat) {
+  thermal::ThermalPlugin::Statistics statistics;
+  EXPECT_EQ(ThermalOdometrySummary(statistics), "");
+  statistics.num_odometry_requests = 100;
+  statistics.num_odometry_fixed = 60;
+  statistics.num_odometry_flat = 30;
+  statistics.num_odometry_without_frame = 10;
+  const std::string textured =
+      "  thermal odometry: asked along 100 scans' unfixed direction: 60 "
+      "fixed, 30 on thermally flat walls (too little texture along the "
+      "direction), 10 without a new frame\n";
+  EXPECT_EQ(ThermalOdometrySummary(statistics), textured);
+  statistics.num_odometry_fixed = 40;
+  statistics.num_odometry_flat = 50;
+  EXPECT_THAT(ThermalOdometrySummary(statistics),
+              ::testing::HasSubstr("the walls were thermally flat"));
+  statistics.num_odometry_fixed = 46;
+  statistics.num_odometry_flat = 44;
+  EXPECT_THAT(ThermalOdometrySummary(statistics),
+              ::testing::Not(::testing::HasSubstr("the walls were")));
+}
+
 TEST(RunSummaryTest, WideSearchesWhenTheScanToScansMatcherIsOn) {
   mapping::LocalTrajectoryBuilder2D::Statistics statistics;
   statistics.num_scans = 910;
