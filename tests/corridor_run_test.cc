@@ -99,6 +99,22 @@ TEST(CorridorRunTest, SummaryCountsFewOnSiteFloor) {
   EXPECT_LE(line.longest_run_s, 6.) << result.output;
 }
 
+// With the walls thermally flat, thermal odometry finds no texture to register
+// along the corridor, and the summary says so.
+TEST(CorridorRunTest, SummarySaysWhenTheWallsAreThermallyFlat) {
+  const SimulatedRun flat =
+      SimulateAndRun("corridor_flat", "corridor_flat", "30", "");
+  ASSERT_EQ(flat.result.exit_code, 0) << flat.result.output;
+  EXPECT_THAT(flat.result.output,
+              ::testing::HasSubstr("the walls were thermally flat"));
+  const SimulatedRun textured =
+      SimulateAndRun("corridor", "corridor_textured", "30", "");
+  ASSERT_EQ(textured.result.exit_code, 0) << textured.result.output;
+  EXPECT_THAT(textured.result.output, ::testing::HasSubstr("thermal odometry"));
+  EXPECT_THAT(textured.result.output,
+              ::testing::Not(::testing::HasSubstr("thermally flat where")));
+}
+
 // Issue 26's corridor criterion on the full 240 s run: thermal odometry
 // (thermal.odometry) places the robot along the corridor to centimetres,
 // where the laser and the motion prediction alone (no thermal odometry, no

@@ -44,6 +44,19 @@ TEST(ScenarioTest, ShippedScenariosLoadAndMeetTheirBrief) {
   for (const auto& wall : corridor->site().walls()) {
     EXPECT_EQ(wall.openings_size(), 0) << wall.name();
   }
+  // The same corridor, thermally flat.
+  const absl::StatusOr<proto::SimulationOptions> flat =
+      LoadScenario(Shipped(), "corridor_flat");
+  ASSERT_TRUE(flat.ok()) << flat.status();
+  ASSERT_EQ(flat->site().walls_size(), corridor->site().walls_size());
+  for (const auto& wall : flat->site().walls()) {
+    EXPECT_EQ(wall.pour_offset_hours(), 0.) << wall.name();
+  }
+  EXPECT_EQ(flat->temperature().texture_amplitude(), 0.);
+  EXPECT_EQ(flat->temperature().patches_size(), 0);
+  EXPECT_GT(corridor->temperature().patches_size(), 0);
+  EXPECT_EQ(flat->trajectory().waypoints_size(),
+            corridor->trajectory().waypoints_size());
   const absl::StatusOr<proto::SimulationOptions> large =
       LoadScenario(Shipped(), "large_site");
   ASSERT_TRUE(large.ok()) << large.status();
