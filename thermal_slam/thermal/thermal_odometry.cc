@@ -34,6 +34,10 @@ ShiftCost CostAt(const std::vector<const TexturePoint*>& points,
   return cost;
 }
 
+// The share of the temperature differences' variance (averaged over the
+// search window) that the best shift must explain.
+constexpr double kMinExplainedVariance = 0.5;
+
 // RegisterAlong's search over 'points', at least 'min_points' of them
 // overlapping the map at every step.
 std::optional<AlongRegistration> SearchAlong(
@@ -97,6 +101,15 @@ std::optional<AlongRegistration> RegisterAlong(
   std::optional<AlongRegistration> result =
       SearchAlong(used, map, along, options.min_points(), options);
   if (!result.has_value()) return std::nullopt;
+  // On a thermally flat wall the temperature differences are the camera's
+  // noise at every shift, and the best shift is where the noise happened to
+  // be smallest: at most a few per cent below the window's mean (corridor
+  // with flat walls: median 5 %), against 88-97 % for a textured one. Half
+  // is where the texture carries as much of the differences as the noise.
+  if (!(result->residual_variance <=
+        (1. - kMinExplainedVariance) * result->mean_variance)) {
+    return std::nullopt;
+  }
 
   // The same search on the frame's two halves along the direction: their
   // difference shows what the curvature cannot, a texture too weak for the

@@ -38,8 +38,9 @@ struct AlongRegistration {
 // half the difference between the shifts of the frame's two halves along the
 // direction, searched alike. nullopt when fewer than min_points points (half
 // as many for a half) overlap the map at some step, when the best step is at
-// the window's edge, or when the cost does not curve up around it (a
-// thermally flat wall).
+// the window's edge, or when the frame is thermally flat: the cost does not
+// curve up around the best step, or the best shift explains less than half
+// of the variance averaged over the window (the rest is the camera's noise).
 std::optional<AlongRegistration> RegisterAlong(
     const std::vector<TexturePoint>& points,
     const std::vector<Eigen::Vector2f>& normals, const WallTextureMap& map,

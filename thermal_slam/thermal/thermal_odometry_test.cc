@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <random>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -76,6 +78,39 @@ TEST(ThermalOdometryTest, AFlatWallFixesNothing) {
   EXPECT_FALSE(RegisterAlong(frame, Normals(frame.size()), map,
                              Eigen::Vector2d::UnitX(), Options())
                    .has_value());
+}
+
+// Camera noise of 50 mK (a Lepton's NETD), the same in every run.
+Texture WithNoise(const Texture& texture) {
+  auto noise = std::make_shared<std::mt19937>(7);
+  return [texture, noise](float x, float z) {
+    return texture(x, z) + std::normal_distribution<float>(0.f, 0.05f)(*noise);
+  };
+}
+
+TEST(ThermalOdometryTest, CameraNoiseOnAFlatWallFixesNothing) {
+  const Texture flat = [](float, float) { return 20.f; };
+  WallTextureMap flat_map(0.02, 1000000);
+  flat_map.Insert(Wall(0.f, 4.f, 0.f, WithNoise(flat)), 1.);
+  WallTextureMap patchy_map(0.02, 1000000);
+  patchy_map.Insert(Wall(0.f, 4.f, 0.f, WithNoise(Patchy)), 1.);
+  int flat_fixes = 0;
+  for (const float truth : {0.043f, -0.071f, 0.f, 0.02f, -0.11f}) {
+    const std::vector<TexturePoint> flat_frame =
+        Wall(1.f, 3.f, truth, WithNoise(flat));
+    flat_fixes += RegisterAlong(flat_frame, Normals(flat_frame.size()),
+                                flat_map, Eigen::Vector2d::UnitX(), Options())
+                      .has_value();
+    // The same noise on a textured wall still gives the shift.
+    const std::vector<TexturePoint> frame =
+        Wall(1.f, 3.f, truth, WithNoise(Patchy));
+    const std::optional<AlongRegistration> found =
+        RegisterAlong(frame, Normals(frame.size()), patchy_map,
+                      Eigen::Vector2d::UnitX(), Options());
+    ASSERT_TRUE(found.has_value()) << truth;
+    EXPECT_NEAR(found->shift, truth, 0.005) << truth;
+  }
+  EXPECT_EQ(flat_fixes, 0);
 }
 
 TEST(ThermalOdometryTest, NeedsOverlapAndAWallAlongTheDirection) {
