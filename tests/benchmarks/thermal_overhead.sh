@@ -3,7 +3,8 @@
 # through `thermal_slam run` with the plugin off, on without thermal residuals,
 # on as shipped, and on with its non-wall filters off. Per variant: CPU time
 # (user + system), wall time and peak RSS from /usr/bin/time (median of REPEATS
-# runs, CPU ratio against the plugin-off run of this script), the ATE against
+# runs, CPU ratio against the plugin-off run of this script), the share of the
+# wall time spent in thermal odometry (the run summary's figure, median), the ATE against
 # the simulator's ground truth and, with the plugin on, evaluate_thermal's
 # error, coverage and off-surface share of the thermal map (last run).
 #
@@ -75,9 +76,10 @@ median() { sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]
 # The value after WORD in the line of evaluate's output starting with PREFIX.
 field() { grep -m1 "^$1" | sed -E "s/.*$2 ([0-9.]+).*/\1/"; }
 
-declare -A CPU RSS WALL ATE ATE_MAX MAE COVERAGE OFF
+declare -A CPU RSS WALL ODOMETRY ATE ATE_MAX MAE COVERAGE OFF
 for variant in $VARIANTS; do
   : >"$WORK/$variant.cpu"; : >"$WORK/$variant.rss"; : >"$WORK/$variant.wall"
+  : >"$WORK/$variant.odometry"
   for ((i = 0; i < REPEATS; ++i)); do
     /usr/bin/time -f "%U %S %M %e" -o "$WORK/time.txt" \
       "$PROGRAM" run --configuration_directory="$WORK" \
@@ -88,10 +90,14 @@ for variant in $VARIANTS; do
     echo "$user + $system" | bc -l >>"$WORK/$variant.cpu"
     echo "$rss" >>"$WORK/$variant.rss"
     echo "$wall" >>"$WORK/$variant.wall"
+    # The run summary's time in thermal odometry (0 where it never ran).
+    odometry=$(sed -nE 's/.*; ([0-9.]+) s in thermal odometry$/\1/p' "$WORK/log.txt")
+    echo "${odometry:-0}" >>"$WORK/$variant.odometry"
   done
   CPU[$variant]=$(median <"$WORK/$variant.cpu")
   RSS[$variant]=$(median <"$WORK/$variant.rss")
   WALL[$variant]=$(median <"$WORK/$variant.wall")
+  ODOMETRY[$variant]=$(median <"$WORK/$variant.odometry")
   "$PROGRAM" evaluate ate --estimate="$WORK/out_$variant/trajectory.tum" \
     --ground_truth="$DATA/ground_truth.tum" >"$WORK/ate.txt"
   ATE[$variant]=$(field 'ATE |translation|' rmse <"$WORK/ate.txt")
@@ -112,14 +118,16 @@ done
 
 printf "%s seed %s%s, median of %d runs\n" "$SCENARIO" "$SEED" \
   "${DURATION:+, ${DURATION} s}" "$REPEATS"
-printf "%-18s %8s %8s %8s %9s %9s %9s %8s %8s %8s\n" variant cpu_s wall_s rss_MB \
-  cpu_ratio ate_rmse ate_max mae_degC seen_cov% off_surf%
+printf "%-18s %8s %8s %8s %9s %7s %9s %9s %8s %8s %8s\n" variant cpu_s wall_s rss_MB \
+  cpu_ratio odom_% ate_rmse ate_max mae_degC seen_cov% off_surf%
 base=${CPU[off]:-}
 for variant in $VARIANTS; do
   ratio=-
   [[ -n "$base" ]] && ratio=$(printf "%.3f" "$(echo "${CPU[$variant]} / $base" | bc -l)")
-  printf "%-18s %8.2f %8.2f %8.0f %9s %9s %9s %8s %8s %8s\n" "$variant" \
+  # Thermal odometry's share of the run's wall time (%).
+  odometry_share=$(printf "%.1f" "$(echo "100 * ${ODOMETRY[$variant]} / ${WALL[$variant]}" | bc -l)")
+  printf "%-18s %8.2f %8.2f %8.0f %9s %7s %9s %9s %8s %8s %8s\n" "$variant" \
     "${CPU[$variant]}" "${WALL[$variant]}" "$(echo "${RSS[$variant]} / 1024" | bc -l)" \
-    "$ratio" "${ATE[$variant]}" "${ATE_MAX[$variant]}" "${MAE[$variant]}" \
+    "$ratio" "$odometry_share" "${ATE[$variant]}" "${ATE_MAX[$variant]}" "${MAE[$variant]}" \
     "${COVERAGE[$variant]}" "${OFF[$variant]}"
 done

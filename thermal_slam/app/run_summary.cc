@@ -155,7 +155,9 @@ std::string ThermalOdometrySummary(
       " scans' unfixed direction: ", statistics.num_odometry_fixed, " fixed, ",
       statistics.num_odometry_flat,
       " on thermally flat walls (too little texture along the direction), ",
-      statistics.num_odometry_without_frame, " without a new frame\n");
+      statistics.num_odometry_without_frame, " without a new frame; ",
+      absl::StrFormat("%.1f", statistics.odometry_seconds),
+      " s in thermal odometry\n");
   const int with_frame = asked - statistics.num_odometry_without_frame;
   if (with_frame > 0 && 2 * statistics.num_odometry_flat > with_frame) {
     absl::StrAppend(&out,

@@ -37,7 +37,7 @@ std::string GlobalSlamSummary(
 // it (no direction the laser left unfixed, or odometry off), e.g.
 //   thermal odometry: asked along 3145 scans' unfixed direction: 1282 fixed,
 //   1500 on thermally flat walls (too little texture along the direction),
-//   363 without a new frame
+//   363 without a new frame; 4.2 s in thermal odometry
 // and, when most frames saw flat walls, a line saying so: there the motion
 // prediction alone placed the scans.
 std::string ThermalOdometrySummary(

@@ -98,10 +98,11 @@ TEST(RunSummaryTest, ThermalOdometrySaysWhenTheWallsWereFlat) {
   statistics.num_odometry_fixed = 60;
   statistics.num_odometry_flat = 30;
   statistics.num_odometry_without_frame = 10;
+  statistics.odometry_seconds = 4.24;
   const std::string textured =
       "  thermal odometry: asked along 100 scans' unfixed direction: 60 "
       "fixed, 30 on thermally flat walls (too little texture along the "
-      "direction), 10 without a new frame\n";
+      "direction), 10 without a new frame; 4.2 s in thermal odometry\n";
   EXPECT_EQ(ThermalOdometrySummary(statistics), textured);
   statistics.num_odometry_fixed = 40;
   statistics.num_odometry_flat = 50;

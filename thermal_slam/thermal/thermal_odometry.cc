@@ -15,15 +15,55 @@ struct ShiftCost {
   int num_points = 0;
 };
 
-ShiftCost CostAt(const std::vector<const TexturePoint*>& points,
-                 const WallTextureMap& map, const Eigen::Vector3f& offset) {
+// The temperature differences T_i - map(p_i + s_k * direction) of a frame's
+// points at the window's shifts s_k = k * step, k in [-num_steps,
+// num_steps], NaN where the map holds no value: looked up once, point by
+// point (neighbouring shifts share voxels), for the frame and its two halves.
+class ShiftedDifferences {
+ public:
+  ShiftedDifferences(const std::vector<const TexturePoint*>& points,
+                     const WallTextureMap& map, const Eigen::Vector2f& along,
+                     const double step, const int num_steps)
+      : step_(step), num_steps_(num_steps), rows_(2 * num_steps + 1) {
+    std::vector<Eigen::Vector3f> offsets;
+    for (int k = -num_steps; k <= num_steps; ++k) {
+      const float s = static_cast<float>(k * step);
+      offsets.emplace_back(s * along.x(), s * along.y(), 0.f);
+    }
+    for (std::vector<float>& row : rows_) row.reserve(points.size());
+    std::vector<std::optional<float>> seen;
+    for (const TexturePoint* point : points) {
+      map.LookupAtOffsets(point->position, offsets, &seen);
+      for (size_t k = 0; k < rows_.size(); ++k) {
+        rows_[k].push_back(seen[k].has_value()
+                               ? point->temperature - *seen[k]
+                               : std::numeric_limits<float>::quiet_NaN());
+      }
+    }
+  }
+
+  int num_steps() const { return num_steps_; }
+  double step() const { return step_; }
+  // Row k in [-num_steps, num_steps], one difference per point.
+  const std::vector<float>& Row(const int k) const {
+    return rows_[k + num_steps_];
+  }
+
+ private:
+  const double step_;
+  const int num_steps_;
+  std::vector<std::vector<float>> rows_;
+};
+
+// The cost of the points 'indices' (in that order) in 'row'.
+ShiftCost CostAt(const std::vector<float>& row,
+                 const std::vector<int>& indices) {
   double sum = 0.;
   double sum_squares = 0.;
   int n = 0;
-  for (const TexturePoint* point : points) {
-    const std::optional<float> seen = map.Lookup(point->position + offset);
-    if (!seen.has_value()) continue;
-    const double difference = point->temperature - *seen;
+  for (const int i : indices) {
+    if (std::isnan(row[i])) continue;
+    const double difference = row[i];
     sum += difference;
     sum_squares += difference * difference;
     ++n;
@@ -38,22 +78,17 @@ ShiftCost CostAt(const std::vector<const TexturePoint*>& points,
 // search window) that the best shift must explain.
 constexpr double kMinExplainedVariance = 0.5;
 
-// RegisterAlong's search over 'points', at least 'min_points' of them
-// overlapping the map at every step.
+// RegisterAlong's search over the points 'indices' of 'differences', at least
+// 'min_points' of them overlapping the map at every step.
 std::optional<AlongRegistration> SearchAlong(
-    const std::vector<const TexturePoint*>& points, const WallTextureMap& map,
-    const Eigen::Vector2f& along, const int min_points,
-    const proto::ThermalOdometryOptions& options) {
-  const double step = options.search_step();
-  const int num_steps =
-      static_cast<int>(std::floor(options.search_half_width() / step));
-  if (num_steps < 1) return std::nullopt;
+    const ShiftedDifferences& differences, const std::vector<int>& indices,
+    const int min_points) {
+  const double step = differences.step();
+  const int num_steps = differences.num_steps();
   std::vector<ShiftCost> costs;
   int best = -1;
   for (int k = -num_steps; k <= num_steps; ++k) {
-    const float s = static_cast<float>(k * step);
-    costs.push_back(CostAt(points, map,
-                           Eigen::Vector3f(s * along.x(), s * along.y(), 0.f)));
+    costs.push_back(CostAt(differences.Row(k), indices));
     if (costs.back().num_points < min_points) return std::nullopt;
     if (best < 0 || costs.back().variance < costs[best].variance) {
       best = static_cast<int>(costs.size()) - 1;
@@ -98,8 +133,15 @@ std::optional<AlongRegistration> RegisterAlong(
           : 1;
   std::vector<const TexturePoint*> used;
   for (size_t i = 0; i < usable.size(); i += stride) used.push_back(usable[i]);
+  const int num_steps = static_cast<int>(
+      std::floor(options.search_half_width() / options.search_step()));
+  if (num_steps < 1) return std::nullopt;
+  const ShiftedDifferences differences(used, map, along, options.search_step(),
+                                       num_steps);
+  std::vector<int> all(used.size());
+  for (size_t i = 0; i < used.size(); ++i) all[i] = static_cast<int>(i);
   std::optional<AlongRegistration> result =
-      SearchAlong(used, map, along, options.min_points(), options);
+      SearchAlong(differences, all, options.min_points());
   if (!result.has_value()) return std::nullopt;
   // On a thermally flat wall the temperature differences are the camera's
   // noise at every shift, and the best shift is where the noise happened to
@@ -117,21 +159,22 @@ std::optional<AlongRegistration> RegisterAlong(
   // correlation of neighbouring points. Independent halves of standard
   // deviation sigma_h differ by sqrt(2) sigma_h, the whole frame has
   // sigma_h / sqrt(2): half their difference estimates the frame's.
-  std::vector<std::pair<float, const TexturePoint*>> by_position;
+  std::vector<std::pair<float, int>> by_position;
   by_position.reserve(used.size());
-  for (const TexturePoint* point : used) {
-    by_position.emplace_back(along.dot(point->position.head<2>()), point);
+  for (size_t i = 0; i < used.size(); ++i) {
+    by_position.emplace_back(along.dot(used[i]->position.head<2>()),
+                             static_cast<int>(i));
   }
   std::sort(by_position.begin(), by_position.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<const TexturePoint*> halves[2];
+  std::vector<int> halves[2];
   for (size_t i = 0; i < by_position.size(); ++i) {
     halves[2 * i < by_position.size() ? 0 : 1].push_back(by_position[i].second);
   }
   double half_shifts[2];
   for (int h = 0; h < 2; ++h) {
     const std::optional<AlongRegistration> half =
-        SearchAlong(halves[h], map, along, options.min_points() / 2, options);
+        SearchAlong(differences, halves[h], options.min_points() / 2);
     if (!half.has_value()) return std::nullopt;
     half_shifts[h] = half->shift;
   }

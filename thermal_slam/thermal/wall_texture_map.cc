@@ -61,8 +61,9 @@ void WallTextureMap::ForgetOldest() {
   });
 }
 
-std::optional<float> WallTextureMap::Lookup(
-    const Eigen::Vector3f& position) const {
+template <typename FindVoxel>
+std::optional<float> WallTextureMap::Interpolate(
+    const Eigen::Vector3f& position, FindVoxel&& find_voxel) const {
   // Voxel centres at (i + 1/2) * voxel_size: interpolate between the two
   // centres around the position along x and y.
   const double fx = position.x() / voxel_size_ - 0.5;
@@ -76,15 +77,51 @@ std::optional<float> WallTextureMap::Lookup(
   double value_sum = 0.;
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {
-      const auto it = voxels_.find(Key(x0 + dx, y0 + dy, z));
-      if (it == voxels_.end()) continue;
+      const Voxel* const voxel = find_voxel(Key(x0 + dx, y0 + dy, z));
+      if (voxel == nullptr) continue;
       const double weight = (dx ? ax : 1. - ax) * (dy ? ay : 1. - ay);
       weight_sum += weight;
-      value_sum += weight * it->second.temperature_sum / it->second.count;
+      value_sum += weight * voxel->temperature_sum / voxel->count;
     }
   }
   if (weight_sum < 0.25) return std::nullopt;
   return static_cast<float>(value_sum / weight_sum);
+}
+
+const WallTextureMap::Voxel* WallTextureMap::Find(const uint64_t key) const {
+  const auto it = voxels_.find(key);
+  return it == voxels_.end() ? nullptr : &it->second;
+}
+
+std::optional<float> WallTextureMap::Lookup(
+    const Eigen::Vector3f& position) const {
+  return Interpolate(position, [this](uint64_t key) { return Find(key); });
+}
+
+void WallTextureMap::LookupAtOffsets(
+    const Eigen::Vector3f& position,
+    const std::vector<Eigen::Vector3f>& offsets,
+    std::vector<std::optional<float>>* values) const {
+  // Nearby offsets share voxels: remember the last few found (or missing).
+  constexpr int kRemembered = 8;
+  std::pair<uint64_t, const Voxel*> remembered[kRemembered];
+  int num_remembered = 0;
+  int next = 0;
+  const auto find_voxel = [&](const uint64_t key) {
+    for (int i = 0; i < num_remembered; ++i) {
+      if (remembered[i].first == key) return remembered[i].second;
+    }
+    const Voxel* const voxel = Find(key);
+    remembered[next] = {key, voxel};
+    next = (next + 1) % kRemembered;
+    num_remembered = std::min(num_remembered + 1, kRemembered);
+    return voxel;
+  };
+  values->clear();
+  values->reserve(offsets.size());
+  for (const Eigen::Vector3f& offset : offsets) {
+    values->push_back(Interpolate(position + offset, find_voxel));
+  }
 }
 
 }  // namespace thermal

@@ -37,6 +37,12 @@ class WallTextureMap {
   // interpolates along itself). nullopt when those hold less than a quarter
   // of the weight.
   std::optional<float> Lookup(const Eigen::Vector3f& position) const;
+  // Lookup at 'position' + each of 'offsets', in order: the same values, but
+  // each voxel is searched once for all nearby offsets (thermal odometry's
+  // search window).
+  void LookupAtOffsets(const Eigen::Vector3f& position,
+                       const std::vector<Eigen::Vector3f>& offsets,
+                       std::vector<std::optional<float>>* values) const;
 
   int64_t num_voxels() const { return static_cast<int64_t>(voxels_.size()); }
   double voxel_size() const { return voxel_size_; }
@@ -48,6 +54,11 @@ class WallTextureMap {
     double last_seen_s = 0.;
   };
   static uint64_t Key(int64_t x, int64_t y, int64_t z);
+  const Voxel* Find(uint64_t key) const;  // nullptr if empty
+  // Lookup's interpolation, with 'find_voxel(key)' for Find.
+  template <typename FindVoxel>
+  std::optional<float> Interpolate(const Eigen::Vector3f& position,
+                                   FindVoxel&& find_voxel) const;
   // Forgets the voxels seen longest ago, half of them.
   void ForgetOldest();
 

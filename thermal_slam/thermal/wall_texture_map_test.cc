@@ -1,5 +1,7 @@
 #include "thermal_slam/thermal/wall_texture_map.h"
 
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -38,6 +40,41 @@ TEST(WallTextureMapTest, InterpolatesAlongAWallOneVoxelThick) {
   EXPECT_NEAR(*map.Lookup(Eigen::Vector3f(0.52f, 0.08f, 0.5f)), 5.2f, 1e-4);
   // Mostly beyond the wall's end: too little weight.
   EXPECT_FALSE(map.Lookup(Eigen::Vector3f(2.08f, 0.05f, 0.5f)).has_value());
+}
+
+TEST(WallTextureMapTest, LookupAtOffsetsGivesLookupsValues) {
+  // A diagonal wall with a gap, looked up along it past both ends.
+  WallTextureMap map(0.02, 100000);
+  std::vector<TexturePoint> wall;
+  for (int i = 0; i < 200; ++i) {
+    if (i > 80 && i < 90) continue;
+    const float t = 0.01f * i;
+    wall.push_back({Eigen::Vector3f(t, 0.5f * t, 0.3f), 20.f + std::sin(t)});
+  }
+  map.Insert(wall, 1.);
+  std::vector<Eigen::Vector3f> offsets;
+  for (int k = -40; k <= 40; ++k) {
+    offsets.emplace_back(0.013f * k, 0.0065f * k, 0.f);
+  }
+  int num_found = 0;
+  for (const Eigen::Vector3f& position :
+       {Eigen::Vector3f(0.2f, 0.1f, 0.31f), Eigen::Vector3f(0.85f, 0.43f, 0.3f),
+        Eigen::Vector3f(1.9f, 0.95f, 0.3f)}) {
+    std::vector<std::optional<float>> values;
+    map.LookupAtOffsets(position, offsets, &values);
+    ASSERT_EQ(values.size(), offsets.size());
+    for (size_t k = 0; k < offsets.size(); ++k) {
+      const std::optional<float> expected = map.Lookup(position + offsets[k]);
+      ASSERT_EQ(values[k].has_value(), expected.has_value()) << k;
+      if (expected.has_value()) {
+        EXPECT_EQ(*values[k], *expected) << k;
+        ++num_found;
+      }
+    }
+  }
+  // Both found and missing values were compared.
+  EXPECT_GT(num_found, 50);
+  EXPECT_LT(num_found, 3 * static_cast<int>(offsets.size()));
 }
 
 TEST(WallTextureMapTest, ForgetsTheOldestHalfBeyondItsSize) {
