@@ -4,16 +4,18 @@
 # on as shipped, and on with its non-wall filters off. Per variant: CPU time
 # (user + system), wall time and peak RSS from /usr/bin/time (median of REPEATS
 # runs, CPU ratio against the plugin-off run of this script), the share of the
-# wall time spent in thermal odometry (the run summary's figure, median), the ATE against
-# the simulator's ground truth and, with the plugin on, evaluate_thermal's
-# error, coverage and off-surface share of the thermal map (last run).
+# wall time spent in thermal odometry (the run summary's figure, median), the
+# ATE against the simulator's ground truth and, with the plugin on,
+# evaluate_thermal's error, coverage and off-surface share of the thermal map
+# (last run).
 #
 # Variants: off (plugin off), no_residuals (no thermal residuals in the
 # optimisation), on (sim_robot.lua as shipped), no_odometry (no thermal
-# odometry in local SLAM; VARIANTS="no_odometry on" gives its cost), no_nonwall_filter
-# (non_wall_filter off), no_free_space_test (map.drop_points_in_free_space
-# off), no_filters (non_wall_filter, the free-space test and the column
-# continuity cut off). VARIANTS="off on" picks some of them.
+# odometry in local SLAM; VARIANTS="no_odometry on" gives its cost),
+# no_nonwall_filter (non_wall_filter off), no_free_space_test
+# (map.drop_points_in_free_space off), no_filters (non_wall_filter, the
+# free-space test and the column continuity cut off). VARIANTS="off on" picks
+# some of them.
 #
 # Usage: [VARIANTS="..."] [KEEP=DIR] tests/benchmarks/thermal_overhead.sh BUILD_DIR [SCENARIO] [SEED] [REPEATS] [DURATION_S]
 #   e.g. tests/benchmarks/thermal_overhead.sh build-thermal site_floor 1 3 90
