@@ -108,7 +108,6 @@ THERMAL = {
     max_voxels = 4000000,
     -- One frame period of motion-prediction error is a few millimetres.
     search_half_width = 0.15,
-    search_step = 0.01,
     max_points = 3000,
     min_points = 200,
     max_shift_stddev = 0.01,

@@ -7,6 +7,20 @@
 
 namespace thermal_slam {
 namespace thermal {
+
+std::optional<PhotometricResidual> EvaluatePhotometricResidual(
+    const TexturePoint& point, const WallTextureMap& map,
+    const Eigen::Vector2f& along, const double shift) {
+  const Eigen::Vector2f offset = static_cast<float>(shift) * along;
+  const std::optional<WallTextureMap::ValueAndGradient> seen =
+      map.LookupWithGradient(point.position +
+                             Eigen::Vector3f(offset.x(), offset.y(), 0.f));
+  if (!seen.has_value()) return std::nullopt;
+  return PhotometricResidual{
+      static_cast<double>(point.temperature) - seen->value,
+      -static_cast<double>(seen->gradient.dot(along))};
+}
+
 namespace {
 
 // The cost of one shift: the variance of the temperature differences.
@@ -17,8 +31,8 @@ struct ShiftCost {
 
 // The temperature differences T_i - map(p_i + s_k * direction) of a frame's
 // points at the window's shifts s_k = k * step, k in [-num_steps,
-// num_steps], NaN where the map holds no value: looked up once, point by
-// point (neighbouring shifts share voxels), for the frame and its two halves.
+// num_steps], NaN where the map holds no value: looked up point by point
+// (neighbouring shifts share voxels).
 class ShiftedDifferences {
  public:
   ShiftedDifferences(const std::vector<const TexturePoint*>& points,
@@ -55,17 +69,17 @@ class ShiftedDifferences {
   std::vector<std::vector<float>> rows_;
 };
 
-// The cost of the points 'indices' (in that order) in 'row'.
+// The cost of the points 'indices' in 'row'.
 ShiftCost CostAt(const std::vector<float>& row,
                  const std::vector<int>& indices) {
   double sum = 0.;
   double sum_squares = 0.;
   int n = 0;
   for (const int i : indices) {
-    if (std::isnan(row[i])) continue;
-    const double difference = row[i];
+    const float difference = row[i];
+    if (std::isnan(difference)) continue;
     sum += difference;
-    sum_squares += difference * difference;
+    sum_squares += static_cast<double>(difference) * difference;
     ++n;
   }
   ShiftCost cost;
@@ -78,9 +92,10 @@ ShiftCost CostAt(const std::vector<float>& row,
 // search window) that the best shift must explain.
 constexpr double kMinExplainedVariance = 0.5;
 
-// RegisterAlong's search over the points 'indices' of 'differences', at least
-// 'min_points' of them overlapping the map at every step.
-std::optional<AlongRegistration> SearchAlong(
+// The window's search over the points 'indices': the best step, refined by
+// a parabola through it and its neighbours, with 'min_points' overlapping
+// the map at every step; shift_stddev is left for the refinement.
+std::optional<AlongRegistration> SearchWindow(
     const ShiftedDifferences& differences, const std::vector<int>& indices,
     const int min_points) {
   const double step = differences.step();
@@ -100,8 +115,7 @@ std::optional<AlongRegistration> SearchAlong(
   const double left = costs[best - 1].variance;
   const double centre = costs[best].variance;
   const double right = costs[best + 1].variance;
-  const double curvature = (left - 2. * centre + right) / (step * step);
-  if (!(curvature > 0.)) return std::nullopt;
+  if (!(left - 2. * centre + right > 0.)) return std::nullopt;
   AlongRegistration result;
   result.shift = (best - num_steps) * step +
                  0.5 * step * (left - right) / (left - 2. * centre + right);
@@ -109,9 +123,87 @@ std::optional<AlongRegistration> SearchAlong(
   result.residual_variance = centre;
   for (const ShiftCost& cost : costs) result.mean_variance += cost.variance;
   result.mean_variance /= static_cast<double>(costs.size());
-  result.shift_stddev =
-      std::sqrt(2. * std::max(centre, 1e-12) / (result.num_points * curvature));
   return result;
+}
+
+// Sums over the photometric residuals r_i, with derivatives J_i, of one
+// shift: a Gauss-Newton step on their variance solves the linearised
+// residuals minus their mean, (r_i - mean r) + (J_i - mean J) ds, in least
+// squares.
+struct ResidualSums {
+  void Add(const PhotometricResidual& residual) {
+    r += residual.difference;
+    j += residual.derivative;
+    rr += residual.difference * residual.difference;
+    jj += residual.derivative * residual.derivative;
+    rj += residual.difference * residual.derivative;
+    ++n;
+  }
+  double Variance() const { return rr / n - (r / n) * (r / n); }
+  // sum (J_i - mean J)^2 ((degC/m)^2): the step's normal equation.
+  double Information() const { return jj - j * j / n; }
+  double Step() const { return -(rj - r * j / n) / Information(); }
+
+  double r = 0., j = 0., rr = 0., jj = 0., rj = 0.;
+  int n = 0;
+};
+
+// A frame's shift after Gauss-Newton, with the variance and information of
+// its residuals where the last step started, and the shifts its two halves
+// take from there with a step of their own.
+struct RefinedShift {
+  double shift = 0.;
+  double variance = 0.;
+  double information = 0.;
+  int num_points = 0;
+  double half_shifts[2] = {0., 0.};
+};
+
+// The window is searched with every kSearchStride-th point (see
+// RegisterAlong).
+constexpr size_t kSearchStride = 2;
+
+// Gauss-Newton from the parabola's shift: the cost is a sum of squares of
+// residuals linear within a voxel, so one step lands at its minimum and a
+// second measures the residuals there.
+constexpr int kGaussNewtonSteps = 2;
+
+// Refines 'shift' for 'points', of which 'in_second_half[i]' says the half
+// along the direction. nullopt when fewer than 'min_points' (half as many
+// for a half) overlap the map, or the information vanishes.
+std::optional<RefinedShift> RefineShift(
+    const std::vector<const TexturePoint*>& points,
+    const std::vector<bool>& in_second_half, const WallTextureMap& map,
+    const Eigen::Vector2f& along, const double shift, const int min_points) {
+  RefinedShift refined;
+  refined.shift = shift;
+  for (int iteration = 0; iteration < kGaussNewtonSteps; ++iteration) {
+    ResidualSums frame;
+    ResidualSums halves[2];
+    for (size_t i = 0; i < points.size(); ++i) {
+      const std::optional<PhotometricResidual> residual =
+          EvaluatePhotometricResidual(*points[i], map, along, refined.shift);
+      if (!residual.has_value()) continue;
+      frame.Add(*residual);
+      halves[in_second_half[i] ? 1 : 0].Add(*residual);
+    }
+    if (frame.n < min_points || !(frame.Information() > 0.)) {
+      return std::nullopt;
+    }
+    if (iteration + 1 == kGaussNewtonSteps) {
+      for (int h = 0; h < 2; ++h) {
+        if (halves[h].n < min_points / 2 || !(halves[h].Information() > 0.)) {
+          return std::nullopt;
+        }
+        refined.half_shifts[h] = refined.shift + halves[h].Step();
+      }
+      refined.variance = frame.Variance();
+      refined.information = frame.Information();
+      refined.num_points = frame.n;
+    }
+    refined.shift += frame.Step();
+  }
+  return refined;
 }
 
 }  // namespace
@@ -133,15 +225,43 @@ std::optional<AlongRegistration> RegisterAlong(
           : 1;
   std::vector<const TexturePoint*> used;
   for (size_t i = 0; i < usable.size(); i += stride) used.push_back(usable[i]);
-  const int num_steps = static_cast<int>(
-      std::floor(options.search_half_width() / options.search_step()));
+  const double step = map.voxel_size();
+  const int num_steps =
+      static_cast<int>(std::floor(options.search_half_width() / step));
   if (num_steps < 1) return std::nullopt;
-  const ShiftedDifferences differences(used, map, along, options.search_step(),
-                                       num_steps);
-  std::vector<int> all(used.size());
-  for (size_t i = 0; i < used.size(); ++i) all[i] = static_cast<int>(i);
+  // The frame's halves along the direction. The difference of their shifts
+  // shows what the information cannot, a texture too weak for the frame's
+  // systematic errors (a rail's columns, parallax, tilt) and the correlation
+  // of neighbouring points. Independent halves of standard deviation sigma_h
+  // differ by sqrt(2) sigma_h, the whole frame has sigma_h / sqrt(2): half
+  // their difference estimates the frame's.
+  std::vector<std::pair<float, int>> by_position;
+  by_position.reserve(used.size());
+  for (size_t i = 0; i < used.size(); ++i) {
+    by_position.emplace_back(along.dot(used[i]->position.head<2>()),
+                             static_cast<int>(i));
+  }
+  std::sort(by_position.begin(), by_position.end());
+  std::vector<bool> in_second_half(used.size(), false);
+  for (size_t rank = 0; rank < by_position.size(); ++rank) {
+    in_second_half[by_position[rank].second] = 2 * rank >= by_position.size();
+  }
+  // The window's search has only to find the basin of the cost, which every
+  // kSearchStride-th point finds as well; Gauss-Newton uses them all.
+  std::vector<const TexturePoint*> searched;
+  std::vector<int> all;
+  std::vector<int> halves[2];
+  for (size_t i = 0; i < used.size(); i += kSearchStride) {
+    all.push_back(static_cast<int>(searched.size()));
+    halves[in_second_half[i] ? 1 : 0].push_back(
+        static_cast<int>(searched.size()));
+    searched.push_back(used[i]);
+  }
+  const int search_min_points = options.min_points() / kSearchStride;
+
+  const ShiftedDifferences differences(searched, map, along, step, num_steps);
   std::optional<AlongRegistration> result =
-      SearchAlong(differences, all, options.min_points());
+      SearchWindow(differences, all, search_min_points);
   if (!result.has_value()) return std::nullopt;
   // On a thermally flat wall the temperature differences are the camera's
   // noise at every shift, and the best shift is where the noise happened to
@@ -152,34 +272,28 @@ std::optional<AlongRegistration> RegisterAlong(
         (1. - kMinExplainedVariance) * result->mean_variance)) {
     return std::nullopt;
   }
-
-  // The same search on the frame's two halves along the direction: their
-  // difference shows what the curvature cannot, a texture too weak for the
-  // frame's systematic errors (a rail's columns, parallax, tilt) and the
-  // correlation of neighbouring points. Independent halves of standard
-  // deviation sigma_h differ by sqrt(2) sigma_h, the whole frame has
-  // sigma_h / sqrt(2): half their difference estimates the frame's.
-  std::vector<std::pair<float, int>> by_position;
-  by_position.reserve(used.size());
-  for (size_t i = 0; i < used.size(); ++i) {
-    by_position.emplace_back(along.dot(used[i]->position.head<2>()),
-                             static_cast<int>(i));
+  // Each half searched alone must find the frame's basin: else the texture
+  // repeats, or is too weak, for one shift to explain both.
+  for (const std::vector<int>& half : halves) {
+    const std::optional<AlongRegistration> found =
+        SearchWindow(differences, half, search_min_points / 2);
+    if (!found.has_value() || std::abs(found->shift - result->shift) > step) {
+      return std::nullopt;
+    }
   }
-  std::sort(by_position.begin(), by_position.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<int> halves[2];
-  for (size_t i = 0; i < by_position.size(); ++i) {
-    halves[2 * i < by_position.size() ? 0 : 1].push_back(by_position[i].second);
+  const std::optional<RefinedShift> refined = RefineShift(
+      used, in_second_half, map, along, result->shift, options.min_points());
+  // A refinement that leaves the best step's neighbourhood found another
+  // basin of the cost: the frame is ambiguous.
+  if (!refined.has_value() || std::abs(refined->shift - result->shift) > step) {
+    return std::nullopt;
   }
-  double half_shifts[2];
-  for (int h = 0; h < 2; ++h) {
-    const std::optional<AlongRegistration> half =
-        SearchAlong(differences, halves[h], options.min_points() / 2);
-    if (!half.has_value()) return std::nullopt;
-    half_shifts[h] = half->shift;
-  }
+  result->shift = refined->shift;
+  result->residual_variance = refined->variance;
+  result->num_points = refined->num_points;
   result->shift_stddev = std::max(
-      result->shift_stddev, 0.5 * std::abs(half_shifts[0] - half_shifts[1]));
+      std::sqrt(std::max(refined->variance, 1e-12) / refined->information),
+      0.5 * std::abs(refined->half_shifts[0] - refined->half_shifts[1]));
   return result;
 }
 

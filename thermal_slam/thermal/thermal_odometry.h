@@ -23,22 +23,39 @@ struct AlongRegistration {
   double mean_variance = 0.;
 };
 
+// One wall point's photometric residual at a shift s along a direction d:
+// the temperature difference T - map(p + s d) (degC) and its derivative in
+// s, -grad map(p + s d) . d (degC/m).
+struct PhotometricResidual {
+  double difference = 0.;
+  double derivative = 0.;
+};
+
+// 'point''s residual at 'shift' (m) along 'along' (unit, horizontal);
+// nullopt where the map holds no value.
+std::optional<PhotometricResidual> EvaluatePhotometricResidual(
+    const TexturePoint& point, const WallTextureMap& map,
+    const Eigen::Vector2f& along, double shift);
+
 // Thermal odometry (issue #26): where the laser fixes nothing along
 // 'direction' (unit, horizontal), the frame's wall points ('points', placed
-// with the laser's pose) are slid along it by s in
-// [-search_half_width, search_half_width], in steps of search_step, and the s
-// is kept that minimises the variance of T_i - map(p_i + s * direction) over
-// the points the map holds a value for (the variance, not the mean square:
-// a camera offset between frames does not move it). A parabola through the
-// best step and its neighbours refines s. Only points on walls along the
-// direction are used ('normals', horizontal, one per point: |n . d| <= 0.5).
-// shift_stddev is the larger of sqrt(2 sigma^2 / (n c)), with sigma^2 the
-// best variance, n the points and c the cost's curvature (Gauss-Newton: a sum
-// of squares' second derivative is twice its gradients' sum of squares), and
-// half the difference between the shifts of the frame's two halves along the
-// direction, searched alike. nullopt when fewer than min_points points (half
-// as many for a half) overlap the map at some step, when the best step is at
-// the window's edge, or when the frame is thermally flat: the cost does not
+// with the laser's pose) are slid along it by s, and the s is kept that
+// minimises the variance of T_i - map(p_i + s * direction) over the points
+// the map holds a value for (the variance, not the mean square: a camera
+// offset between frames does not move it). The cost is searched over
+// [-search_half_width, search_half_width] in steps of the map's voxel (its
+// interpolation is linear between voxel centres), a parabola through the
+// best step and its neighbours starts Gauss-Newton on the photometric
+// residuals, which refines s. Only points on walls along the direction are
+// used ('normals', horizontal, one per point: |n . d| <= 0.5).
+// shift_stddev is the larger of sqrt(sigma^2 / H), with sigma^2 the
+// residuals' variance and H the Gauss-Newton information sum (J_i - mean
+// J)^2, and half the difference between the shifts the frame's two halves
+// along the direction take with a Gauss-Newton step of their own from where
+// the frame's last step started. nullopt when fewer than min_points points
+// (half as many for a half) overlap the map at some step, when the best
+// step is at the window's edge, when the refinement leaves the best step's
+// neighbourhood, or when the frame is thermally flat: the cost does not
 // curve up around the best step, or the best shift explains less than half
 // of the variance averaged over the window (the rest is the camera's noise).
 std::optional<AlongRegistration> RegisterAlong(

@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "opencv2/core/mat.hpp"
+#include "thermal_slam/thermal/camera_projector.h"
+#include "thermal_slam/thermal/thermal_cloud.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -19,7 +22,6 @@ proto::ThermalOdometryOptions Options() {
   options.set_max_voxels(1000000);
   options.set_max_range(3.);
   options.set_search_half_width(0.15);
-  options.set_search_step(0.01);
   options.set_max_points(3000);
   options.set_min_points(200);
   options.set_max_shift_stddev(0.005);
@@ -111,6 +113,157 @@ TEST(ThermalOdometryTest, CameraNoiseOnAFlatWallFixesNothing) {
     EXPECT_NEAR(found->shift, truth, 0.005) << truth;
   }
   EXPECT_EQ(flat_fixes, 0);
+}
+
+// Rendered frames, through the plugin's projection (thermal_cloud.h): a
+// camera at the laser looks along x at a wall at x = kWallDistance (optical
+// z = x, x = -y, y = -z), 160 x 120 at f = 100 px, so a pixel spans 1.5 cm of
+// the wall. The robot moves along the wall, along y.
+constexpr double kWallDistance = 1.5;
+
+CameraProjector Camera() {
+  sensor::CameraCalibration calibration;
+  calibration.width = 160;
+  calibration.height = 120;
+  calibration.K << 100., 0., 80., 0., 100., 60., 0., 0., 1.;
+  return *CameraProjector::Create(calibration);
+}
+
+proto::ThermalProjectionOptions ProjectionOptions() {
+  proto::ThermalProjectionOptions options;
+  options.set_max_image_time_offset_s(0.1);
+  options.set_max_viewing_range(10.);
+  options.set_max_incidence_angle(75. * M_PI / 180.);
+  options.set_border_pixels(1.);
+  options.set_occlusion_splat_size(0.08);
+  options.set_occlusion_depth_tolerance(0.15);
+  options.set_occlusion_relative_depth_tolerance(0.03);
+  options.set_normal_estimation_half_window(3);
+  options.set_normal_estimation_radius(0.15);
+  return options;
+}
+
+proto::WallExtrusionOptions ExtrusionOptions() {
+  proto::WallExtrusionOptions options;
+  options.set_vertical_spacing(0.05);
+  options.set_floor_ceiling_margin(0.05);
+  options.set_min_range(0.3);
+  options.set_max_range(12.);
+  return options;
+}
+
+// The frame of a camera at y = 'camera_y': each pixel reads the texture
+// (along the wall, height) where its ray meets the wall, plus 50 mK of noise.
+cv::Mat RenderWall(double camera_y, const Texture& texture,
+                   std::mt19937* noise) {
+  std::normal_distribution<float> netd(0.f, 0.05f);
+  cv::Mat image(120, 160, CV_32FC1);
+  for (int v = 0; v < 120; ++v) {
+    for (int u = 0; u < 160; ++u) {
+      const double y = camera_y - kWallDistance * (u - 80.) / 100.;
+      const double z = -kWallDistance * (v - 60.) / 100.;
+      image.at<float>(v, u) = texture(y, z) + netd(*noise);
+    }
+  }
+  return image;
+}
+
+// The wall points of the frame a camera at y = 'camera_y' sees, with the
+// laser's returns of the wall every centimetre, placed at y = 'placed_y'.
+std::vector<TexturePoint> RenderedFrame(double camera_y, double placed_y,
+                                        const Texture& texture,
+                                        std::mt19937* noise,
+                                        std::vector<Eigen::Vector2f>* normals) {
+  sensor::PointCloud returns;
+  for (double y = -3.; y <= 3.; y += 0.01) {
+    returns.emplace_back(kWallDistance, y - camera_y, 0.f);
+  }
+  const common::Rigid3d camera_from_node =
+      common::Rigid3d(Eigen::Vector3d::Zero(),
+                      Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5))
+          .inverse();
+  const ThermalCloud cloud = ComputeThermalCloud(
+      ComputeWallColumns(returns, ExtrusionOptions(), ProjectionOptions()),
+      ExtrusionHeights(0.4, 3.0, ExtrusionOptions()), camera_from_node,
+      Camera(), RenderWall(camera_y, texture, noise), ProjectionOptions());
+  std::vector<TexturePoint> points;
+  normals->clear();
+  for (const ThermalPoint& point : cloud.points) {
+    points.push_back({point.position + Eigen::Vector3f(0.f, placed_y, 0.f),
+                      point.temperature});
+    normals->push_back(point.normal);
+  }
+  return points;
+}
+
+TEST(ThermalOdometryTest, FindsASubPixelShiftBetweenTwoRenderedFrames) {
+  std::mt19937 noise(3);
+  std::vector<Eigen::Vector2f> normals;
+  WallTextureMap map(0.02, 1000000);
+  map.Insert(RenderedFrame(0., 0., Patchy, &noise, &normals), 1.);
+  // The second frame 0.25 m on, placed with a prediction that is 'truth'
+  // (under a pixel's 1.5 cm) short of it: found to a tenth of a pixel.
+  for (const double truth : {0.0137, -0.0062, 0.0041}) {
+    const std::vector<TexturePoint> frame =
+        RenderedFrame(0.25, 0.25 - truth, Patchy, &noise, &normals);
+    ASSERT_GT(frame.size(), 1000u);
+    const std::optional<AlongRegistration> found =
+        RegisterAlong(frame, normals, map, Eigen::Vector2d::UnitY(), Options());
+    ASSERT_TRUE(found.has_value()) << truth;
+    EXPECT_NEAR(found->shift, truth, 0.0015) << truth;
+    EXPECT_LT(found->shift_stddev, 0.005) << truth;
+  }
+  // The same frames of a flat wall: no shift.
+  const Texture flat = [](float, float) { return 20.f; };
+  WallTextureMap flat_map(0.02, 1000000);
+  flat_map.Insert(RenderedFrame(0., 0., flat, &noise, &normals), 1.);
+  const std::vector<TexturePoint> frame =
+      RenderedFrame(0.25, 0.25 - 0.0137, flat, &noise, &normals);
+  EXPECT_FALSE(RegisterAlong(frame, normals, flat_map, Eigen::Vector2d::UnitY(),
+                             Options())
+                   .has_value());
+}
+
+TEST(ThermalOdometryTest, PhotometricJacobianIsTheNumericalDerivative) {
+  WallTextureMap map(0.02, 1000000);
+  map.Insert(Wall(0.f, 4.f, 0.f, Patchy), 1.);
+  // Along the wall, and slanted across it (the map's gradient across the
+  // one-voxel wall takes part).
+  for (const Eigen::Vector2f& along :
+       {Eigen::Vector2f(1.f, 0.f), Eigen::Vector2f(0.96f, 0.28f)}) {
+    const double h = 1e-4;
+    int num_checked = 0;
+    for (const TexturePoint& point : Wall(1.f, 3.f, 0.f, Patchy)) {
+      for (const double shift : {-0.037, 0.0113, 0.08}) {
+        // Away from the voxel-centre lines, where the derivative jumps.
+        const Eigen::Vector2f at =
+            point.position.head<2>() + static_cast<float>(shift) * along;
+        bool near_a_jump = false;
+        for (int axis = 0; axis < 2; ++axis) {
+          const double f = at[axis] / 0.02 - 0.5;
+          const double fraction = f - std::floor(f);
+          near_a_jump |= fraction < 0.02 || fraction > 0.98;
+        }
+        if (near_a_jump) continue;
+        const std::optional<PhotometricResidual> residual =
+            EvaluatePhotometricResidual(point, map, along, shift);
+        const std::optional<PhotometricResidual> ahead =
+            EvaluatePhotometricResidual(point, map, along, shift + h);
+        const std::optional<PhotometricResidual> behind =
+            EvaluatePhotometricResidual(point, map, along, shift - h);
+        if (!residual.has_value() || !ahead.has_value() ||
+            !behind.has_value()) {
+          continue;
+        }
+        const double numerical =
+            (ahead->difference - behind->difference) / (2. * h);
+        ASSERT_NEAR(residual->derivative, numerical, 0.05)
+            << point.position.transpose() << " shift " << shift;
+        ++num_checked;
+      }
+    }
+    EXPECT_GT(num_checked, 10000) << along.transpose();
+  }
 }
 
 TEST(ThermalOdometryTest, NeedsOverlapAndAWallAlongTheDirection) {

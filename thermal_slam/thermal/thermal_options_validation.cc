@@ -169,15 +169,14 @@ absl::Status ValidateOdometry(const proto::ThermalOdometryOptions& o) {
                    {{"voxel_size", o.voxel_size()},
                     {"max_range", o.max_range()},
                     {"search_half_width", o.search_half_width()},
-                    {"search_step", o.search_step()},
                     {"max_shift_stddev", o.max_shift_stddev()}},
                    /*positive=*/true),
-       o.search_step() <= o.search_half_width()
+       o.voxel_size() <= o.search_half_width()
            ? absl::OkStatus()
            : absl::InvalidArgumentError(absl::StrCat(
-                 "odometry.search_step: expected metres <= "
-                 "thermal.odometry.search_half_width (",
-                 o.search_half_width(), "), got ", o.search_step())),
+                 "odometry.search_half_width: expected metres >= "
+                 "thermal.odometry.voxel_size (the search's step, ",
+                 o.voxel_size(), "), got ", o.search_half_width())),
        CheckAtLeast("odometry.max_voxels", o.max_voxels(), 1),
        CheckAtLeast("odometry.min_points", o.min_points(), 1),
        CheckAtLeast("odometry.max_points", o.max_points(), o.min_points())});

@@ -61,8 +61,8 @@ void WallTextureMap::ForgetOldest() {
   });
 }
 
-template <typename FindVoxel>
-std::optional<float> WallTextureMap::Interpolate(
+template <bool kWithGradient, typename FindVoxel>
+std::optional<WallTextureMap::ValueAndGradient> WallTextureMap::Interpolate(
     const Eigen::Vector3f& position, FindVoxel&& find_voxel) const {
   // Voxel centres at (i + 1/2) * voxel_size: interpolate between the two
   // centres around the position along x and y.
@@ -75,17 +75,41 @@ std::optional<float> WallTextureMap::Interpolate(
   const double ay = fy - y0;
   double weight_sum = 0.;
   double value_sum = 0.;
+  // d/d(ax) and d/d(ay) of both sums, for the gradient.
+  double weight_dx = 0., weight_dy = 0., value_dx = 0., value_dy = 0.;
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {
       const Voxel* const voxel = find_voxel(Key(x0 + dx, y0 + dy, z));
       if (voxel == nullptr) continue;
-      const double weight = (dx ? ax : 1. - ax) * (dy ? ay : 1. - ay);
+      const double weight_x = dx ? ax : 1. - ax;
+      const double weight_y = dy ? ay : 1. - ay;
+      const double weight = weight_x * weight_y;
       weight_sum += weight;
       value_sum += weight * voxel->temperature_sum / voxel->count;
+      if (kWithGradient) {
+        const double mean = voxel->temperature_sum / voxel->count;
+        const double d_weight_x = (dx ? 1. : -1.) * weight_y;
+        const double d_weight_y = (dy ? 1. : -1.) * weight_x;
+        weight_dx += d_weight_x;
+        weight_dy += d_weight_y;
+        value_dx += d_weight_x * mean;
+        value_dy += d_weight_y * mean;
+      }
     }
   }
   if (weight_sum < 0.25) return std::nullopt;
-  return static_cast<float>(value_sum / weight_sum);
+  ValueAndGradient result;
+  result.value = static_cast<float>(value_sum / weight_sum);
+  if (kWithGradient) {
+    // The quotient rule on value_sum / weight_sum, and d(ax)/dx = 1 / voxel.
+    const double scale = 1. / (weight_sum * weight_sum * voxel_size_);
+    result.gradient =
+        Eigen::Vector2d(value_dx * weight_sum - value_sum * weight_dx,
+                        value_dy * weight_sum - value_sum * weight_dy)
+            .cast<float>() *
+        static_cast<float>(scale);
+  }
+  return result;
 }
 
 const WallTextureMap::Voxel* WallTextureMap::Find(const uint64_t key) const {
@@ -95,7 +119,16 @@ const WallTextureMap::Voxel* WallTextureMap::Find(const uint64_t key) const {
 
 std::optional<float> WallTextureMap::Lookup(
     const Eigen::Vector3f& position) const {
-  return Interpolate(position, [this](uint64_t key) { return Find(key); });
+  const std::optional<ValueAndGradient> found =
+      Interpolate<false>(position, [this](uint64_t key) { return Find(key); });
+  if (!found.has_value()) return std::nullopt;
+  return found->value;
+}
+
+std::optional<WallTextureMap::ValueAndGradient>
+WallTextureMap::LookupWithGradient(const Eigen::Vector3f& position) const {
+  return Interpolate<true>(position,
+                           [this](uint64_t key) { return Find(key); });
 }
 
 void WallTextureMap::LookupAtOffsets(
@@ -120,7 +153,10 @@ void WallTextureMap::LookupAtOffsets(
   values->clear();
   values->reserve(offsets.size());
   for (const Eigen::Vector3f& offset : offsets) {
-    values->push_back(Interpolate(position + offset, find_voxel));
+    const std::optional<ValueAndGradient> found =
+        Interpolate<false>(position + offset, find_voxel);
+    values->push_back(found.has_value() ? std::optional<float>(found->value)
+                                        : std::nullopt);
   }
 }
 

@@ -37,6 +37,15 @@ class WallTextureMap {
   // interpolates along itself). nullopt when those hold less than a quarter
   // of the weight.
   std::optional<float> Lookup(const Eigen::Vector3f& position) const;
+  // Lookup's value and its gradient in the horizontal plane (degC/m): the
+  // derivative of the renormalised bilinear interpolation, exact inside the
+  // 2 x 2 voxels around 'position' (it jumps where their set changes).
+  struct ValueAndGradient {
+    float value = 0.f;
+    Eigen::Vector2f gradient = Eigen::Vector2f::Zero();
+  };
+  std::optional<ValueAndGradient> LookupWithGradient(
+      const Eigen::Vector3f& position) const;
   // Lookup at 'position' + each of 'offsets', in order: the same values, but
   // each voxel is searched once for all nearby offsets (thermal odometry's
   // search window).
@@ -55,10 +64,11 @@ class WallTextureMap {
   };
   static uint64_t Key(int64_t x, int64_t y, int64_t z);
   const Voxel* Find(uint64_t key) const;  // nullptr if empty
-  // Lookup's interpolation, with 'find_voxel(key)' for Find.
-  template <typename FindVoxel>
-  std::optional<float> Interpolate(const Eigen::Vector3f& position,
-                                   FindVoxel&& find_voxel) const;
+  // Lookup's interpolation, with 'find_voxel(key)' for Find; the gradient
+  // only if kWithGradient.
+  template <bool kWithGradient, typename FindVoxel>
+  std::optional<ValueAndGradient> Interpolate(const Eigen::Vector3f& position,
+                                              FindVoxel&& find_voxel) const;
   // Forgets the voxels seen longest ago, half of them.
   void ForgetOldest();
 

@@ -77,6 +77,63 @@ TEST(WallTextureMapTest, LookupAtOffsetsGivesLookupsValues) {
   EXPECT_LT(num_found, 3 * static_cast<int>(offsets.size()));
 }
 
+// Whether 'position' is at least 'margin' (m) from the lines through the
+// voxel centres, where the interpolation's set of voxels changes and its
+// gradient jumps.
+bool InsideAnInterpolationCell(const Eigen::Vector3f& position,
+                               double voxel_size, double margin) {
+  for (int axis = 0; axis < 2; ++axis) {
+    const double f = position[axis] / voxel_size - 0.5;
+    const double fraction = f - std::floor(f);
+    if (fraction < margin / voxel_size || fraction > 1. - margin / voxel_size) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(WallTextureMapTest, GradientIsTheNumericalDerivative) {
+  // A diagonal wall two voxels thick with a ragged edge, so that the
+  // renormalisation over the voxels present takes part.
+  const double voxel = 0.02;
+  WallTextureMap map(voxel, 100000);
+  std::vector<TexturePoint> wall;
+  for (int i = 0; i < 400; ++i) {
+    const float t = 0.005f * i;
+    for (const float across : {0.f, 0.013f, 0.027f * (i % 3 == 0)}) {
+      const Eigen::Vector3f position(t, 0.6f * t + across, 0.31f);
+      wall.push_back({position, 20.f + std::sin(9.f * t) + 3.f * across});
+    }
+  }
+  map.Insert(wall, 1.);
+  const double h = 1e-4;
+  int num_checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const float t = 0.00097f * i;
+    const Eigen::Vector3f position(t, 0.6f * t + 0.011f * std::sin(7.f * t),
+                                   0.31f);
+    if (!InsideAnInterpolationCell(position, voxel, 2. * h)) continue;
+    const std::optional<WallTextureMap::ValueAndGradient> found =
+        map.LookupWithGradient(position);
+    ASSERT_EQ(found.has_value(), map.Lookup(position).has_value()) << i;
+    if (!found.has_value()) continue;
+    EXPECT_EQ(found->value, *map.Lookup(position)) << i;
+    for (int axis = 0; axis < 2; ++axis) {
+      Eigen::Vector3f delta = Eigen::Vector3f::Zero();
+      delta[axis] = static_cast<float>(h);
+      const std::optional<float> ahead = map.Lookup(position + delta);
+      const std::optional<float> behind = map.Lookup(position - delta);
+      // At the edge of the voxels' weight the value ends.
+      if (!ahead.has_value() || !behind.has_value()) continue;
+      const double numerical = (*ahead - *behind) / (2. * h);
+      // float values over 2 h: ~1e-6 degC / 2e-4 m of rounding.
+      EXPECT_NEAR(found->gradient[axis], numerical, 0.05) << i << " " << axis;
+      ++num_checked;
+    }
+  }
+  EXPECT_GT(num_checked, 2000);
+}
+
 TEST(WallTextureMapTest, ForgetsTheOldestHalfBeyondItsSize) {
   WallTextureMap map(0.1, 10);
   for (int i = 0; i < 11; ++i) {
