@@ -6,32 +6,16 @@
 
 #include "gtest/gtest.h"
 #include "proto/thermal_options.pb.h"
+#include "thermal_slam/thermal/thermal_projection_for_testing.h"
 
 namespace thermal_slam {
 namespace thermal {
 namespace {
 
-proto::ThermalProjectionOptions ProjectionOptions() {
-  proto::ThermalProjectionOptions options;
-  options.set_max_image_time_offset_s(0.1);
-  options.set_max_viewing_range(10.);
-  options.set_max_incidence_angle(80. * M_PI / 180.);
-  options.set_border_pixels(1.);
-  options.set_occlusion_splat_size(0.08);
-  options.set_occlusion_depth_tolerance(0.15);
-  options.set_occlusion_relative_depth_tolerance(0.03);
-  options.set_normal_estimation_half_window(3);
-  options.set_normal_estimation_radius(0.15);
-  return options;
-}
+using testing::ExtrusionOptions;
 
-proto::WallExtrusionOptions ExtrusionOptions() {
-  proto::WallExtrusionOptions options;
-  options.set_vertical_spacing(0.05);
-  options.set_floor_ceiling_margin(0.05);
-  options.set_min_range(0.3);
-  options.set_max_range(12.);
-  return options;
+proto::ThermalProjectionOptions ProjectionOptions() {
+  return testing::ProjectionOptions(/*max_incidence_angle_deg=*/80.);
 }
 
 // 160 x 120, f = 100 px, looking along the laser's x axis, slightly turned

@@ -4,55 +4,22 @@
 
 #include "gtest/gtest.h"
 #include "proto/thermal_options.pb.h"
+#include "thermal_slam/thermal/thermal_projection_for_testing.h"
 
 namespace thermal_slam {
 namespace thermal {
 namespace {
+
+using testing::Camera;
+using testing::CameraFromNode;
+using testing::ExtrusionOptions;
+using testing::ProjectionOptions;
 
 constexpr double kColumnX = 2.;
 constexpr double kColumnHalfWidth = 0.2;
 constexpr double kWallX = 5.;
 constexpr float kColumnTemperature = 40.f;
 constexpr float kWallTemperature = 20.f;
-
-proto::ThermalProjectionOptions ProjectionOptions() {
-  proto::ThermalProjectionOptions options;
-  options.set_max_image_time_offset_s(0.1);
-  options.set_max_viewing_range(10.);
-  options.set_max_incidence_angle(75. * M_PI / 180.);
-  options.set_border_pixels(1.);
-  options.set_occlusion_splat_size(0.08);
-  options.set_occlusion_depth_tolerance(0.15);
-  options.set_occlusion_relative_depth_tolerance(0.03);
-  options.set_normal_estimation_half_window(3);
-  options.set_normal_estimation_radius(0.15);
-  return options;
-}
-
-proto::WallExtrusionOptions ExtrusionOptions() {
-  proto::WallExtrusionOptions options;
-  options.set_vertical_spacing(0.05);
-  options.set_floor_ceiling_margin(0.05);
-  options.set_min_range(0.3);
-  options.set_max_range(12.);
-  return options;
-}
-
-// A camera at the laser looking along the laser's x axis (optical z = x,
-// optical x = -y, optical y = -z), 160 x 120, f = 100 px.
-CameraProjector Camera() {
-  sensor::CameraCalibration calibration;
-  calibration.width = 160;
-  calibration.height = 120;
-  calibration.K << 100., 0., 80., 0., 100., 60., 0., 0., 1.;
-  return *CameraProjector::Create(calibration);
-}
-
-common::Rigid3d CameraFromNode() {
-  const common::Rigid3d laser_from_camera(
-      Eigen::Vector3d::Zero(), Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5));
-  return laser_from_camera.inverse();
-}
 
 // What the camera sees: the column's front face (x = 2, |y| <= 0.2) in front
 // of a wall at x = 5.

@@ -8,8 +8,8 @@
 
 #include "gtest/gtest.h"
 #include "opencv2/core/mat.hpp"
-#include "thermal_slam/thermal/camera_projector.h"
 #include "thermal_slam/thermal/thermal_cloud.h"
+#include "thermal_slam/thermal/thermal_projection_for_testing.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -121,37 +121,6 @@ TEST(ThermalOdometryTest, CameraNoiseOnAFlatWallFixesNothing) {
 // the wall. The robot moves along the wall, along y.
 constexpr double kWallDistance = 1.5;
 
-CameraProjector Camera() {
-  sensor::CameraCalibration calibration;
-  calibration.width = 160;
-  calibration.height = 120;
-  calibration.K << 100., 0., 80., 0., 100., 60., 0., 0., 1.;
-  return *CameraProjector::Create(calibration);
-}
-
-proto::ThermalProjectionOptions ProjectionOptions() {
-  proto::ThermalProjectionOptions options;
-  options.set_max_image_time_offset_s(0.1);
-  options.set_max_viewing_range(10.);
-  options.set_max_incidence_angle(75. * M_PI / 180.);
-  options.set_border_pixels(1.);
-  options.set_occlusion_splat_size(0.08);
-  options.set_occlusion_depth_tolerance(0.15);
-  options.set_occlusion_relative_depth_tolerance(0.03);
-  options.set_normal_estimation_half_window(3);
-  options.set_normal_estimation_radius(0.15);
-  return options;
-}
-
-proto::WallExtrusionOptions ExtrusionOptions() {
-  proto::WallExtrusionOptions options;
-  options.set_vertical_spacing(0.05);
-  options.set_floor_ceiling_margin(0.05);
-  options.set_min_range(0.3);
-  options.set_max_range(12.);
-  return options;
-}
-
 // The frame of a camera at y = 'camera_y': each pixel reads the texture
 // (along the wall, height) where its ray meets the wall, plus 50 mK of noise.
 cv::Mat RenderWall(double camera_y, const Texture& texture,
@@ -178,14 +147,12 @@ std::vector<TexturePoint> RenderedFrame(double camera_y, double placed_y,
   for (double y = -3.; y <= 3.; y += 0.01) {
     returns.emplace_back(kWallDistance, y - camera_y, 0.f);
   }
-  const common::Rigid3d camera_from_node =
-      common::Rigid3d(Eigen::Vector3d::Zero(),
-                      Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5))
-          .inverse();
   const ThermalCloud cloud = ComputeThermalCloud(
-      ComputeWallColumns(returns, ExtrusionOptions(), ProjectionOptions()),
-      ExtrusionHeights(0.4, 3.0, ExtrusionOptions()), camera_from_node,
-      Camera(), RenderWall(camera_y, texture, noise), ProjectionOptions());
+      ComputeWallColumns(returns, testing::ExtrusionOptions(),
+                         testing::ProjectionOptions()),
+      ExtrusionHeights(0.4, 3.0, testing::ExtrusionOptions()),
+      testing::CameraFromNode(), testing::Camera(),
+      RenderWall(camera_y, texture, noise), testing::ProjectionOptions());
   std::vector<TexturePoint> points;
   normals->clear();
   for (const ThermalPoint& point : cloud.points) {
