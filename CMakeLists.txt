@@ -146,11 +146,11 @@ thermal_slam_add_module(sensor sensor
   TEST_DEPS opencv_imgcodecs)
 thermal_slam_add_module(mapping mapping
   DEPS thermal_slam_sensor Ceres::ceres)
-# MCAP chunk compression: by library name (like the ROS bag libraries), so the
-# installed package needs no find module for them.
+# MCAP chunk compression and nettle's SHA-256: by library name (like the ROS
+# bag libraries), so the installed package needs no find module for them.
 thermal_slam_add_module(io io
   DEPS thermal_slam_sensor thermal_slam_rosbag opencv_imgcodecs ZLIB::ZLIB
-       SQLite::SQLite3 zstd lz4)
+       SQLite::SQLite3 zstd lz4 nettle)
 thermal_slam_add_module(thermal_slam thermal_slam
   DEPS thermal_slam_mapping thermal_slam_io nanoflann::nanoflann gflags)
 

@@ -223,6 +223,7 @@ def thermal_slam_repositories():
     system_library(name = "zlib", pkg_config = ["zlib"])
     system_library(name = "zstd", pkg_config = ["libzstd"])
     system_library(name = "lz4", pkg_config = ["liblz4"])
+    system_library(name = "nettle", pkg_config = ["nettle"])
     system_library(name = "nanoflann")  # header only, in /usr/include
     system_library(
         name = "rosbag",

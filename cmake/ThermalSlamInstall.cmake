@@ -101,7 +101,7 @@ string(REGEX REPLACE "/$" "" THERMAL_SLAM_PC_PREFIX_FROM_PC_DIR
        "${THERMAL_SLAM_PC_PREFIX_FROM_PC_DIR}")
 string(JOIN " " THERMAL_SLAM_PC_REQUIRES
   protobuf eigen3 lua5.3 opencv4 libglog gflags sqlite3 zlib libzstd liblz4
-  nanoflann
+  nettle nanoflann
   absl_status absl_statusor absl_strings absl_str_format absl_synchronization
   absl_time absl_flat_hash_map absl_flat_hash_set
   roscpp_serialization rostime cpp_common console_bridge)

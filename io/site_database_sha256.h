@@ -1,6 +1,8 @@
 #ifndef THERMAL_SLAM_IO_SITE_DATABASE_SHA256_H_
 #define THERMAL_SLAM_IO_SITE_DATABASE_SHA256_H_
 
+#include <nettle/sha2.h>
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -10,9 +12,8 @@
 namespace thermal_slam {
 namespace io {
 
-// SHA-256 (FIPS 180-4), incremental. Written here because none of the
-// libraries we already link exposes it (OpenSSL/libcrypto is not a
-// dependency); it identifies state files in the site database.
+// SHA-256 (FIPS 180-4), incremental, by nettle: it identifies state files in
+// the site database.
 class Sha256 {
  public:
   Sha256();
@@ -21,12 +22,7 @@ class Sha256 {
   std::array<uint8_t, 32> Finish();
 
  private:
-  void ProcessBlock(const uint8_t* block);
-
-  std::array<uint32_t, 8> state_;
-  std::array<uint8_t, 64> buffer_;
-  size_t buffer_size_ = 0;
-  uint64_t total_bytes_ = 0;
+  sha256_ctx context_;
 };
 
 // Lower-case hex digest of 'bytes'.

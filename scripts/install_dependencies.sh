@@ -14,6 +14,8 @@ PACKAGES=(
   libsqlite3-dev zlib1g-dev
   # MCAP chunk compression (io/chunk_compression.cc).
   libzstd-dev liblz4-dev
+  # SHA-256 of state files (io/site_database_sha256.cc).
+  nettle-dev
   libopencv-dev
   # The Bazel build (scripts/bazel_test.sh), offline with Bazel 4.2.3.
   bazel-bootstrap
