@@ -148,60 +148,48 @@ struct ResidualSums {
   int n = 0;
 };
 
-// A frame's shift after Gauss-Newton, with the variance and information of
-// its residuals where the last step started, and the shifts its two halves
-// take from there with a step of their own.
+// A shift after Gauss-Newton, with the variance and information of the
+// residuals where the last step started.
 struct RefinedShift {
   double shift = 0.;
   double variance = 0.;
   double information = 0.;
   int num_points = 0;
-  double half_shifts[2] = {0., 0.};
 };
 
 // The window is searched with every kSearchStride-th point (see
 // RegisterAlong).
 constexpr size_t kSearchStride = 2;
 
-// Gauss-Newton from the parabola's shift: the cost is a sum of squares of
-// residuals linear within a voxel, so one step lands at its minimum and a
-// second measures the residuals there.
-constexpr int kGaussNewtonSteps = 2;
+// Gauss-Newton from a parabola's shift: the cost is a sum of squares of
+// residuals linear within a voxel, so one step lands near its minimum.
+// The frame takes a second to measure its residuals there.
+constexpr int kFrameGaussNewtonSteps = 2;
+constexpr int kHalfGaussNewtonSteps = 1;
 
-// Refines 'shift' for 'points', of which 'in_second_half[i]' says the half
-// along the direction. nullopt when fewer than 'min_points' (half as many
-// for a half) overlap the map, or the information vanishes.
+// Refines 'shift' for 'points' in 'num_steps' Gauss-Newton steps. nullopt
+// when fewer than 'min_points' overlap the map, or the information
+// vanishes.
 std::optional<RefinedShift> RefineShift(
-    const std::vector<const TexturePoint*>& points,
-    const std::vector<bool>& in_second_half, const WallTextureMap& map,
-    const Eigen::Vector2f& along, const double shift, const int min_points) {
+    const std::vector<const TexturePoint*>& points, const WallTextureMap& map,
+    const Eigen::Vector2f& along, const double shift, const int min_points,
+    const int num_steps) {
   RefinedShift refined;
   refined.shift = shift;
-  for (int iteration = 0; iteration < kGaussNewtonSteps; ++iteration) {
-    ResidualSums frame;
-    ResidualSums halves[2];
-    for (size_t i = 0; i < points.size(); ++i) {
+  for (int iteration = 0; iteration < num_steps; ++iteration) {
+    ResidualSums sums;
+    for (const TexturePoint* point : points) {
       const std::optional<PhotometricResidual> residual =
-          EvaluatePhotometricResidual(*points[i], map, along, refined.shift);
-      if (!residual.has_value()) continue;
-      frame.Add(*residual);
-      halves[in_second_half[i] ? 1 : 0].Add(*residual);
+          EvaluatePhotometricResidual(*point, map, along, refined.shift);
+      if (residual.has_value()) sums.Add(*residual);
     }
-    if (frame.n < min_points || !(frame.Information() > 0.)) {
+    if (sums.n < min_points || !(sums.Information() > 0.)) {
       return std::nullopt;
     }
-    if (iteration + 1 == kGaussNewtonSteps) {
-      for (int h = 0; h < 2; ++h) {
-        if (halves[h].n < min_points / 2 || !(halves[h].Information() > 0.)) {
-          return std::nullopt;
-        }
-        refined.half_shifts[h] = refined.shift + halves[h].Step();
-      }
-      refined.variance = frame.Variance();
-      refined.information = frame.Information();
-      refined.num_points = frame.n;
-    }
-    refined.shift += frame.Step();
+    refined.variance = sums.Variance();
+    refined.information = sums.Information();
+    refined.num_points = sums.n;
+    refined.shift += sums.Step();
   }
   return refined;
 }
@@ -229,12 +217,13 @@ std::optional<AlongRegistration> RegisterAlong(
   const int num_steps =
       static_cast<int>(std::floor(options.search_half_width() / step));
   if (num_steps < 1) return std::nullopt;
-  // The frame's halves along the direction. The difference of their shifts
-  // shows what the information cannot, a texture too weak for the frame's
-  // systematic errors (a rail's columns, parallax, tilt) and the correlation
-  // of neighbouring points. Independent halves of standard deviation sigma_h
-  // differ by sqrt(2) sigma_h, the whole frame has sigma_h / sqrt(2): half
-  // their difference estimates the frame's.
+  // The frame's halves along the direction, each searched and refined
+  // alone. The difference of their shifts shows what the information cannot,
+  // a texture too weak for the frame's systematic errors (a rail's columns,
+  // parallax, tilt) and the correlation of neighbouring points. Independent
+  // halves of standard deviation sigma_h differ by sqrt(2) sigma_h, the
+  // whole frame has sigma_h / sqrt(2): half their difference estimates the
+  // frame's.
   std::vector<std::pair<float, int>> by_position;
   by_position.reserve(used.size());
   for (size_t i = 0; i < used.size(); ++i) {
@@ -249,19 +238,22 @@ std::optional<AlongRegistration> RegisterAlong(
   // The window's search has only to find the basin of the cost, which every
   // kSearchStride-th point finds as well; Gauss-Newton uses them all.
   std::vector<const TexturePoint*> searched;
-  std::vector<int> all;
-  std::vector<int> halves[2];
-  for (size_t i = 0; i < used.size(); i += kSearchStride) {
-    all.push_back(static_cast<int>(searched.size()));
-    halves[in_second_half[i] ? 1 : 0].push_back(
-        static_cast<int>(searched.size()));
+  std::vector<int> searched_all;
+  std::vector<int> searched_halves[2];
+  std::vector<const TexturePoint*> halves[2];
+  for (size_t i = 0; i < used.size(); ++i) {
+    const int half = in_second_half[i] ? 1 : 0;
+    halves[half].push_back(used[i]);
+    if (i % kSearchStride != 0) continue;
+    searched_all.push_back(static_cast<int>(searched.size()));
+    searched_halves[half].push_back(static_cast<int>(searched.size()));
     searched.push_back(used[i]);
   }
   const int search_min_points = options.min_points() / kSearchStride;
 
   const ShiftedDifferences differences(searched, map, along, step, num_steps);
   std::optional<AlongRegistration> result =
-      SearchWindow(differences, all, search_min_points);
+      SearchWindow(differences, searched_all, search_min_points);
   if (!result.has_value()) return std::nullopt;
   // On a thermally flat wall the temperature differences are the camera's
   // noise at every shift, and the best shift is where the noise happened to
@@ -272,28 +264,31 @@ std::optional<AlongRegistration> RegisterAlong(
         (1. - kMinExplainedVariance) * result->mean_variance)) {
     return std::nullopt;
   }
-  // Each half searched alone must find the frame's basin: else the texture
-  // repeats, or is too weak, for one shift to explain both.
-  for (const std::vector<int>& half : halves) {
-    const std::optional<AlongRegistration> found =
-        SearchWindow(differences, half, search_min_points / 2);
-    if (!found.has_value() || std::abs(found->shift - result->shift) > step) {
-      return std::nullopt;
-    }
-  }
-  const std::optional<RefinedShift> refined = RefineShift(
-      used, in_second_half, map, along, result->shift, options.min_points());
+  const std::optional<RefinedShift> refined =
+      RefineShift(used, map, along, result->shift, options.min_points(),
+                  kFrameGaussNewtonSteps);
   // A refinement that leaves the best step's neighbourhood found another
   // basin of the cost: the frame is ambiguous.
   if (!refined.has_value() || std::abs(refined->shift - result->shift) > step) {
     return std::nullopt;
+  }
+  double half_shifts[2];
+  for (int h = 0; h < 2; ++h) {
+    const std::optional<AlongRegistration> found =
+        SearchWindow(differences, searched_halves[h], search_min_points / 2);
+    if (!found.has_value()) return std::nullopt;
+    const std::optional<RefinedShift> half =
+        RefineShift(halves[h], map, along, found->shift,
+                    options.min_points() / 2, kHalfGaussNewtonSteps);
+    if (!half.has_value()) return std::nullopt;
+    half_shifts[h] = half->shift;
   }
   result->shift = refined->shift;
   result->residual_variance = refined->variance;
   result->num_points = refined->num_points;
   result->shift_stddev = std::max(
       std::sqrt(std::max(refined->variance, 1e-12) / refined->information),
-      0.5 * std::abs(refined->half_shifts[0] - refined->half_shifts[1]));
+      0.5 * std::abs(half_shifts[0] - half_shifts[1]));
   return result;
 }
 

@@ -50,14 +50,14 @@ std::optional<PhotometricResidual> EvaluatePhotometricResidual(
 // used ('normals', horizontal, one per point: |n . d| <= 0.5).
 // shift_stddev is the larger of sqrt(sigma^2 / H), with sigma^2 the
 // residuals' variance and H the Gauss-Newton information sum (J_i - mean
-// J)^2, and half the difference between the shifts the frame's two halves
-// along the direction take with a Gauss-Newton step of their own from where
-// the frame's last step started. nullopt when fewer than min_points points
-// (half as many for a half) overlap the map at some step, when the best
-// step is at the window's edge, when the refinement leaves the best step's
-// neighbourhood, or when the frame is thermally flat: the cost does not
-// curve up around the best step, or the best shift explains less than half
-// of the variance averaged over the window (the rest is the camera's noise).
+// J)^2, and half the difference between the shifts of the frame's two
+// halves along the direction, each searched and refined alone. nullopt when
+// fewer than min_points points (half as many for a half) overlap the map at
+// some step, when the best step is at the window's edge, when the refinement
+// leaves the best step's neighbourhood, or when the frame is thermally flat:
+// the cost does not curve up around the best step, or the best shift explains
+// less than half of the variance averaged over the window (the rest is the
+// camera's noise).
 std::optional<AlongRegistration> RegisterAlong(
     const std::vector<TexturePoint>& points,
     const std::vector<Eigen::Vector2f>& normals, const WallTextureMap& map,
