@@ -10,6 +10,7 @@
 #include "opencv2/core/mat.hpp"
 #include "thermal_slam/thermal/thermal_cloud.h"
 #include "thermal_slam/thermal/thermal_projection_for_testing.h"
+#include "thermal_slam/thermal/wall_texture_map_for_testing.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -205,13 +206,7 @@ TEST(ThermalOdometryTest, PhotometricJacobianIsTheNumericalDerivative) {
         // Away from the voxel-centre lines, where the derivative jumps.
         const Eigen::Vector2f at =
             point.position.head<2>() + static_cast<float>(shift) * along;
-        bool near_a_jump = false;
-        for (int axis = 0; axis < 2; ++axis) {
-          const double f = at[axis] / 0.02 - 0.5;
-          const double fraction = f - std::floor(f);
-          near_a_jump |= fraction < 0.02 || fraction > 0.98;
-        }
-        if (near_a_jump) continue;
+        if (!testing::InsideAnInterpolationCell(at, 0.02, 0.0004)) continue;
         const std::optional<PhotometricResidual> residual =
             EvaluatePhotometricResidual(point, map, along, shift);
         const std::optional<PhotometricResidual> ahead =

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "thermal_slam/thermal/wall_texture_map_for_testing.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -77,21 +78,6 @@ TEST(WallTextureMapTest, LookupAtOffsetsGivesLookupsValues) {
   EXPECT_LT(num_found, 3 * static_cast<int>(offsets.size()));
 }
 
-// Whether 'position' is at least 'margin' (m) from the lines through the
-// voxel centres, where the interpolation's set of voxels changes and its
-// gradient jumps.
-bool InsideAnInterpolationCell(const Eigen::Vector3f& position,
-                               double voxel_size, double margin) {
-  for (int axis = 0; axis < 2; ++axis) {
-    const double f = position[axis] / voxel_size - 0.5;
-    const double fraction = f - std::floor(f);
-    if (fraction < margin / voxel_size || fraction > 1. - margin / voxel_size) {
-      return false;
-    }
-  }
-  return true;
-}
-
 TEST(WallTextureMapTest, GradientIsTheNumericalDerivative) {
   // A diagonal wall two voxels thick with a ragged edge, so that the
   // renormalisation over the voxels present takes part.
@@ -112,7 +98,10 @@ TEST(WallTextureMapTest, GradientIsTheNumericalDerivative) {
     const float t = 0.00097f * i;
     const Eigen::Vector3f position(t, 0.6f * t + 0.011f * std::sin(7.f * t),
                                    0.31f);
-    if (!InsideAnInterpolationCell(position, voxel, 2. * h)) continue;
+    if (!testing::InsideAnInterpolationCell(position.head<2>(), voxel,
+                                            2. * h)) {
+      continue;
+    }
     const std::optional<WallTextureMap::ValueAndGradient> found =
         map.LookupWithGradient(position);
     ASSERT_EQ(found.has_value(), map.Lookup(position).has_value()) << i;
