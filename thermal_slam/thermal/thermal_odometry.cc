@@ -194,6 +194,51 @@ std::optional<RefinedShift> RefineShift(
   return refined;
 }
 
+// A frame's points split for RegisterAlong: its two halves along the
+// direction, and every kSearchStride-th point (the window's search) with
+// the indices of those in each half.
+//
+// The halves are searched and refined alone. The difference of their
+// shifts shows what the information cannot, a texture too weak for the
+// frame's systematic errors (a rail's columns, parallax, tilt) and the
+// correlation of neighbouring points. Independent halves of standard
+// deviation sigma_h differ by sqrt(2) sigma_h, the whole frame has
+// sigma_h / sqrt(2): half their difference estimates the frame's. The
+// window's search has only to find the basin of the cost, which every
+// kSearchStride-th point finds as well; Gauss-Newton uses them all.
+struct FramePartition {
+  std::vector<const TexturePoint*> halves[2];
+  std::vector<const TexturePoint*> searched;
+  std::vector<int> searched_all;  // 0 .. searched.size() - 1
+  std::vector<int> searched_halves[2];
+};
+
+FramePartition PartitionFrame(const std::vector<const TexturePoint*>& used,
+                              const Eigen::Vector2f& along) {
+  std::vector<std::pair<float, int>> by_position;
+  by_position.reserve(used.size());
+  for (size_t i = 0; i < used.size(); ++i) {
+    by_position.emplace_back(along.dot(used[i]->position.head<2>()),
+                             static_cast<int>(i));
+  }
+  std::sort(by_position.begin(), by_position.end());
+  std::vector<bool> in_second_half(used.size(), false);
+  for (size_t rank = 0; rank < by_position.size(); ++rank) {
+    in_second_half[by_position[rank].second] = 2 * rank >= by_position.size();
+  }
+  FramePartition frame;
+  for (size_t i = 0; i < used.size(); ++i) {
+    const int half = in_second_half[i] ? 1 : 0;
+    frame.halves[half].push_back(used[i]);
+    if (i % kSearchStride != 0) continue;
+    frame.searched_all.push_back(static_cast<int>(frame.searched.size()));
+    frame.searched_halves[half].push_back(
+        static_cast<int>(frame.searched.size()));
+    frame.searched.push_back(used[i]);
+  }
+  return frame;
+}
+
 }  // namespace
 
 std::optional<AlongRegistration> RegisterAlong(
@@ -217,43 +262,13 @@ std::optional<AlongRegistration> RegisterAlong(
   const int num_steps =
       static_cast<int>(std::floor(options.search_half_width() / step));
   if (num_steps < 1) return std::nullopt;
-  // The frame's halves along the direction, each searched and refined
-  // alone. The difference of their shifts shows what the information cannot,
-  // a texture too weak for the frame's systematic errors (a rail's columns,
-  // parallax, tilt) and the correlation of neighbouring points. Independent
-  // halves of standard deviation sigma_h differ by sqrt(2) sigma_h, the
-  // whole frame has sigma_h / sqrt(2): half their difference estimates the
-  // frame's.
-  std::vector<std::pair<float, int>> by_position;
-  by_position.reserve(used.size());
-  for (size_t i = 0; i < used.size(); ++i) {
-    by_position.emplace_back(along.dot(used[i]->position.head<2>()),
-                             static_cast<int>(i));
-  }
-  std::sort(by_position.begin(), by_position.end());
-  std::vector<bool> in_second_half(used.size(), false);
-  for (size_t rank = 0; rank < by_position.size(); ++rank) {
-    in_second_half[by_position[rank].second] = 2 * rank >= by_position.size();
-  }
-  // The window's search has only to find the basin of the cost, which every
-  // kSearchStride-th point finds as well; Gauss-Newton uses them all.
-  std::vector<const TexturePoint*> searched;
-  std::vector<int> searched_all;
-  std::vector<int> searched_halves[2];
-  std::vector<const TexturePoint*> halves[2];
-  for (size_t i = 0; i < used.size(); ++i) {
-    const int half = in_second_half[i] ? 1 : 0;
-    halves[half].push_back(used[i]);
-    if (i % kSearchStride != 0) continue;
-    searched_all.push_back(static_cast<int>(searched.size()));
-    searched_halves[half].push_back(static_cast<int>(searched.size()));
-    searched.push_back(used[i]);
-  }
+  const FramePartition frame = PartitionFrame(used, along);
   const int search_min_points = options.min_points() / kSearchStride;
 
-  const ShiftedDifferences differences(searched, map, along, step, num_steps);
+  const ShiftedDifferences differences(frame.searched, map, along, step,
+                                       num_steps);
   std::optional<AlongRegistration> result =
-      SearchWindow(differences, searched_all, search_min_points);
+      SearchWindow(differences, frame.searched_all, search_min_points);
   if (!result.has_value()) return std::nullopt;
   // On a thermally flat wall the temperature differences are the camera's
   // noise at every shift, and the best shift is where the noise happened to
@@ -274,11 +289,11 @@ std::optional<AlongRegistration> RegisterAlong(
   }
   double half_shifts[2];
   for (int h = 0; h < 2; ++h) {
-    const std::optional<AlongRegistration> found =
-        SearchWindow(differences, searched_halves[h], search_min_points / 2);
+    const std::optional<AlongRegistration> found = SearchWindow(
+        differences, frame.searched_halves[h], search_min_points / 2);
     if (!found.has_value()) return std::nullopt;
     const std::optional<RefinedShift> half =
-        RefineShift(halves[h], map, along, found->shift,
+        RefineShift(frame.halves[h], map, along, found->shift,
                     options.min_points() / 2, kHalfGaussNewtonSteps);
     if (!half.has_value()) return std::nullopt;
     half_shifts[h] = half->shift;
