@@ -5,6 +5,7 @@
 
 #include "common/math.h"
 #include "common/transform_proto.h"
+#include "sensor/camera_distortion.h"
 #include "sensor/simulation/parallel_for.h"
 
 namespace thermal_slam {
@@ -18,6 +19,23 @@ constexpr int kUndistortIterations = 100;
 constexpr double kUndistortTolerance = 1e-13;
 // Rays that meet nothing within this distance see the sky.
 constexpr double kCameraMaxDistance = 1000.;
+
+// The undistorted normalized coordinates of 'distorted' under OpenCV's
+// plumb_bob model with 'coefficients'.
+Eigen::Vector2d UndistortPlumbBob(const Eigen::Vector2d& distorted,
+                                  const std::vector<double>& coefficients) {
+  Eigen::Vector2d p = distorted;
+  for (int i = 0; i < kUndistortIterations; ++i) {
+    // p <- p - (distort(p) - distorted): converges since distort is close to
+    // the identity.
+    const Eigen::Vector2d error =
+        DistortNormalized(DistortionModel::kPlumbBob, coefficients, p) -
+        distorted;
+    p -= error;
+    if (error.squaredNorm() < kUndistortTolerance * kUndistortTolerance) break;
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -48,29 +66,6 @@ uint16_t CelsiusToCentikelvin(double celsius) {
   const double centikelvin =
       std::round((celsius + kZeroCelsiusInKelvin) * 100.);
   return static_cast<uint16_t>(common::Clamp(centikelvin, 0., 65535.));
-}
-
-Eigen::Vector2d DistortPlumbBob(const Eigen::Vector2d& p,
-                                const std::vector<double>& c) {
-  const double k1 = c[0], k2 = c[1], p1 = c[2], p2 = c[3], k3 = c[4];
-  const double x = p.x(), y = p.y();
-  const double r2 = x * x + y * y;
-  const double radial = 1. + r2 * (k1 + r2 * (k2 + r2 * k3));
-  return Eigen::Vector2d(x * radial + 2. * p1 * x * y + p2 * (r2 + 2. * x * x),
-                         y * radial + p1 * (r2 + 2. * y * y) + 2. * p2 * x * y);
-}
-
-Eigen::Vector2d UndistortPlumbBob(const Eigen::Vector2d& distorted,
-                                  const std::vector<double>& c) {
-  Eigen::Vector2d p = distorted;
-  for (int i = 0; i < kUndistortIterations; ++i) {
-    // p <- p - (distort(p) - distorted): converges since distort is close to
-    // the identity.
-    const Eigen::Vector2d error = DistortPlumbBob(p, c) - distorted;
-    p -= error;
-    if (error.squaredNorm() < kUndistortTolerance * kUndistortTolerance) break;
-  }
-  return p;
 }
 
 ThermalCameraModel::ThermalCameraModel(

@@ -23,13 +23,6 @@ namespace simulation {
 constexpr double kZeroCelsiusInKelvin = 273.15;
 uint16_t CelsiusToCentikelvin(double celsius);
 
-// OpenCV's plumb_bob model: distorts normalized image coordinates (x/z, y/z)
-// with k1 k2 p1 p2 k3, and inverts it by fixed-point iteration.
-Eigen::Vector2d DistortPlumbBob(const Eigen::Vector2d& undistorted,
-                                const std::vector<double>& coefficients);
-Eigen::Vector2d UndistortPlumbBob(const Eigen::Vector2d& distorted,
-                                  const std::vector<double>& coefficients);
-
 // The temperature a camera sees on a surface of 'emissivity' at
 // 'surface_celsius' that reflects surroundings at 'reflected_celsius': the
 // Stefan-Boltzmann mix of SimCameraRealismOptions (radiance ~ T^4, kelvin).

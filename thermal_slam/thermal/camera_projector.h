@@ -1,13 +1,12 @@
 #ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_CAMERA_PROJECTOR_H_
 #define THERMAL_SLAM_THERMAL_SLAM_THERMAL_CAMERA_PROJECTOR_H_
 
-#include <cmath>
-#include <cstddef>
 #include <optional>
 
 #include "Eigen/Core"
 #include "absl/status/statusor.h"
 #include "sensor/camera_calibration.h"
+#include "sensor/camera_distortion.h"
 
 namespace thermal_slam {
 namespace thermal {
@@ -61,51 +60,14 @@ class CameraProjector {
 
   // Distorted normalized coordinates of the undistorted (x/z, y/z).
   template <typename T>
-  Eigen::Matrix<T, 2, 1> Distort(const Eigen::Matrix<T, 2, 1>& n) const;
-  // Distortion coefficient i (0 past the given ones).
-  double coefficient(size_t i) const {
-    return i < calibration_.distortion_coefficients.size()
-               ? calibration_.distortion_coefficients[i]
-               : 0.;
+  Eigen::Matrix<T, 2, 1> Distort(const Eigen::Matrix<T, 2, 1>& n) const {
+    return sensor::DistortNormalized(calibration_.distortion_model,
+                                     calibration_.distortion_coefficients, n);
   }
 
   sensor::CameraCalibration calibration_;
   double max_tan_angle_ = 0.;
 };
-
-template <typename T>
-Eigen::Matrix<T, 2, 1> CameraProjector::Distort(
-    const Eigen::Matrix<T, 2, 1>& n) const {
-  using std::atan;
-  switch (calibration_.distortion_model) {
-    case sensor::DistortionModel::kNone:
-      return n;
-    case sensor::DistortionModel::kPlumbBob: {
-      const double k1 = coefficient(0), k2 = coefficient(1);
-      const double p1 = coefficient(2), p2 = coefficient(3);
-      const double k3 = coefficient(4);
-      const T x = n.x(), y = n.y();
-      const T r2 = x * x + y * y;
-      const T radial = 1. + r2 * (k1 + r2 * (k2 + r2 * k3));
-      return Eigen::Matrix<T, 2, 1>(
-          x * radial + 2. * p1 * x * y + p2 * (r2 + 2. * x * x),
-          y * radial + p1 * (r2 + 2. * y * y) + 2. * p2 * x * y);
-    }
-    case sensor::DistortionModel::kEquidistant: {
-      const T r = n.norm();
-      if (r < 1e-12) return n;
-      const T theta = atan(r);
-      const T t2 = theta * theta;
-      const T theta_d =
-          theta *
-          (1. + t2 * (coefficient(0) +
-                      t2 * (coefficient(1) +
-                            t2 * (coefficient(2) + t2 * coefficient(3)))));
-      return n * (theta_d / r);
-    }
-  }
-  return n;
-}
 
 }  // namespace thermal
 }  // namespace thermal_slam
