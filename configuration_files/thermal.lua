@@ -106,7 +106,8 @@ THERMAL = {
     max_range = 6.,
     -- About 4 million voxels: ~160 MB at most.
     max_voxels = 4000000,
-    -- One frame period of motion-prediction error is a few millimetres.
+    -- One frame period of motion-prediction error is a few millimetres; the
+    -- search widens itself where it is more (accelerating out of a turn).
     search_half_width = 0.15,
     max_points = 3000,
     min_points = 200,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <utility>
 
@@ -30,43 +31,76 @@ struct ShiftCost {
 };
 
 // The temperature differences T_i - map(p_i + s_k * direction) of a frame's
-// points at the window's shifts s_k = k * step, k in [-num_steps,
-// num_steps], NaN where the map holds no value: looked up point by point
-// (neighbouring shifts share voxels).
+// points at the shifts s_k = k * step, k in [first(), last()], NaN where the
+// map holds no value: looked up point by point (neighbouring shifts share
+// voxels). The span starts as [-num_steps, num_steps] and can be widened.
 class ShiftedDifferences {
  public:
   ShiftedDifferences(const std::vector<const TexturePoint*>& points,
                      const WallTextureMap& map, const Eigen::Vector2f& along,
                      const double step, const int num_steps)
-      : step_(step), num_steps_(num_steps), rows_(2 * num_steps + 1) {
-    std::vector<Eigen::Vector3f> offsets;
-    for (int k = -num_steps; k <= num_steps; ++k) {
-      const float s = static_cast<float>(k * step);
-      offsets.emplace_back(s * along.x(), s * along.y(), 0.f);
-    }
-    for (std::vector<float>& row : rows_) row.reserve(points.size());
-    std::vector<std::optional<float>> seen;
-    for (const TexturePoint* point : points) {
-      map.LookupAtOffsets(point->position, offsets, &seen);
-      for (size_t k = 0; k < rows_.size(); ++k) {
-        rows_[k].push_back(seen[k].has_value()
-                               ? point->temperature - *seen[k]
-                               : std::numeric_limits<float>::quiet_NaN());
-      }
+      : points_(points),
+        map_(map),
+        along_(along),
+        step_(step),
+        first_(-num_steps),
+        last_(num_steps) {
+    for (std::vector<float>& row : Compute(first_, last_)) {
+      rows_.push_back(std::move(row));
     }
   }
 
-  int num_steps() const { return num_steps_; }
-  double step() const { return step_; }
-  // Row k in [-num_steps, num_steps], one difference per point.
-  const std::vector<float>& Row(const int k) const {
-    return rows_[k + num_steps_];
+  // Adds 'count' rows beyond the span's edge on 'side' (-1 or 1).
+  void Widen(const int side, const int count) {
+    std::vector<std::vector<float>> rows =
+        side > 0 ? Compute(last_ + 1, last_ + count)
+                 : Compute(first_ - count, first_ - 1);
+    if (side > 0) {
+      for (std::vector<float>& row : rows) rows_.push_back(std::move(row));
+      last_ += count;
+    } else {
+      for (auto row = rows.rbegin(); row != rows.rend(); ++row) {
+        rows_.push_front(std::move(*row));
+      }
+      first_ -= count;
+    }
   }
+
+  int first() const { return first_; }
+  int last() const { return last_; }
+  double step() const { return step_; }
+  // Row k in [first(), last()], one difference per point.
+  const std::vector<float>& Row(const int k) const { return rows_[k - first_]; }
 
  private:
+  // Rows 'from' to 'to'.
+  std::vector<std::vector<float>> Compute(const int from, const int to) const {
+    std::vector<Eigen::Vector3f> offsets;
+    for (int k = from; k <= to; ++k) {
+      const float s = static_cast<float>(k * step_);
+      offsets.emplace_back(s * along_.x(), s * along_.y(), 0.f);
+    }
+    std::vector<std::vector<float>> rows(offsets.size());
+    for (std::vector<float>& row : rows) row.reserve(points_.size());
+    std::vector<std::optional<float>> seen;
+    for (const TexturePoint* point : points_) {
+      map_.LookupAtOffsets(point->position, offsets, &seen);
+      for (size_t k = 0; k < rows.size(); ++k) {
+        rows[k].push_back(seen[k].has_value()
+                              ? point->temperature - *seen[k]
+                              : std::numeric_limits<float>::quiet_NaN());
+      }
+    }
+    return rows;
+  }
+
+  const std::vector<const TexturePoint*>& points_;
+  const WallTextureMap& map_;
+  const Eigen::Vector2f along_;
   const double step_;
-  const int num_steps_;
-  std::vector<std::vector<float>> rows_;
+  int first_;
+  int last_;
+  std::deque<std::vector<float>> rows_;
 };
 
 // The cost of the points 'indices' in 'row'.
@@ -92,38 +126,43 @@ ShiftCost CostAt(const std::vector<float>& row,
 // search window) that the best shift must explain.
 constexpr double kMinExplainedVariance = 0.5;
 
-// The window's search over the points 'indices': the best step, refined by
-// a parabola through it and its neighbours, with 'min_points' overlapping
-// the map at every step; shift_stddev is left for the refinement.
-std::optional<AlongRegistration> SearchWindow(
-    const ShiftedDifferences& differences, const std::vector<int>& indices,
-    const int min_points) {
+// The search over the points 'indices' and the span of 'differences': the
+// best step, refined by a parabola through it and its neighbours, with
+// 'min_points' overlapping the map at every step; shift_stddev is left for
+// the refinement. When the best step is at the span's edge, 'found' is empty
+// and 'edge' is its side (-1 or 1).
+struct WindowSearch {
+  std::optional<AlongRegistration> found;
+  int edge = 0;
+};
+
+WindowSearch SearchWindow(const ShiftedDifferences& differences,
+                          const std::vector<int>& indices,
+                          const int min_points) {
   const double step = differences.step();
-  const int num_steps = differences.num_steps();
   std::vector<ShiftCost> costs;
   int best = -1;
-  for (int k = -num_steps; k <= num_steps; ++k) {
+  for (int k = differences.first(); k <= differences.last(); ++k) {
     costs.push_back(CostAt(differences.Row(k), indices));
-    if (costs.back().num_points < min_points) return std::nullopt;
+    if (costs.back().num_points < min_points) return {};
     if (best < 0 || costs.back().variance < costs[best].variance) {
       best = static_cast<int>(costs.size()) - 1;
     }
   }
-  if (best == 0 || best == static_cast<int>(costs.size()) - 1) {
-    return std::nullopt;
-  }
+  if (best == 0) return {std::nullopt, -1};
+  if (best == static_cast<int>(costs.size()) - 1) return {std::nullopt, 1};
   const double left = costs[best - 1].variance;
   const double centre = costs[best].variance;
   const double right = costs[best + 1].variance;
-  if (!(left - 2. * centre + right > 0.)) return std::nullopt;
+  if (!(left - 2. * centre + right > 0.)) return {};
   AlongRegistration result;
-  result.shift = (best - num_steps) * step +
+  result.shift = (best + differences.first()) * step +
                  0.5 * step * (left - right) / (left - 2. * centre + right);
   result.num_points = costs[best].num_points;
   result.residual_variance = centre;
   for (const ShiftCost& cost : costs) result.mean_variance += cost.variance;
   result.mean_variance /= static_cast<double>(costs.size());
-  return result;
+  return {result, 0};
 }
 
 // Sums over the photometric residuals r_i, with derivatives J_i, of one
@@ -160,6 +199,11 @@ struct RefinedShift {
 // The window is searched with every kSearchStride-th point (see
 // RegisterAlong).
 constexpr size_t kSearchStride = 2;
+
+// How often RegisterAlong widens its window after a minimum beyond its edge:
+// up to 4 half-widths on that side. Farther out, a frame's best shift is as
+// likely another stretch of similar texture.
+constexpr int kMaxWindowWidenings = 3;
 
 // Gauss-Newton from a parabola's shift: the cost is a sum of squares of
 // residuals linear within a voxel, so one step lands near its minimum.
@@ -265,10 +309,18 @@ std::optional<AlongRegistration> RegisterAlong(
   const FramePartition frame = PartitionFrame(used, along);
   const int search_min_points = options.min_points() / kSearchStride;
 
-  const ShiftedDifferences differences(frame.searched, map, along, step,
-                                       num_steps);
-  std::optional<AlongRegistration> result =
-      SearchWindow(differences, frame.searched_all, search_min_points);
+  // A cost still falling at the window's edge: the prediction is off by
+  // more than the window (the robot sped up or slowed down where nothing
+  // fixed it). The window widens by its half-width on that side until the
+  // minimum is inside it; the mean variance is then the whole span's.
+  ShiftedDifferences differences(frame.searched, map, along, step, num_steps);
+  WindowSearch search;
+  for (int widened = 0;; ++widened) {
+    search = SearchWindow(differences, frame.searched_all, search_min_points);
+    if (search.edge == 0 || widened == kMaxWindowWidenings) break;
+    differences.Widen(search.edge, num_steps);
+  }
+  std::optional<AlongRegistration>& result = search.found;
   if (!result.has_value()) return std::nullopt;
   // On a thermally flat wall the temperature differences are the camera's
   // noise at every shift, and the best shift is where the noise happened to
@@ -289,8 +341,10 @@ std::optional<AlongRegistration> RegisterAlong(
   }
   double half_shifts[2];
   for (int h = 0; h < 2; ++h) {
-    const std::optional<AlongRegistration> found = SearchWindow(
-        differences, frame.searched_halves[h], search_min_points / 2);
+    const std::optional<AlongRegistration> found =
+        SearchWindow(differences, frame.searched_halves[h],
+                     search_min_points / 2)
+            .found;
     if (!found.has_value()) return std::nullopt;
     const std::optional<RefinedShift> half =
         RefineShift(frame.halves[h], map, along, found->shift,

@@ -44,20 +44,21 @@ std::optional<PhotometricResidual> EvaluatePhotometricResidual(
 // the map holds a value for (the variance, not the mean square: a camera
 // offset between frames does not move it). The cost is searched over
 // [-search_half_width, search_half_width] in steps of the map's voxel (its
-// interpolation is linear between voxel centres), a parabola through the
-// best step and its neighbours starts Gauss-Newton on the photometric
-// residuals, which refines s. Only points on walls along the direction are
-// used ('normals', horizontal, one per point: |n . d| <= 0.5).
+// interpolation is linear between voxel centres), widened by the half-width
+// on a side, up to three times, while the best step is at that edge. A
+// parabola through the best step and its neighbours starts Gauss-Newton on
+// the photometric residuals, which refines s. Only points on walls along the
+// direction are used ('normals', horizontal, one per point: |n . d| <= 0.5).
 // shift_stddev is the larger of sqrt(sigma^2 / H), with sigma^2 the
 // residuals' variance and H the Gauss-Newton information sum (J_i - mean
 // J)^2, and half the difference between the shifts of the frame's two
 // halves along the direction, each searched and refined alone. nullopt when
 // fewer than min_points points (half as many for a half) overlap the map at
-// some step, when the best step is at the window's edge, when the refinement
-// leaves the best step's neighbourhood, or when the frame is thermally flat:
-// the cost does not curve up around the best step, or the best shift explains
-// less than half of the variance averaged over the window (the rest is the
-// camera's noise).
+// some step, when the best step is at the widest window's edge, when the
+// refinement leaves the best step's neighbourhood, or when the frame is
+// thermally flat: the cost does not curve up around the best step, or the best
+// shift explains less than half of the variance averaged over the window (the
+// rest is the camera's noise).
 std::optional<AlongRegistration> RegisterAlong(
     const std::vector<TexturePoint>& points,
     const std::vector<Eigen::Vector2f>& normals, const WallTextureMap& map,

@@ -245,23 +245,28 @@ TEST(ThermalOdometryTest, NeedsOverlapAndAWallAlongTheDirection) {
           .has_value());
 }
 
-TEST(ThermalOdometryTest, AShiftBeyondTheWindowIsNotTakenForItsEdge) {
-  // The cost falls towards the window's edge and beyond (its minimum at
-  // 0.3 m): no shift at the edge is taken for the answer.
+TEST(ThermalOdometryTest, TheWindowWidensAfterAMinimumBeyondItsEdge) {
+  // A cost that falls towards the window's edge and beyond: the minimum at
+  // 0.3 m, twice the half-width, is found by widening the window; at 0.8 m,
+  // beyond four half-widths, the cost still falls at the widened edge and
+  // nothing is taken for the answer.
   const Texture bowl = [](float x, float) {
     return 20.f + (x - 2.f) * (x - 2.f);
   };
   WallTextureMap map(0.02, 1000000);
   map.Insert(Wall(0.f, 4.f, 0.f, bowl), 1.);
-  const std::vector<TexturePoint> frame = Wall(1.f, 3.f, 0.3f, bowl);
-  EXPECT_FALSE(RegisterAlong(frame, Normals(frame.size()), map,
+  for (const float truth : {0.1f, 0.3f, -0.3f}) {
+    const std::vector<TexturePoint> frame = Wall(1.f, 3.f, truth, bowl);
+    const std::optional<AlongRegistration> found =
+        RegisterAlong(frame, Normals(frame.size()), map,
+                      Eigen::Vector2d::UnitX(), Options());
+    ASSERT_TRUE(found.has_value()) << truth;
+    EXPECT_NEAR(found->shift, truth, 0.003) << truth;
+  }
+  const std::vector<TexturePoint> far = Wall(1.f, 3.f, 0.8f, bowl);
+  EXPECT_FALSE(RegisterAlong(far, Normals(far.size()), map,
                              Eigen::Vector2d::UnitX(), Options())
                    .has_value());
-  const std::vector<TexturePoint> inside = Wall(1.f, 3.f, 0.1f, bowl);
-  const std::optional<AlongRegistration> found = RegisterAlong(
-      inside, Normals(inside.size()), map, Eigen::Vector2d::UnitX(), Options());
-  ASSERT_TRUE(found.has_value());
-  EXPECT_NEAR(found->shift, 0.1, 0.003);
 }
 
 }  // namespace
