@@ -4,42 +4,17 @@
 #include <cmath>
 
 #include "absl/strings/str_format.h"
+#include "common/colour_map.h"
 
 namespace thermal_slam {
 namespace curing {
-namespace {
-
-struct Stop {
-  double at;
-  double r, g, b;
-};
-
-// Perceptually ordered stops (light in the middle reads well on a phone).
-constexpr Stop kStops[] = {
-    {0.00, 35, 23, 110},  {0.20, 33, 102, 172}, {0.40, 34, 168, 160},
-    {0.60, 180, 214, 70}, {0.80, 245, 150, 40}, {1.00, 170, 20, 30},
-};
-constexpr int kNumStops = sizeof(kStops) / sizeof(kStops[0]);
-
-}  // namespace
-
 std::array<unsigned char, 3> ColourScale::Rgb(double value) const {
-  double s = max > min ? (value - min) / (max - min) : 0.5;
-  s = std::clamp(std::isfinite(s) ? s : 0., 0., 1.);
-  int i = 1;
-  while (i < kNumStops - 1 && kStops[i].at < s) ++i;
-  const Stop& a = kStops[i - 1];
-  const Stop& b = kStops[i];
-  const double f = (s - a.at) / (b.at - a.at);
-  const auto mix = [f](double x, double y) {
-    return static_cast<unsigned char>(std::lround(x + f * (y - x)));
-  };
-  return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
+  return common::ColourOf(value, min, max);
 }
 
 std::string ColourScale::CssGradient() const {
   std::string css = "linear-gradient(to right";
-  for (const Stop& stop : kStops) {
+  for (const common::ColourStop& stop : common::kColourStops) {
     absl::StrAppendFormat(&css, ", rgb(%d,%d,%d) %d%%",
                           static_cast<int>(stop.r), static_cast<int>(stop.g),
                           static_cast<int>(stop.b),

@@ -8,9 +8,9 @@
 namespace thermal_slam {
 namespace curing {
 
-// A sequential colour map from dark blue (min) through teal, yellow-green and
-// orange to dark red (max), with the range it spans. The same stops colour the
-// images (RGB) and the legends (CSS gradient), so both agree.
+// The project's colour map (common/colour_map.h) with the range it spans. The
+// same stops colour the images (RGB) and the legends (CSS gradient), so both
+// agree.
 struct ColourScale {
   double min = 0.;
   double max = 1.;

@@ -10,6 +10,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "common/colour_map.h"
 #include "common/math.h"
 #include "io/atomic_file.h"
 #include "io/image_writer.h"
@@ -27,44 +28,6 @@ constexpr double kMaxGapAlongWall = 1.0;
 
 }  // namespace
 
-std::array<uint8_t, 3> RainbowColour(const double celsius, const double min,
-                                     const double max) {
-  double t = max > min ? (celsius - min) / (max - min) : 0.;
-  if (!std::isfinite(t)) t = 0.;
-  t = std::clamp(t, 0., 1.);
-  // Hue from 240 degrees (blue) down to 0 (red), full saturation and value.
-  const double hue = (1. - t) * 4.;  // sectors of 60 degrees
-  const int sector = std::min(3, static_cast<int>(hue));
-  const double f = hue - sector;
-  double r = 0., g = 0., b = 0.;
-  switch (sector) {
-    case 0:
-      r = 1.;
-      g = f;
-      b = 0.;
-      break;  // red -> yellow
-    case 1:
-      r = 1. - f;
-      g = 1.;
-      b = 0.;
-      break;  // yellow -> green
-    case 2:
-      r = 0.;
-      g = 1.;
-      b = f;
-      break;  // green -> cyan
-    default:
-      r = 0.;
-      g = 1. - f;
-      b = 1.;
-      break;  // cyan -> blue
-  }
-  const auto byte = [](double v) {
-    return static_cast<uint8_t>(std::lround(255. * v));
-  };
-  return {byte(r), byte(g), byte(b)};
-}
-
 // The frame of both files' points, in their header comments.
 constexpr char kFrameComment[] =
     "map frame, z up, the floor at z = 0 (x, y: those of the poses the clouds "
@@ -81,7 +44,7 @@ absl::Status WriteThermalMapPly(const std::string& path,
     y.push_back(p.position.y());
     z.push_back(p.position.z());
     temperature.push_back(p.temperature);
-    const std::array<uint8_t, 3> rgb = RainbowColour(
+    const std::array<uint8_t, 3> rgb = common::ColourOf(
         p.temperature, options.colour_scale_min(), options.colour_scale_max());
     red.push_back(rgb[0]);
     green.push_back(rgb[1]);
@@ -104,10 +67,11 @@ absl::Status WriteThermalMapPly(const std::string& path,
   }
   return io::WritePly(
       path, vertices,
-      absl::StrFormat("thermal_slam thermal map: %s; temperature in degC, "
-                      "colours on a fixed %g-%g degC rainbow",
-                      kFrameComment, options.colour_scale_min(),
-                      options.colour_scale_max()) +
+      absl::StrFormat(
+          "thermal_slam thermal map: %s; temperature in degC, "
+          "colours on a fixed %g-%g degC scale, dark blue to dark red",
+          kFrameComment, options.colour_scale_min(),
+          options.colour_scale_max()) +
           (extra_comment.empty() ? "" : "\n" + extra_comment));
 }
 
@@ -133,7 +97,7 @@ absl::Status WriteThermalMapPcd(const std::string& path,
   // Host byte order is little endian on every platform we build for (PCD
   // binary is host order; PCL assumes little endian).
   for (const ThermalMapPoint& p : points) {
-    const std::array<uint8_t, 3> rgb = RainbowColour(
+    const std::array<uint8_t, 3> rgb = common::ColourOf(
         p.temperature, options.colour_scale_min(), options.colour_scale_max());
     const uint32_t packed = (static_cast<uint32_t>(rgb[0]) << 16) |
                             (static_cast<uint32_t>(rgb[1]) << 8) | rgb[2];

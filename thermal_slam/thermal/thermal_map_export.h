@@ -1,8 +1,6 @@
 #ifndef THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_EXPORT_H_
 #define THERMAL_SLAM_THERMAL_SLAM_THERMAL_THERMAL_MAP_EXPORT_H_
 
-#include <array>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,16 +14,12 @@
 namespace thermal_slam {
 namespace thermal {
 
-// The colour of 'celsius' on a fixed rainbow scale: blue at 'min', through
-// cyan, green, yellow to red at 'max' (clamped outside). {red, green, blue}.
-std::array<uint8_t, 3> RainbowColour(double celsius, double min, double max);
-
 // Both files are in the map frame (z up, the floor at z = 0; with SLAM poses
 // the frame of trajectory.tum) and say so in a header comment.
 //
 // OUT/thermal_map.ply: binary little endian; float x, y, z, float temperature
-// (degC), uchar red, green, blue (rainbow on the output scale), float
-// view_count, float temperature_std (degC). 'extra_comment' (lines), when
+// (degC), uchar red, green, blue (common/colour_map.h on the output scale),
+// float view_count, float temperature_std (degC). 'extra_comment' (lines), when
 // not empty, follows the header's comment (e.g. the probe anchoring's).
 absl::Status WriteThermalMapPly(const std::string& path,
                                 const std::vector<ThermalMapPoint>& points,

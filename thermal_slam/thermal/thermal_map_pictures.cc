@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/strings/str_format.h"
+#include "common/colour_map.h"
 #include "common/math.h"
 #include "opencv2/imgproc.hpp"
 
@@ -37,7 +38,7 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kFontScale = 0.45;
 
 cv::Scalar Bgr(double celsius, const proto::ThermalOutputOptions& options) {
-  const std::array<uint8_t, 3> rgb = RainbowColour(
+  const std::array<uint8_t, 3> rgb = common::ColourOf(
       celsius, options.colour_scale_min(), options.colour_scale_max());
   return cv::Scalar(rgb[2], rgb[1], rgb[0]);
 }

@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "common/colour_map.h"
 #include "gtest/gtest.h"
 
 namespace thermal_slam {
@@ -51,7 +52,7 @@ WallFace Face(const std::vector<ThermalMapPoint>& points) {
 }
 
 cv::Vec3b Colour(double celsius) {
-  const auto rgb = RainbowColour(celsius, 10., 40.);
+  const auto rgb = common::ColourOf(celsius, 10., 40.);
   return cv::Vec3b(rgb[2], rgb[1], rgb[0]);
 }
 
@@ -82,8 +83,7 @@ TEST(ThermalMapPicturesTest, WallElevationIsWideAndHasNoMissingRows) {
     grey += image.at<cv::Vec3b>(middle, x) == cv::Vec3b(200, 200, 200);
     coloured += image.at<cv::Vec3b>(middle, x) == wall;
   }
-  EXPECT_NEAR(static_cast<double>(grey) / (grey + coloured), 9. / 401.,
-              0.002);
+  EXPECT_NEAR(static_cast<double>(grey) / (grey + coloured), 9. / 401., 0.002);
 }
 
 TEST(ThermalMapPicturesTest, ShortWallsAreTallEnoughToRead) {
