@@ -34,6 +34,10 @@ class LocalPoseRefiner {
     // prediction, anchored at 'local_pose'): to place a sensor whose stamps
     // differ from the scan's.
     std::function<common::Rigid2d(common::Time)> local_pose_at;
+    // The first scan of the oldest active submap: local SLAM matches against
+    // nothing older, so what a refiner remembers from before it is placed in
+    // a part of the local frame that may have drifted since.
+    common::Time local_map_since = common::Time::min();
   };
 
   virtual ~LocalPoseRefiner() = default;

@@ -293,6 +293,19 @@ Eigen::Vector2d LocalTrajectoryBuilder2D::TrackUnconstrainedRun(
   return run_.direction;
 }
 
+void LocalTrajectoryBuilder2D::TrackSubmapStarts(const common::Time time) {
+  std::vector<std::pair<std::shared_ptr<const Submap2D>, common::Time>> starts;
+  for (std::shared_ptr<const Submap2D>& submap : active_submaps_.submaps()) {
+    const auto known = std::find_if(
+        submap_starts_.begin(), submap_starts_.end(),
+        [&submap](const auto& start) { return start.first == submap; });
+    const common::Time since =
+        known != submap_starts_.end() ? known->second : time;
+    starts.emplace_back(std::move(submap), since);
+  }
+  submap_starts_ = std::move(starts);
+}
+
 void LocalTrajectoryBuilder2D::SetPoseRefiner(LocalPoseRefiner* const refiner,
                                               const int trajectory_id) {
   pose_refiner_ = refiner;
@@ -384,6 +397,9 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
       return local_pose * extrapolator_.ExtrapolatePose(scan.time).inverse() *
              extrapolator_.ExtrapolatePose(t);
     };
+    if (!submap_starts_.empty()) {
+      refiner_scan.local_map_since = submap_starts_.front().second;
+    }
   }
   bool refined = false;
   if (pose_refiner_ != nullptr && !unconstrained_direction.isZero() &&
@@ -440,6 +456,7 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
     insertion->insertion_submaps =
         active_submaps_.InsertRangeData(result->range_data_in_local);
   }
+  TrackSubmapStarts(scan.time);
   statistics_.num_nodes_beyond_max_submap_side =
       active_submaps_.num_range_data_beyond_max_side();
   if (scan_to_scans_matcher_.has_value()) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "common/rigid_transform.h"
@@ -149,10 +150,16 @@ class LocalTrajectoryBuilder2D {
   // afresh when such a run ends.
   Eigen::Vector2d TrackUnconstrainedRun(common::Time time,
                                         const Eigen::Vector2d& direction);
+  // Updates submap_starts_ after an insertion at 'time'.
+  void TrackSubmapStarts(common::Time time);
 
   const proto::TrajectoryBuilderOptions options_;
   const Eigen::Quaterniond laser_from_imu_rotation_;
   ActiveSubmaps2D active_submaps_;
+  // The active submaps, oldest first, with the time of their first scan
+  // (LocalPoseRefiner::Scan::local_map_since).
+  std::vector<std::pair<std::shared_ptr<const Submap2D>, common::Time>>
+      submap_starts_;
   MotionFilter motion_filter_;
   PoseExtrapolator2D extrapolator_;
   sensor::GravityEstimator gravity_estimator_;

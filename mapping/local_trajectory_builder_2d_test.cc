@@ -239,9 +239,13 @@ class TruthRefiner : public LocalPoseRefiner {
     const double truth = 0.5 * (common::ToSeconds(scan.time) - 1000.);
     return (truth - scan.local_pose.translation().x()) * direction.x();
   }
-  void AddScan(const Scan& scan) override { added.push_back(scan.local_pose); }
+  void AddScan(const Scan& scan) override {
+    added.push_back(scan.local_pose);
+    local_map_since.push_back(scan.local_map_since);
+  }
   std::vector<Eigen::Vector2d> directions;
   std::vector<common::Rigid2d> added;
+  std::vector<common::Time> local_map_since;
 };
 
 // Two parallel walls 2.4 m apart, far longer than the laser's reach.
@@ -269,6 +273,26 @@ TEST(LocalTrajectoryBuilder2DTest, ARefinerFixesWhatTheLaserLeftOpen) {
   EXPECT_EQ(statistics.num_scans_prediction_only, 0);
   // The refined poses follow the truth along the corridor.
   EXPECT_NEAR(refiner.added.back().translation().x(), 0.5 * 79. / 20., 0.01);
+}
+
+// The refiner is told since when the active submaps hold the scans: from the
+// first scan until the first submap is dropped, then from the first scan of
+// the submap after it (a node every 0.2 m: 90 nodes, 36 s, later).
+TEST(LocalTrajectoryBuilder2DTest,
+     TheRefinerKnowsSinceWhenTheSubmapsHoldScans) {
+  TruthRefiner refiner;
+  DriveThrough(Corridor(), {0., 0.3}, 80., &refiner,
+               /*degenerate_curvature=*/1e9);
+  ASSERT_EQ(refiner.local_map_since.size(), 1600u);
+  EXPECT_EQ(refiner.local_map_since.front(), common::Time::min());
+  const common::Time start = common::TimeFromSeconds(1000.);
+  EXPECT_EQ(refiner.local_map_since[1], start);
+  for (size_t i = 1; i < refiner.local_map_since.size(); ++i) {
+    EXPECT_GE(refiner.local_map_since[i], refiner.local_map_since[i - 1]);
+  }
+  const double last_since_s =
+      common::ToSeconds(refiner.local_map_since.back()) - 1000.;
+  EXPECT_NEAR(last_since_s, 36., 1.);
 }
 
 // A CARMEN-style scan (181 beams over the front 180 degrees) of 'world' from

@@ -880,6 +880,15 @@ void ThermalPlugin::AddScan(const Scan& scan) {
   if (!trajectory.texture.has_value()) {
     trajectory.texture.emplace(odometry.voxel_size(), odometry.max_voxels());
   }
+  // Like local SLAM's own matching, the frames register only against what
+  // the active submaps hold: older texture lies where the local frame was
+  // before it drifted, and registering against it would pull the pose there
+  // (a wall passed again after a loop).
+  if (scan.local_map_since > trajectory.texture_since) {
+    trajectory.texture->ForgetSeenBefore(
+        common::ToSeconds(scan.local_map_since));
+    trajectory.texture_since = scan.local_map_since;
+  }
   const int64_t before = trajectory.texture->num_voxels();
   trajectory.texture->Insert(InLocalFrame(frame->points, scan.local_pose),
                              common::ToSeconds(scan.time));

@@ -147,6 +147,8 @@ class ThermalPlugin : public mapping::MapBuilderObserver,
     // The newest scan the odometry saw: its frames are kept until then.
     std::optional<common::Time> newest_scan;
     std::optional<OdometryFrame> refined_frame;
+    // The texture holds nothing seen before this (Scan::local_map_since).
+    common::Time texture_since = common::Time::min();
   };
 
   ThermalPlugin(const proto::ThermalSlamOptions& options,

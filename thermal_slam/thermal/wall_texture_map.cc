@@ -49,6 +49,12 @@ void WallTextureMap::Insert(const std::vector<TexturePoint>& points,
   if (num_voxels() > max_voxels_) ForgetOldest();
 }
 
+void WallTextureMap::ForgetSeenBefore(const double time_s) {
+  absl::erase_if(voxels_, [time_s](const auto& entry) {
+    return entry.second.last_seen_s < time_s;
+  });
+}
+
 void WallTextureMap::ForgetOldest() {
   std::vector<double> times;
   times.reserve(voxels_.size());

@@ -30,6 +30,8 @@ class WallTextureMap {
 
   // Adds the points of one frame, seen at 'time_s' (any clock, increasing).
   void Insert(const std::vector<TexturePoint>& points, double time_s);
+  // Forgets the voxels last seen before 'time_s'.
+  void ForgetSeenBefore(double time_s);
 
   // The temperature at 'position': the means of the 2 x 2 voxels around it
   // in the horizontal plane (its own layer), bilinearly weighted and

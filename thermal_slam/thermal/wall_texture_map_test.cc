@@ -134,6 +134,19 @@ TEST(WallTextureMapTest, ForgetsTheOldestHalfBeyondItsSize) {
   EXPECT_TRUE(map.Lookup(Eigen::Vector3f(10.05f, 0.05f, 0.05f)).has_value());
 }
 
+TEST(WallTextureMapTest, ForgetsWhatWasLastSeenBeforeATime) {
+  WallTextureMap map(0.1, 100);
+  map.Insert({{Eigen::Vector3f(0.05f, 0.05f, 0.05f), 20.f},
+              {Eigen::Vector3f(1.05f, 0.05f, 0.05f), 21.f}},
+             1.);
+  // Seen again later: kept.
+  map.Insert({{Eigen::Vector3f(1.05f, 0.05f, 0.05f), 21.f}}, 5.);
+  map.ForgetSeenBefore(3.);
+  EXPECT_EQ(map.num_voxels(), 1);
+  EXPECT_FALSE(map.Lookup(Eigen::Vector3f(0.05f, 0.05f, 0.05f)).has_value());
+  EXPECT_TRUE(map.Lookup(Eigen::Vector3f(1.05f, 0.05f, 0.05f)).has_value());
+}
+
 TEST(WallTextureMapTest, SkipsPointsThatAreNotFinite) {
   WallTextureMap map(0.1, 10);
   map.Insert({{Eigen::Vector3f(0.05f, 0.05f, 0.05f), NAN},
