@@ -35,28 +35,25 @@ Eigen::Vector2d WithOpenCv(const DistortionModel model,
   return Eigen::Vector2d(pixels[0].x, pixels[0].y);
 }
 
-TEST(CameraDistortionTest, PlumbBobIsOpenCvs) {
-  const std::vector<double> coefficients{-0.21, 0.08, 0.002, -0.001, -0.015};
+// DistortNormalized agrees with OpenCV to 1e-12 over the grid.
+void ExpectOpenCvsDistortion(const DistortionModel model,
+                             const std::vector<double>& coefficients) {
   for (const Eigen::Vector2d& n : Grid()) {
-    const Eigen::Vector2d expected =
-        WithOpenCv(DistortionModel::kPlumbBob, coefficients, n);
-    const Eigen::Vector2d distorted =
-        DistortNormalized(DistortionModel::kPlumbBob, coefficients, n);
+    const Eigen::Vector2d expected = WithOpenCv(model, coefficients, n);
+    const Eigen::Vector2d distorted = DistortNormalized(model, coefficients, n);
     EXPECT_NEAR(distorted.x(), expected.x(), 1e-12) << n.transpose();
     EXPECT_NEAR(distorted.y(), expected.y(), 1e-12) << n.transpose();
   }
 }
 
+TEST(CameraDistortionTest, PlumbBobIsOpenCvs) {
+  ExpectOpenCvsDistortion(DistortionModel::kPlumbBob,
+                          {-0.21, 0.08, 0.002, -0.001, -0.015});
+}
+
 TEST(CameraDistortionTest, EquidistantIsOpenCvsFisheye) {
-  const std::vector<double> coefficients{0.05, -0.02, 0.004, -0.001};
-  for (const Eigen::Vector2d& n : Grid()) {
-    const Eigen::Vector2d expected =
-        WithOpenCv(DistortionModel::kEquidistant, coefficients, n);
-    const Eigen::Vector2d distorted =
-        DistortNormalized(DistortionModel::kEquidistant, coefficients, n);
-    EXPECT_NEAR(distorted.x(), expected.x(), 1e-12) << n.transpose();
-    EXPECT_NEAR(distorted.y(), expected.y(), 1e-12) << n.transpose();
-  }
+  ExpectOpenCvsDistortion(DistortionModel::kEquidistant,
+                          {0.05, -0.02, 0.004, -0.001});
 }
 
 TEST(CameraDistortionTest, MissingCoefficientsAreZero) {

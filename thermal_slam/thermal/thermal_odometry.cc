@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <iterator>
 #include <limits>
 #include <utility>
 
@@ -45,25 +46,20 @@ class ShiftedDifferences {
         step_(step),
         first_(-num_steps),
         last_(num_steps) {
-    for (std::vector<float>& row : Compute(first_, last_)) {
-      rows_.push_back(std::move(row));
-    }
+    std::vector<std::vector<float>> rows = Compute(first_, last_);
+    rows_.assign(std::make_move_iterator(rows.begin()),
+                 std::make_move_iterator(rows.end()));
   }
 
   // Adds 'count' rows beyond the span's edge on 'side' (-1 or 1).
   void Widen(const int side, const int count) {
-    std::vector<std::vector<float>> rows =
-        side > 0 ? Compute(last_ + 1, last_ + count)
-                 : Compute(first_ - count, first_ - 1);
-    if (side > 0) {
-      for (std::vector<float>& row : rows) rows_.push_back(std::move(row));
-      last_ += count;
-    } else {
-      for (auto row = rows.rbegin(); row != rows.rend(); ++row) {
-        rows_.push_front(std::move(*row));
-      }
-      first_ -= count;
-    }
+    const int from = side > 0 ? last_ + 1 : first_ - count;
+    std::vector<std::vector<float>> rows = Compute(from, from + count - 1);
+    rows_.insert(side > 0 ? rows_.end() : rows_.begin(),
+                 std::make_move_iterator(rows.begin()),
+                 std::make_move_iterator(rows.end()));
+    first_ = std::min(first_, from);
+    last_ = std::max(last_, from + count - 1);
   }
 
   int first() const { return first_; }

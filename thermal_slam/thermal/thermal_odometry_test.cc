@@ -257,9 +257,8 @@ TEST(ThermalOdometryTest, TheWindowWidensAfterAMinimumBeyondItsEdge) {
   map.Insert(Wall(0.f, 4.f, 0.f, bowl), 1.);
   for (const float truth : {0.1f, 0.3f, -0.3f}) {
     const std::vector<TexturePoint> frame = Wall(1.f, 3.f, truth, bowl);
-    const std::optional<AlongRegistration> found =
-        RegisterAlong(frame, Normals(frame.size()), map,
-                      Eigen::Vector2d::UnitX(), Options());
+    const std::optional<AlongRegistration> found = RegisterAlong(
+        frame, Normals(frame.size()), map, Eigen::Vector2d::UnitX(), Options());
     ASSERT_TRUE(found.has_value()) << truth;
     EXPECT_NEAR(found->shift, truth, 0.003) << truth;
   }

@@ -61,10 +61,7 @@ void WallTextureMap::ForgetOldest() {
   for (const auto& [key, voxel] : voxels_) times.push_back(voxel.last_seen_s);
   std::nth_element(times.begin(), times.begin() + times.size() / 2,
                    times.end());
-  const double cutoff = times[times.size() / 2];
-  absl::erase_if(voxels_, [cutoff](const auto& entry) {
-    return entry.second.last_seen_s < cutoff;
-  });
+  ForgetSeenBefore(times[times.size() / 2]);
 }
 
 template <bool kWithGradient, typename FindVoxel>
