@@ -12,7 +12,11 @@ TRAJECTORY_BUILDER_2D = {
     -- robot accelerates or turns; fusing the gyro over this time (s) keeps the
     -- gravity direction to a fraction of a degree.
     orientation_filter_time_constant_s = 2.,
+    -- Returns this low above the floor under the robot may be the floor: the
+    -- relief (m), plus the tilt error of a consumer IMU while driving (m per m
+    -- of range, 0.01 ~ 0.6 degrees). Matched only on a structure seen higher.
     floor_margin = 0.10,
+    floor_margin_per_meter = 0.01,
     ceiling_margin = 0.10,
     buffer_duration_s = 1.,
   },

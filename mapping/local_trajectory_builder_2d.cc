@@ -93,9 +93,10 @@ std::optional<common::Rigid2d> LocalTrajectoryBuilder2D::ExtrapolatePose(
 
 sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
     const sensor::LaserScan& scan, const Eigen::Vector3d& up,
-    std::vector<float>* const heights) const {
-  const sensor::HorizontalProjector projector(up, min_vertical_offset_,
-                                              max_vertical_offset_);
+    std::vector<float>* const heights, std::vector<char>* const low) const {
+  // Low points are judged later (DropLowPointsOffStructures), not here.
+  const sensor::HorizontalProjector projector(
+      up, -std::numeric_limits<double>::infinity(), max_vertical_offset_);
   const bool compensate =
       options_.use_per_beam_motion_compensation() && extrapolator_.HasPose();
   common::Rigid2d reference_from_local;
@@ -106,6 +107,8 @@ sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
   points.reserve(scan.beams.size());
   heights->clear();
   heights->reserve(scan.beams.size());
+  low->clear();
+  low->reserve(scan.beams.size());
   for (const sensor::LaserBeam& beam : scan.beams) {
     const Eigen::Vector3f in_laser(beam.range * std::cos(beam.angle),
                                    beam.range * std::sin(beam.angle), 0.f);
@@ -113,6 +116,7 @@ sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
     std::optional<Eigen::Vector3f> level = projector.Project(in_laser, &height);
     if (!level.has_value()) continue;
     heights->push_back(height);
+    low->push_back(IsLow(height, level->head<2>().norm()));
     if (compensate && beam.time_offset != 0.f) {
       const common::Rigid2d local_from_beam = extrapolator_.ExtrapolatePose(
           scan.time + common::FromSeconds(beam.time_offset));
@@ -124,6 +128,55 @@ sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
     points.push_back(*level);
   }
   return points;
+}
+
+bool LocalTrajectoryBuilder2D::IsLow(const float height,
+                                     const float horizontal_range) const {
+  return height <
+         min_vertical_offset_ +
+             options_.imu_gravity().floor_margin_per_meter() * horizontal_range;
+}
+
+std::vector<char> LocalTrajectoryBuilder2D::JudgeLowPoints(
+    const common::Rigid2d& predicted, sensor::PointCloud* const points,
+    std::vector<float>* const heights, std::vector<char>* const low) {
+  sensor::PointCloud low_points;
+  std::vector<int> low_indices;
+  for (size_t i = 0; i < points->size(); ++i) {
+    if ((*low)[i]) {
+      low_points.push_back((*points)[i]);
+      low_indices.push_back(static_cast<int>(i));
+    }
+  }
+  std::vector<char> unmatched(points->size(), 0);
+  if (low_points.empty()) return unmatched;
+  for (const int i : low_indices) unmatched[i] = 1;
+  if (static_return_filter_.has_value()) {
+    for (const int k :
+         static_return_filter_->OnStructureIndices(predicted, low_points)) {
+      unmatched[low_indices[k]] = 0;
+    }
+  }
+  // Off a structure and below floor_margin: the floor, dropped.
+  size_t kept = 0;
+  int64_t num_unmatched = 0;
+  for (size_t i = 0; i < points->size(); ++i) {
+    if (unmatched[i] && (*heights)[i] < min_vertical_offset_) continue;
+    num_unmatched += unmatched[i];
+    (*points)[kept] = (*points)[i];
+    (*heights)[kept] = (*heights)[i];
+    (*low)[kept] = (*low)[i];
+    unmatched[kept] = unmatched[i];
+    ++kept;
+  }
+  statistics_.num_low_returns += static_cast<int64_t>(low_points.size());
+  statistics_.num_low_returns_off_structures +=
+      static_cast<int64_t>(points->size() - kept) + num_unmatched;
+  points->resize(kept);
+  heights->resize(kept);
+  low->resize(kept);
+  unmatched.resize(kept);
+  return unmatched;
 }
 
 common::Rigid2d FuseWithPrediction(
@@ -331,36 +384,46 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
     if (options_.imu_gravity().use_imu()) ++statistics_.num_scans_without_imu;
     up = Eigen::Vector3d::UnitZ();
   }
+  const common::Rigid2d predicted =
+      extrapolator_.HasPose() ? extrapolator_.ExtrapolatePose(scan.time)
+                              : common::Rigid2d::Identity();
   std::vector<float> heights;
-  const sensor::PointCloud points = GravityAlignedPoints(scan, *up, &heights);
+  std::vector<char> low;
+  sensor::PointCloud points = GravityAlignedPoints(scan, *up, &heights, &low);
+  const std::vector<char> unmatched =
+      JudgeLowPoints(predicted, &points, &heights, &low);
   if (static_cast<int>(points.size()) < options_.min_num_points()) {
     ++statistics_.num_scans_too_few_points;
     return nullptr;
   }
   sensor::RangeData returns_in_tracking;
+  std::vector<char> returns_low;
   for (const int i : sensor::VoxelFilterIndices(
            points, static_cast<float>(options_.voxel_filter_size()))) {
     returns_in_tracking.returns.push_back(points[i]);
     returns_in_tracking.return_heights.push_back(heights[i]);
+    returns_low.push_back(low[i]);
   }
   returns_in_tracking.beam_angle_step = sensor::BeamAngleStep(scan);
   const sensor::PointCloud& returns = returns_in_tracking.returns;
-  const common::Rigid2d predicted =
-      extrapolator_.HasPose() ? extrapolator_.ExtrapolatePose(scan.time)
-                              : common::Rigid2d::Identity();
   // Match only what was also seen from elsewhere (at the predicted pose), as
   // long as enough of it is left.
-  const sensor::PointCloud* points_to_match = &points;
+  sensor::PointCloud matchable;
+  matchable.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!unmatched[i]) matchable.push_back(points[i]);
+  }
+  const sensor::PointCloud* points_to_match = &matchable;
   sensor::PointCloud confirmed_points;
   if (static_return_filter_.has_value() &&
       options_.static_return_filter().use_for_matching()) {
     for (const int i :
-         static_return_filter_->ConfirmedIndices(predicted, points)) {
-      confirmed_points.push_back(points[i]);
+         static_return_filter_->ConfirmedIndices(predicted, matchable)) {
+      confirmed_points.push_back(matchable[i]);
     }
-    statistics_.num_matching_points += static_cast<int64_t>(points.size());
+    statistics_.num_matching_points += static_cast<int64_t>(matchable.size());
     statistics_.num_matching_points_unconfirmed +=
-        static_cast<int64_t>(points.size() - confirmed_points.size());
+        static_cast<int64_t>(matchable.size() - confirmed_points.size());
     if (static_cast<int>(confirmed_points.size()) >=
         options_.min_num_points()) {
       points_to_match = &confirmed_points;
@@ -465,7 +528,8 @@ LocalTrajectoryBuilder2D::AddLaserScan(const sensor::LaserScan& scan) {
   }
   if (static_return_filter_.has_value()) {
     static_return_filter_->Remember(local_pose.translation().cast<float>(),
-                                    result->range_data_in_local.returns);
+                                    result->range_data_in_local.returns,
+                                    returns_low);
   }
   auto data = std::make_shared<TrajectoryNode::Data>();
   data->time = scan.time;

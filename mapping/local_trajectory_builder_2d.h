@@ -80,6 +80,10 @@ class LocalTrajectoryBuilder2D {
     int64_t num_matching_points_unconfirmed = 0;
     int64_t num_inserted_returns = 0;
     int64_t num_inserted_returns_unconfirmed = 0;
+    // Returns low enough to be the floor (ImuGravityOptions.floor_margin), and
+    // those of them not matched, not standing on a structure.
+    int64_t num_low_returns = 0;
+    int64_t num_low_returns_off_structures = 0;
     // Prediction fusion (when enabled): scans fused, and those with a
     // direction below prediction_fusion.degenerate_curvature, whose position
     // along it came from the motion prediction alone (a corridor, two parallel
@@ -125,10 +129,23 @@ class LocalTrajectoryBuilder2D {
   // The scan's returns in the gravity-aligned frame at the scan's reference
   // time (its stamp), with per-beam motion compensation; 'up' is the gravity
   // direction. '*heights' gets each point's height above the laser's level
-  // plane before the projection.
+  // plane before the projection, '*low' whether it IsLow.
   sensor::PointCloud GravityAlignedPoints(const sensor::LaserScan& scan,
                                           const Eigen::Vector3d& up,
-                                          std::vector<float>* heights) const;
+                                          std::vector<float>* heights,
+                                          std::vector<char>* low) const;
+  // Whether a return 'height' above the laser at 'horizontal_range' may be
+  // the floor (ImuGravityOptions.floor_margin and floor_margin_per_meter).
+  bool IsLow(float height, float horizontal_range) const;
+  // Judges the low 'points' by whether they stand on a structure seen from
+  // elsewhere (at the 'predicted' pose; StaticReturnFilter2D::
+  // OnStructureIndices, none without the filter). Those that do not are not
+  // matched (marked in the result); below floor_margin they are dropped, with
+  // their 'heights' and 'low' marks.
+  std::vector<char> JudgeLowPoints(const common::Rigid2d& predicted,
+                                   sensor::PointCloud* points,
+                                   std::vector<float>* heights,
+                                   std::vector<char>* low);
   // '*unconstrained_direction': as FuseWithPrediction's (local frame); zero
   // without fusion. 'heading_sensed': the IMU's yaw rate or odometry predicted
   // the heading (the correlative search then uses the narrower window).
@@ -174,8 +191,9 @@ class LocalTrajectoryBuilder2D {
   const scan_matching::CeresScanMatcher2D ceres_matcher_;
   // Set if options.scan_to_scans_matcher().num_reference_scans() > 0.
   std::optional<scan_matching::ScanToScansMatcher2D> scan_to_scans_matcher_;
-  // Scan points below / above these heights relative to the laser (along
-  // gravity) are floor / ceiling hits and are dropped.
+  // Scan points below these heights relative to the laser (along gravity),
+  // plus floor_margin_per_meter per metre of range, are low (IsLow); above
+  // these, ceiling hits, dropped.
   const double min_vertical_offset_;
   const double max_vertical_offset_;
   Statistics statistics_;

@@ -360,6 +360,114 @@ TEST(LocalTrajectoryBuilder2DTest, WideSearchNeedsMinSearchScore) {
   EXPECT_EQ(with_floor.num_scan_to_scans_corrections, 0);
 }
 
+// A laser rolled 3 degrees down to its left, 0.27 m above the floor where the
+// robot files say 0.40 m: the robot drives in a dip, the floor around lies
+// 0.13 m higher than under it, above floor_margin. The plane meets that floor
+// along a line 5.15 m to the left (0.27 / tan 3 degrees), parallel to the
+// robot's path: it moves with the robot, yet each node sees it where the last
+// ones did, so the static return filter confirms it. Scans of a 40 m x 20 m
+// hall with a column, from a robot driving along +x at 0.5 m/s.
+struct TiltedDrive {
+  std::vector<common::Rigid2d> truth;
+  std::vector<common::Rigid2d> estimates;
+  int num_matched_on_floor_line = 0;  // by nodes after the first second
+  LocalTrajectoryBuilder2D::Statistics statistics;
+};
+
+TiltedDrive DriveTiltedThroughAHall(const double floor_margin_per_meter) {
+  proto::TrajectoryBuilderOptions options;
+  testing::LoadShippedTable("sim_robot.lua", "options.trajectory_builder",
+                            &options);
+  options.mutable_imu_gravity()->set_floor_margin_per_meter(
+      floor_margin_per_meter);
+  options.mutable_pose_extrapolator()->set_use_imu_yaw_rate(false);
+  proto::SensorSetupOptions sensors;
+  testing::LoadShippedTable("sim_robot.lua", "options.sensors", &sensors);
+  sensors.set_laser_height_above_floor(0.40);
+  constexpr double kTrueHeight = 0.27;
+  const Eigen::Matrix3d tilt =
+      Eigen::AngleAxisd(common::DegToRad(-3.), Eigen::Vector3d::UnitX())
+          .toRotationMatrix();
+  std::vector<testing::Segment> hall =
+      testing::RoomWithLShapedObstacle(40., 20.);
+  hall.resize(4);  // the walls only
+  for (const auto& [a, b] :
+       std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>{
+           {{9., 12.}, {9.5, 12.}},
+           {{9.5, 12.}, {9.5, 12.5}},
+           {{9.5, 12.5}, {9., 12.5}},
+           {{9., 12.5}, {9., 12.}}}) {
+    hall.push_back({a, b});
+  }
+  LocalTrajectoryBuilder2D builder(options, sensors);
+  sensor::ImuData imu;
+  imu.linear_acceleration = tilt.transpose() * Eigen::Vector3d(0., 0., 9.81);
+  std::mt19937 random(42);
+  std::normal_distribution<double> range_noise(0., 0.01);
+  TiltedDrive drive;
+  for (int i = 0; i < 60; ++i) {
+    const double t = 1000. + 0.05 * i;
+    for (int k = 0; k < 10; ++k) {
+      imu.time = common::TimeFromSeconds(t - 0.05 + 0.005 * (k + 1));
+      builder.AddImuData(imu);
+    }
+    const common::Rigid2d pose({5. + 0.5 * 0.05 * i, 10.}, 0.);
+    sensor::LaserScan scan;
+    scan.time = common::TimeFromSeconds(t);
+    scan.frame_id = "laser";
+    for (int b = 0; b < 1081; ++b) {
+      const double angle = common::DegToRad(-135. + 0.25 * b);
+      const Eigen::Vector3d direction =
+          tilt * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.);
+      const double horizontal = direction.head<2>().norm();
+      double range = testing::RayCast(hall, pose.translation(),
+                                      direction.head<2>() / horizontal) /
+                     horizontal;
+      if (direction.z() < 0.) {
+        range = std::min(range, kTrueHeight / -direction.z());
+      }
+      range += range_noise(random);
+      if (!(range < 30.)) continue;
+      scan.beams.push_back(sensor::LaserBeam{
+          static_cast<float>(angle), static_cast<float>(range), 0.f, 0.f});
+    }
+    const auto result = builder.AddLaserScan(scan);
+    if (result == nullptr) continue;
+    drive.truth.push_back(pose);
+    drive.estimates.push_back(result->local_pose);
+    if (i < 20 || result->insertion_result == nullptr) continue;
+    // The floor line in the nodes' matching clouds (gravity-aligned laser
+    // frame, the robot heading along +x, the line to its left).
+    for (const Eigen::Vector3f& point :
+         result->insertion_result->constant_data
+             ->filtered_gravity_aligned_point_cloud) {
+      if (std::abs(point.y() - 5.15f) < 0.3f && std::abs(point.x()) < 2.f) {
+        ++drive.num_matched_on_floor_line;
+      }
+    }
+  }
+  drive.statistics = builder.statistics();
+  return drive;
+}
+
+TEST(LocalTrajectoryBuilder2DTest,
+     DoesNotMatchFloorReturnsAboveTheFloorMargin) {
+  // Without the per-metre margin the floor line (0.13 m up) counts as a wall.
+  EXPECT_GT(DriveTiltedThroughAHall(0.).num_matched_on_floor_line, 20);
+  // With it (0.13 < 0.10 + 0.01 * 5.15) the line is low, and nothing seen
+  // higher stands there: not matched.
+  const TiltedDrive drive = DriveTiltedThroughAHall(0.01);
+  EXPECT_EQ(drive.num_matched_on_floor_line, 0);
+  EXPECT_GT(drive.statistics.num_low_returns_off_structures, 40 * 30);
+  // The robot is tracked: 1.5 m of travel to within 5 cm.
+  ASSERT_FALSE(drive.estimates.empty());
+  const Eigen::Vector2d travelled = drive.estimates.back().translation() -
+                                    drive.estimates.front().translation();
+  const Eigen::Vector2d true_travel =
+      drive.truth.back().translation() - drive.truth.front().translation();
+  EXPECT_NEAR(travelled.x(), true_travel.x(), 0.05);
+}
+
 }  // namespace
 }  // namespace mapping
 }  // namespace thermal_slam

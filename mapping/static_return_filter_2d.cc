@@ -8,6 +8,21 @@
 
 namespace thermal_slam {
 namespace mapping {
+namespace {
+
+// Removes the oldest remembered node, which hit 'cells', from 'nodes_by_cell'.
+template <typename NodesByCell>
+void ForgetCells(const std::vector<int64_t>& cells,
+                 NodesByCell* const nodes_by_cell) {
+  for (const int64_t cell : cells) {
+    auto it = nodes_by_cell->find(cell);
+    // The oldest node has the smallest sequence number: first in the list.
+    it->second.erase(it->second.begin());
+    if (it->second.empty()) nodes_by_cell->erase(it);
+  }
+}
+
+}  // namespace
 
 StaticReturnFilter2D::StaticReturnFilter2D(
     const proto::StaticReturnFilterOptions& options)
@@ -31,15 +46,16 @@ int64_t StaticReturnFilter2D::CellOf(const Eigen::Vector2f& point, const int dx,
       static_cast<uint64_t>(static_cast<uint32_t>(iy)));
 }
 
-bool StaticReturnFilter2D::IsConfirmed(const Eigen::Vector2f& point,
+bool StaticReturnFilter2D::IsConfirmed(const NodesByCell& nodes_by_cell,
+                                       const Eigen::Vector2f& point,
                                        const std::vector<char>& far_enough,
                                        std::vector<int64_t>* confirming) const {
   const int64_t first_sequence = nodes_.front().sequence;
   confirming->clear();
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
-      const auto it = nodes_by_cell_.find(CellOf(point, dx, dy));
-      if (it == nodes_by_cell_.end()) continue;
+      const auto it = nodes_by_cell.find(CellOf(point, dx, dy));
+      if (it == nodes_by_cell.end()) continue;
       for (const int64_t sequence : it->second) {
         if (!far_enough[sequence - first_sequence]) continue;
         if (std::find(confirming->begin(), confirming->end(), sequence) !=
@@ -57,48 +73,86 @@ bool StaticReturnFilter2D::IsConfirmed(const Eigen::Vector2f& point,
   return false;
 }
 
-std::vector<int> StaticReturnFilter2D::ConfirmedIndices(
-    const common::Rigid2d& local_from_points,
-    const sensor::PointCloud& points) const {
-  const Eigen::Vector2f origin = local_from_points.translation().cast<float>();
-  // Which remembered nodes saw the scene from far enough away.
-  std::vector<char> far_enough(nodes_.size(), 0);
+bool StaticReturnFilter2D::FarEnoughNodes(
+    const Eigen::Vector2f& origin, std::vector<char>* const far_enough) const {
+  far_enough->assign(nodes_.size(), 0);
   bool any_far_enough = false;
   for (size_t i = 0; i < nodes_.size(); ++i) {
-    far_enough[i] =
+    (*far_enough)[i] =
         (nodes_[i].origin - origin).norm() >= options_.min_baseline();
-    any_far_enough = any_far_enough || far_enough[i];
+    any_far_enough = any_far_enough || (*far_enough)[i];
   }
-  std::vector<int> confirmed;
-  confirmed.reserve(points.size());
+  return any_far_enough;
+}
+
+std::vector<int> StaticReturnFilter2D::IndicesNear(
+    const NodesByCell& nodes_by_cell, const common::Rigid2d& local_from_points,
+    const sensor::PointCloud& points, const bool all_if_none_far) const {
+  std::vector<char> far_enough;
+  const bool any_far_enough = FarEnoughNodes(
+      local_from_points.translation().cast<float>(), &far_enough);
+  std::vector<int> indices;
+  if (!any_far_enough && !all_if_none_far) return indices;
+  indices.reserve(points.size());
   const common::Rigid2f transform = local_from_points.cast<float>();
   std::vector<int64_t> confirming;
   for (size_t i = 0; i < points.size(); ++i) {
     if (!points[i].allFinite()) continue;
     if (!any_far_enough ||
-        IsConfirmed(transform * points[i].head<2>(), far_enough, &confirming)) {
-      confirmed.push_back(static_cast<int>(i));
+        IsConfirmed(nodes_by_cell, transform * points[i].head<2>(), far_enough,
+                    &confirming)) {
+      indices.push_back(static_cast<int>(i));
     }
   }
-  return confirmed;
+  return indices;
+}
+
+std::vector<int> StaticReturnFilter2D::ConfirmedIndices(
+    const common::Rigid2d& local_from_points,
+    const sensor::PointCloud& points) const {
+  return IndicesNear(nodes_by_cell_, local_from_points, points,
+                     /*all_if_none_far=*/true);
+}
+
+std::vector<int> StaticReturnFilter2D::OnStructureIndices(
+    const common::Rigid2d& local_from_points,
+    const sensor::PointCloud& points) const {
+  return IndicesNear(nodes_by_structure_cell_, local_from_points, points,
+                     /*all_if_none_far=*/false);
+}
+
+std::vector<int64_t> StaticReturnFilter2D::DistinctCells(
+    const sensor::PointCloud& returns, const std::vector<char>& low,
+    const bool only_not_low) const {
+  std::vector<int64_t> cells;
+  cells.reserve(returns.size());
+  for (size_t i = 0; i < returns.size(); ++i) {
+    if (!returns[i].allFinite()) continue;
+    if (only_not_low && !low.empty() && low[i]) continue;
+    cells.push_back(CellOf(returns[i].head<2>(), 0, 0));
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
 }
 
 void StaticReturnFilter2D::Remember(const Eigen::Vector2f& origin,
-                                    const sensor::PointCloud& returns) {
+                                    const sensor::PointCloud& returns,
+                                    const std::vector<char>& low) {
+  CHECK(low.empty() || low.size() == returns.size());
   RememberedNode node;
   node.sequence = next_sequence_++;
   node.origin = origin;
   node.travel = nodes_.empty() ? 0.
                                : nodes_.back().travel +
                                      (origin - nodes_.back().origin).norm();
-  for (const Eigen::Vector3f& point : returns) {
-    if (point.allFinite()) node.cells.push_back(CellOf(point.head<2>(), 0, 0));
-  }
-  std::sort(node.cells.begin(), node.cells.end());
-  node.cells.erase(std::unique(node.cells.begin(), node.cells.end()),
-                   node.cells.end());
+  node.cells = DistinctCells(returns, low, /*only_not_low=*/false);
+  node.structure_cells = DistinctCells(returns, low, /*only_not_low=*/true);
   for (const int64_t cell : node.cells) {
     nodes_by_cell_[cell].push_back(node.sequence);
+  }
+  for (const int64_t cell : node.structure_cells) {
+    nodes_by_structure_cell_[cell].push_back(node.sequence);
   }
   nodes_.push_back(std::move(node));
   Forget();
@@ -109,12 +163,8 @@ void StaticReturnFilter2D::Forget() {
          nodes_.back().travel - nodes_.front().travel >
              options_.max_history_travel()) {
     const RememberedNode& oldest = nodes_.front();
-    for (const int64_t cell : oldest.cells) {
-      auto it = nodes_by_cell_.find(cell);
-      // The oldest node has the smallest sequence number: first in the list.
-      it->second.erase(it->second.begin());
-      if (it->second.empty()) nodes_by_cell_.erase(it);
-    }
+    ForgetCells(oldest.cells, &nodes_by_cell_);
+    ForgetCells(oldest.structure_cells, &nodes_by_structure_cell_);
     nodes_.pop_front();
   }
 }

@@ -28,6 +28,10 @@ namespace mapping {
 //
 // Until some remembered node is min_baseline away (the start, turning on the
 // spot) nothing can be judged and every point counts as confirmed.
+//
+// A return low enough to be the floor (ImuGravityOptions.floor_margin) is
+// judged by OnStructureIndices instead: it stands on a structure if a node saw
+// a higher return in the same place, e.g. a column whose foot it hit.
 class StaticReturnFilter2D {
  public:
   // CHECKs the options (programmer error: they come validated from Lua).
@@ -42,10 +46,20 @@ class StaticReturnFilter2D {
   std::vector<int> ConfirmedIndices(const common::Rigid2d& local_from_points,
                                     const sensor::PointCloud& points) const;
 
+  // The indices (ascending) of the 'points' (as for ConfirmedIndices) that a
+  // remembered node at least min_baseline away hit with a return that was not
+  // low (see Remember), within one cell of match_radius. None while no
+  // remembered node is that far.
+  std::vector<int> OnStructureIndices(const common::Rigid2d& local_from_points,
+                                      const sensor::PointCloud& points) const;
+
   // Remembers a node's 'returns' (local frame) seen from 'origin' and forgets
-  // nodes beyond the history.
+  // nodes beyond the history. 'low' is empty or marks the returns low enough
+  // to be the floor: they confirm (ConfirmedIndices) but do not show a
+  // structure (OnStructureIndices).
   void Remember(const Eigen::Vector2f& origin,
-                const sensor::PointCloud& returns);
+                const sensor::PointCloud& returns,
+                const std::vector<char>& low = {});
 
   int num_remembered_nodes() const { return static_cast<int>(nodes_.size()); }
 
@@ -55,18 +69,36 @@ class StaticReturnFilter2D {
     Eigen::Vector2f origin;
     double travel;               // distance driven since the first node (m)
     std::vector<int64_t> cells;  // distinct cells hit, see CellOf()
+    std::vector<int64_t> structure_cells;  // those hit by a return not low
   };
+  using NodesByCell = absl::flat_hash_map<int64_t, std::vector<int64_t>>;
 
   int64_t CellOf(const Eigen::Vector2f& point, int dx, int dy) const;
-  bool IsConfirmed(const Eigen::Vector2f& point,
+  // Which remembered nodes are min_baseline from 'origin', and if any is.
+  bool FarEnoughNodes(const Eigen::Vector2f& origin,
+                      std::vector<char>* far_enough) const;
+  // The indices of 'points' near cells of far enough nodes in 'nodes_by_cell';
+  // every finite point if 'all_if_none_far' and none is far enough.
+  std::vector<int> IndicesNear(const NodesByCell& nodes_by_cell,
+                               const common::Rigid2d& local_from_points,
+                               const sensor::PointCloud& points,
+                               bool all_if_none_far) const;
+  bool IsConfirmed(const NodesByCell& nodes_by_cell,
+                   const Eigen::Vector2f& point,
                    const std::vector<char>& far_enough,
                    std::vector<int64_t>* confirming) const;
+  // Distinct cells of the finite 'returns', only those not 'low' if asked.
+  std::vector<int64_t> DistinctCells(const sensor::PointCloud& returns,
+                                     const std::vector<char>& low,
+                                     bool only_not_low) const;
   void Forget();
 
   const proto::StaticReturnFilterOptions options_;
   std::deque<RememberedNode> nodes_;
-  // Cell -> sequence numbers of the remembered nodes that hit it, ascending.
-  absl::flat_hash_map<int64_t, std::vector<int64_t>> nodes_by_cell_;
+  // Cell -> sequence numbers of the remembered nodes that hit it, ascending:
+  // with any return, with a return not low.
+  NodesByCell nodes_by_cell_;
+  NodesByCell nodes_by_structure_cell_;
   int64_t next_sequence_ = 0;
 };
 

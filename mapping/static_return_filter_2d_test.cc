@@ -135,6 +135,37 @@ TEST(StaticReturnFilter2DTest, NegativeCoordinatesAreCellsLikeAnyOther) {
   EXPECT_EQ(confirmed, std::vector<int>{1});
 }
 
+// A low return (which may be the floor) counts only where a node saw a return
+// that was not low: a post's foot is kept, a floor line is not, however often
+// it was hit.
+TEST(StaticReturnFilter2DTest, LowReturnsNeedAHigherReturnInTheirPlace) {
+  StaticReturnFilter2D filter(Options());
+  const sensor::PointCloud post = {Eigen::Vector3f(5.f, 0.f, 0.f)};
+  const sensor::PointCloud floor_line = {Eigen::Vector3f(8.f, 1.f, 0.f)};
+  const common::Rigid2d at_3({3., 0.}, 0.);
+  const auto post_from_3 = sensor::TransformPointCloud(
+      post, common::Rigid3f::Translation(Eigen::Vector3f(-3.f, 0.f, 0.f)));
+  // Nothing remembered: nothing stands on a structure.
+  EXPECT_TRUE(filter.OnStructureIndices(at_3, post_from_3).empty());
+  // From the origin the post was hit high, the floor line low.
+  sensor::PointCloud seen = post;
+  seen.push_back(floor_line[0]);
+  filter.Remember(Eigen::Vector2f::Zero(), seen, {0, 1});
+  const sensor::PointCloud both_from_3 = {Eigen::Vector3f(2.f, 0.f, 0.f),
+                                          Eigen::Vector3f(5.f, 1.f, 0.f),
+                                          Eigen::Vector3f(6.f, 1.f, 0.f)};
+  EXPECT_EQ(filter.OnStructureIndices(at_3, both_from_3),
+            std::vector<int>({0}));
+  // Both still confirm as returns seen from elsewhere.
+  EXPECT_EQ(filter.ConfirmedIndices(at_3, both_from_3),
+            std::vector<int>({0, 1}));
+  // Too near the node that saw them: nothing can be judged.
+  EXPECT_TRUE(filter
+                  .OnStructureIndices(common::Rigid2d({0.2, 0.}, 0.),
+                                      {Eigen::Vector3f(4.8f, 0.f, 0.f)})
+                  .empty());
+}
+
 }  // namespace
 }  // namespace mapping
 }  // namespace thermal_slam

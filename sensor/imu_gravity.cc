@@ -18,6 +18,7 @@ absl::Status ValidateImuGravityOptions(
             {"orientation_filter_time_constant_s",
              options.orientation_filter_time_constant_s()},
             {"floor_margin", options.floor_margin()},
+            {"floor_margin_per_meter", options.floor_margin_per_meter()},
             {"ceiling_margin", options.ceiling_margin()}},
            /*positive=*/false),
        common::CheckFinite("imu_gravity.",

@@ -17,9 +17,9 @@ namespace thermal_slam {
 namespace sensor {
 
 // OK if max_imu_time_offset_s, orientation_filter_time_constant_s,
-// floor_margin and ceiling_margin are finite and >= 0 and buffer_duration_s is
-// finite and > 0; otherwise InvalidArgument naming "imu_gravity.<key>", the
-// value and what is allowed.
+// floor_margin, floor_margin_per_meter and ceiling_margin are finite and >= 0
+// and buffer_duration_s is finite and > 0; otherwise InvalidArgument naming
+// "imu_gravity.<key>", the value and what is allowed.
 absl::Status ValidateImuGravityOptions(const proto::ImuGravityOptions& options);
 
 // Follows the direction of gravity in the laser frame from the IMU stream. Only

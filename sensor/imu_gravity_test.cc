@@ -1,6 +1,7 @@
 #include "sensor/imu_gravity.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "common/math.h"
@@ -115,6 +116,11 @@ TEST(GravityEstimatorTest, ValidatesOptions) {
             "imu_gravity.floor_margin: expected a finite number >= 0, got "
             "-0.1");
   options.set_floor_margin(0.);
+  options.set_floor_margin_per_meter(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(ValidateImuGravityOptions(options).message(),
+            "imu_gravity.floor_margin_per_meter: expected a finite number >= "
+            "0, got inf");
+  options.set_floor_margin_per_meter(0.01);
   options.set_buffer_duration_s(std::nan(""));
   EXPECT_NE(ValidateImuGravityOptions(options).message().find(
                 "imu_gravity.buffer_duration_s"),

@@ -252,6 +252,15 @@ std::string LocalSlamSummary(
                         statistics.num_scans),
         "\n");
   }
+  if (statistics.num_low_returns > 0) {
+    absl::StrAppend(
+        &out,
+        "  returns low enough to be the floor (imu_gravity.floor_margin): ",
+        statistics.num_low_returns, ", not matched, off structures: ",
+        CountAndPercent(statistics.num_low_returns_off_structures,
+                        statistics.num_low_returns),
+        "\n");
+  }
   if (statistics.num_matching_points == 0 &&
       statistics.num_inserted_returns == 0) {
     absl::StrAppend(&out, "  static return filter: off\n");

@@ -49,12 +49,16 @@ TEST(RunSummaryTest, StaticReturnFilterForMatchingOnly) {
   statistics.num_nodes = 4;
   statistics.num_matching_points = 1000;
   statistics.num_matching_points_unconfirmed = 5;
+  statistics.num_low_returns = 200;
+  statistics.num_low_returns_off_structures = 150;
   EXPECT_EQ(LocalSlamSummary(statistics),
             "local SLAM: 10 scans, 4 nodes\n"
             "  scans without an IMU reading (taken as level): 0 (0.0%)\n"
             "  scans skipped, too few points: 0 (0.0%)\n"
             "  nodes left out of a submap, grid beyond "
             "submaps.max_grid_side_length: 0 (0.0%)\n"
+            "  returns low enough to be the floor (imu_gravity.floor_margin): "
+            "200, not matched, off structures: 150 (75.0%)\n"
             "  static return filter, unconfirmed (dropped): matching points "
             "5 (0.5%) of 1000\n");
 }
