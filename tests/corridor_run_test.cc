@@ -3,15 +3,13 @@
 // direction only (and site_floor few), and with sim_robot.lua the thermal
 // residuals place the robot along the corridor where geometry cannot.
 
-#include <fstream>
 #include <regex>
 #include <string>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "io/tum_trajectory.h"
 #include "tests/testing/run_program.h"
-#include "thermal_slam/evaluation/trajectory_metrics.h"
+#include "tests/testing/simulated_run.h"
 
 namespace thermal_slam {
 namespace {
@@ -35,48 +33,9 @@ PredictionOnlyLine ParsePredictionOnlyLine(const std::string& output) {
   return line;
 }
 
-struct SimulatedRun {
-  testing::ProgramResult result;  // of the last command run
-  std::string data;               // the simulated site
-  std::string out;                // run's outputs
-};
-
-// Simulates 'scenario' (seed 2, 'duration_s') and runs it with sim_robot.lua
-// plus 'overrides' (Lua lines).
-SimulatedRun SimulateAndRun(
-    const std::string& scenario, const std::string& name,
-    const std::string& duration_s = "30",
-    const std::string& overrides = "options.thermal.enabled = false\n") {
-  SimulatedRun run;
-  run.data = testing::MakeTemporaryDirectory(name + "_sim");
-  run.out = testing::MakeTemporaryDirectory(name + "_out");
-  run.result = testing::RunThermalSlam("simulate --scenario=" + scenario +
-                                       " --seed=2 --duration_s=" + duration_s +
-                                       " --output_dir=" + run.data);
-  if (run.result.exit_code != 0) return run;
-  const std::string config = testing::MakeTemporaryDirectory(name + "_config");
-  {
-    std::ofstream file(config + "/robot.lua");
-    file << "include \"sim_robot.lua\"\n" << overrides << "return options\n";
-  }
-  run.result = testing::RunThermalSlam(
-      "run --configuration_directory=" + config +
-      " --configuration_basename=robot.lua --progress=false --input=" +
-      run.data + "/" + scenario + ".bag --output_dir=" + run.out);
-  return run;
-}
-
-// ATE RMSE of the run's trajectory.tum against the simulator's truth; -1 if
-// either cannot be read.
-double AteRmse(const SimulatedRun& run) {
-  const auto estimate = io::ReadTumTrajectory(run.out + "/trajectory.tum");
-  const auto ground_truth =
-      io::ReadTumTrajectory(run.data + "/ground_truth.tum");
-  if (!estimate.ok() || !ground_truth.ok()) return -1.;
-  const auto ate = evaluation::ComputeAbsoluteTrajectoryError(
-      *estimate, *ground_truth, /*max_interpolation_gap_s=*/0.1);
-  return ate.ok() ? ate->translation.rmse : -1.;
-}
+using testing::AteRmse;
+using testing::SimulateAndRun;
+using testing::SimulatedRun;
 
 TEST(CorridorRunTest, SummaryCountsScansTheLaserCannotPlaceAlongTheCorridor) {
   const testing::ProgramResult result =
@@ -93,10 +52,11 @@ TEST(CorridorRunTest, SummaryCountsFewOnSiteFloor) {
       SimulateAndRun("site_floor", "site_floor_summary").result;
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const PredictionOnlyLine line = ParsePredictionOnlyLine(result.output);
-  // Only past the handrail, where two parallel lines are all the laser sees.
+  // Only past the handrail, where two parallel lines are all the laser sees
+  // (6.5 s here, 4.7 s before low returns needed a higher one in their place).
   ASSERT_GE(line.percent, 0.) << result.output;
   EXPECT_LE(line.percent, 25.) << result.output;
-  EXPECT_LE(line.longest_run_s, 6.) << result.output;
+  EXPECT_LE(line.longest_run_s, 8.) << result.output;
 }
 
 // With the walls thermally flat, thermal odometry finds no texture to register
