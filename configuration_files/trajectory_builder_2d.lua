@@ -37,7 +37,6 @@ TRAJECTORY_BUILDER_2D = {
   real_time_correlative_scan_matcher = REAL_TIME_CORRELATIVE_SCAN_MATCHER_2D,
   -- Light regularisation: the constant-velocity prediction and the cell-quantised
   -- correlative result are weak guesses, let the grid decide.
-  regularize_towards_prediction = false,
   ceres_scan_matcher = {
     occupied_space_weight = CERES_SCAN_MATCHER_2D.occupied_space_weight,
     translation_weight = 0.1,
@@ -104,7 +103,6 @@ TRAJECTORY_BUILDER_2D = {
     use_imu_yaw_rate = true,
     use_odometry = false,
     max_odometry_gap_s = 0.5,
-    fit_velocity_to_queue = false,
     -- Longer gaps between scans (pauses, clock jumps) are not bridged by the
     -- velocity: the scan is predicted at the last pose.
     max_extrapolation_s = 10.,

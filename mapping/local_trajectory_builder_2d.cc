@@ -230,9 +230,9 @@ common::Rigid2d LocalTrajectoryBuilder2D::ScanMatch(
   }
   common::Rigid2d matched;
   ceres::Solver::Summary summary;
-  const Eigen::Vector2d target_translation =
-      options_.regularize_towards_prediction() ? predicted.translation()
-                                               : initial.translation();
+  // The translation term pulls towards the correlative search's cell: the
+  // constant-velocity prediction is the weaker guess.
+  const Eigen::Vector2d target_translation = initial.translation();
   ceres_matcher_.Match(target_translation, initial, point_cloud, grid, &matched,
                        &summary);
   VLOG(2) << "match predicted " << predicted.translation().transpose()

@@ -50,28 +50,8 @@ void PoseExtrapolator2D::AddPose(const common::Time time,
   const double dt = common::ToSeconds(newest.time - oldest.time);
   if (dt <= 0.) return;
   const common::Rigid2d delta = oldest.pose.inverse() * newest.pose;
-  Eigen::Vector2d velocity_in_local =
+  const Eigen::Vector2d velocity_in_local =
       (newest.pose.translation() - oldest.pose.translation()) / dt;
-  if (options_.fit_velocity_to_queue() && poses_.size() > 2) {
-    // Slope of the least-squares line p(t) = a + v t through the queue, with
-    // t measured from the oldest pose.
-    double mean_t = 0.;
-    Eigen::Vector2d mean_p = Eigen::Vector2d::Zero();
-    for (const TimedPose& p : poses_) {
-      mean_t += common::ToSeconds(p.time - oldest.time);
-      mean_p += p.pose.translation();
-    }
-    mean_t /= static_cast<double>(poses_.size());
-    mean_p /= static_cast<double>(poses_.size());
-    double sum_tt = 0.;
-    Eigen::Vector2d sum_tp = Eigen::Vector2d::Zero();
-    for (const TimedPose& p : poses_) {
-      const double t = common::ToSeconds(p.time - oldest.time) - mean_t;
-      sum_tt += t * t;
-      sum_tp += t * (p.pose.translation() - mean_p);
-    }
-    if (sum_tt > 0.) velocity_in_local = sum_tp / sum_tt;
-  }
   // Velocity expressed in the newest laser frame.
   linear_velocity_in_laser_ =
       newest.pose.rotation().inverse() * velocity_in_local;

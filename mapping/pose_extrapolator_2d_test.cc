@@ -33,31 +33,6 @@ TEST(PoseExtrapolator2DTest, ConstantVelocity) {
   EXPECT_NEAR(predicted.translation().y(), 0., 1e-9);
 }
 
-// 0.6 m/s along x at 20 Hz for 1 s, each pose off by +-5 mm (alternating,
-// the first -5 mm, the last +5 mm): the two-point velocity is 1 cm/s too
-// fast; the line through all 21 poses is within 3 mm/s.
-TEST(PoseExtrapolator2DTest, FittedVelocityAveragesPoseNoise) {
-  for (const bool fit : {false, true}) {
-    proto::PoseExtrapolatorOptions options = Options(false, false);
-    options.set_pose_queue_duration_s(1.);
-    options.set_fit_velocity_to_queue(fit);
-    PoseExtrapolator2D extrapolator(options);
-    for (int i = 0; i <= 20; ++i) {
-      const double noise = (i == 20 || i % 2 == 1) ? 0.005 : -0.005;
-      extrapolator.AddPose(T(0.05 * i),
-                           common::Rigid2d({0.6 * 0.05 * i + noise, 0.}, 0.));
-    }
-    // One second after the last pose (at x = 0.6 + 0.005).
-    const double velocity =
-        extrapolator.ExtrapolatePose(T(2.)).translation().x() - 0.605;
-    if (fit) {
-      EXPECT_NEAR(velocity, 0.6, 3e-3);
-    } else {
-      EXPECT_NEAR(velocity, 0.61, 1e-9);
-    }
-  }
-}
-
 TEST(PoseExtrapolator2DTest, VelocityIsInTheLaserFrame) {
   // Driving forward while facing +y.
   PoseExtrapolator2D extrapolator(Options(false, false));
