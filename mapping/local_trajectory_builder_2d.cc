@@ -94,7 +94,7 @@ std::optional<common::Rigid2d> LocalTrajectoryBuilder2D::ExtrapolatePose(
 sensor::PointCloud LocalTrajectoryBuilder2D::GravityAlignedPoints(
     const sensor::LaserScan& scan, const Eigen::Vector3d& up,
     std::vector<float>* const heights, std::vector<char>* const low) const {
-  // Low points are judged later (DropLowPointsOffStructures), not here.
+  // Low points are judged later (JudgeLowPoints), not here.
   const sensor::HorizontalProjector projector(
       up, -std::numeric_limits<double>::infinity(), max_vertical_offset_);
   const bool compensate =

@@ -8,12 +8,9 @@
 
 namespace thermal_slam {
 namespace mapping {
-namespace {
 
-// Removes the oldest remembered node, which hit 'cells', from 'nodes_by_cell'.
-template <typename NodesByCell>
-void ForgetCells(const std::vector<int64_t>& cells,
-                 NodesByCell* const nodes_by_cell) {
+void StaticReturnFilter2D::ForgetCells(const std::vector<int64_t>& cells,
+                                       NodesByCell* const nodes_by_cell) {
   for (const int64_t cell : cells) {
     auto it = nodes_by_cell->find(cell);
     // The oldest node has the smallest sequence number: first in the list.
@@ -21,8 +18,6 @@ void ForgetCells(const std::vector<int64_t>& cells,
     if (it->second.empty()) nodes_by_cell->erase(it);
   }
 }
-
-}  // namespace
 
 StaticReturnFilter2D::StaticReturnFilter2D(
     const proto::StaticReturnFilterOptions& options)

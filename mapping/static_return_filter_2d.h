@@ -30,8 +30,8 @@ namespace mapping {
 // spot) nothing can be judged and every point counts as confirmed.
 //
 // A return low enough to be the floor (ImuGravityOptions.floor_margin) is
-// judged by OnStructureIndices instead: it stands on a structure if a node saw
-// a higher return in the same place, e.g. a column whose foot it hit.
+// also judged by OnStructureIndices: it stands on a structure if a node saw a
+// higher return in the same place, e.g. a column whose foot it hit.
 class StaticReturnFilter2D {
  public:
   // CHECKs the options (programmer error: they come validated from Lua).
@@ -92,6 +92,10 @@ class StaticReturnFilter2D {
                                      const std::vector<char>& low,
                                      bool only_not_low) const;
   void Forget();
+  // Removes the oldest remembered node, which hit 'cells', from
+  // 'nodes_by_cell'.
+  static void ForgetCells(const std::vector<int64_t>& cells,
+                          NodesByCell* nodes_by_cell);
 
   const proto::StaticReturnFilterOptions options_;
   std::deque<RememberedNode> nodes_;
